@@ -6,8 +6,8 @@ import os
 from collections.abc import Callable, Sequence
 from typing import Any
 
+from .headless import to_rgb_array
 from .progress import progress
-from .testing import to_rgb_array
 
 
 def animate(

@@ -20,7 +20,7 @@ def _version(package: str) -> str:
 
 def info(args: argparse.Namespace) -> int:
     """Backend, GL renderer and version, package versions, and whether the oracle goldens pass."""
-    from .backend import create_backend
+    from .backends import create_backend
 
     backend = create_backend(args.backend)
     print(f"backend: {backend.description}")
@@ -34,7 +34,7 @@ def info(args: argparse.Namespace) -> int:
     if not scenes.is_dir():
         print("goldens: not found (they live in the repository's tests/golden/)")
         return 0
-    from .goldens import check_scene
+    from .lab.goldens import check_scene
 
     failures = []
     names = sorted(p.stem for p in scenes.glob("*.txt"))
@@ -126,7 +126,7 @@ def main(argv: list[str] | None = None) -> int:
         return info(args)
     if args.command == "shader":
         return shader(args)
-    module = {"gallery": "d3d9emu.gallery", "report": "d3d9emu.report", "bench": "d3d9emu.bench"}[
+    module = {"gallery": "d3d9emu.lab.gallery", "report": "d3d9emu.lab.report", "bench": "d3d9emu.lab.bench"}[
         args.command
     ]
     return _run_module(module, args.rest)

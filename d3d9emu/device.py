@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
 
-from .backend import Backend, DrawCall, RasterState, create_backend, vertex_indices
+from .backends import create_backend
 from .constants import (
     D3D_OK,
     D3DERR_INVALIDCALL,
@@ -29,6 +29,7 @@ from .constants import (
 )
 from .errors import D3DError
 from .ffp.constants import ConstantsCache, FFConstants
+from .ffp.drawcall import Backend, DrawCall, RasterState, vertex_indices
 from .ffp.key import ALL_TERMS, ShaderKey, shader_key
 from .fvf import PositionKind, decode_fvf, fvf_is_valid
 from .resources import (
@@ -57,7 +58,7 @@ from .structs import (
 )
 
 if TYPE_CHECKING:
-    from .explain import Explainer, PixelExplanation
+    from .lab.explain import Explainer, PixelExplanation
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -228,7 +229,7 @@ class EmuExtras:
 
     @property
     def record_explanations(self) -> bool:
-        """Whether draws and clears are recorded for ``explain_pixel`` (off by default; d3d9emu.explain).
+        """Whether draws and clears are recorded for ``explain_pixel`` (off by default; d3d9emu.lab.explain).
 
         Switching it on starts a fresh recording; switching it off keeps what was recorded.
         """
@@ -237,14 +238,14 @@ class EmuExtras:
     @record_explanations.setter
     def record_explanations(self, on: bool) -> None:
         if on and not self._recording:
-            from .explain import Explainer
+            from .lab.explain import Explainer
 
             self.explainer = Explainer(self._device)
         self._recording = bool(on)
 
     def explain_pixel(self, x: int, y: int) -> PixelExplanation:
         """Why pixel (x, y) has its colour: the primitive last drawn there, its lighting per light, the
-        interpolation, fog and the 8-bit colour read back (see d3d9emu.explain)."""
+        interpolation, fog and the 8-bit colour read back (see d3d9emu.lab.explain)."""
         if self.explainer is None:
             raise ValueError("explain_pixel: nothing was recorded; set device.emu.record_explanations = True")
         return self.explainer.explain(x, y)

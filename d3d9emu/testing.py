@@ -25,6 +25,10 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from .constants import D3D_SDK_VERSION
+from .device import Direct3DCreate9
+from .headless import headless_device, to_rgb_array
+
 
 class GoldenUpdated(UserWarning):
     """``--d3d9-update-goldens`` wrote a golden image (reported in pytest's warnings summary)."""
@@ -89,52 +93,24 @@ def pytest_terminal_summary(terminalreporter: Any) -> None:
 @pytest.fixture
 def d3d9() -> Iterator[Any]:
     """An IDirect3D9 (``Direct3DCreate9(D3D_SDK_VERSION)``)."""
-    from .device import Direct3DCreate9
-
-    d3d = Direct3DCreate9(32)
+    d3d = Direct3DCreate9(D3D_SDK_VERSION)
     yield d3d
     d3d.Release()
 
 
 @pytest.fixture
-def d3d9_device(request: pytest.FixtureRequest, d3d9: Any) -> Iterator[Any]:
+def d3d9_device(request: pytest.FixtureRequest) -> Iterator[Any]:
     """A fresh device: X8R8G8B8 back buffer with a D24S8 depth buffer, sized by ``@pytest.mark.d3d9``."""
-    from .structs import D3DPRESENT_PARAMETERS
-
     marker = request.node.get_closest_marker("d3d9")
     options = dict(marker.kwargs) if marker is not None else {}
-    width, height = int(options.get("width", 64)), int(options.get("height", 64))
-    pp = D3DPRESENT_PARAMETERS(
-        Windowed=1,
-        SwapEffect=1,
-        BackBufferWidth=width,
-        BackBufferHeight=height,
-        BackBufferFormat=22,
-        EnableAutoDepthStencil=1,
-        AutoDepthStencilFormat=75,
-    )
-    device = d3d9.CreateDevice(
-        0, 1, None, 0x20, pp, backend=options.get("backend"), errors=options.get("errors", "raise")
+    device = headless_device(
+        int(options.get("width", 64)),
+        int(options.get("height", 64)),
+        backend=options.get("backend"),
+        errors=options.get("errors", "raise"),
     )
     yield device
     device.Release()
-
-
-def to_rgb_array(image: Any) -> np.ndarray:
-    """An (H, W, 3) uint8 array from a device (its render target), a surface, an array or a PIL image."""
-    if hasattr(image, "GetRenderTarget"):
-        image = image.GetRenderTarget(0)
-    if hasattr(image, "to_array"):
-        return np.ascontiguousarray(image.to_array()[:, :, :3])
-    if isinstance(image, Image.Image):
-        return np.asarray(image.convert("RGB"))
-    array = np.asarray(image)
-    if array.ndim == 3 and array.shape[2] in (3, 4) and array.dtype == np.uint8:
-        return np.ascontiguousarray(array[:, :, :3])
-    raise TypeError(
-        f"cannot compare {type(image).__name__}: give a device, a surface, an (H, W, 3|4) uint8 "
-        "array or a PIL image"
-    )
 
 
 @dataclass

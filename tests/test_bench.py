@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from d3d9emu import bench
+from d3d9emu.lab import bench
 
 
 def test_state_churn_compiles_nothing_after_warm_up() -> None:

@@ -14,7 +14,7 @@ SCRIPT = """
 import numpy as np
 from PIL import Image
 import d3d9emu.scene as scene
-from d3d9emu.goldens import image_difference
+from d3d9emu.lab.goldens import image_difference
 result = scene.play(open({scene!r}).read())
 print(result.device.emu.backend)
 golden = np.asarray(Image.open({golden!r}).convert("RGB"))

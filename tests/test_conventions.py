@@ -34,7 +34,7 @@ from d3d9emu import (
 
 BACKENDS = ["gl"]
 try:
-    from d3d9emu.reference import ReferenceBackend  # noqa: F401
+    from d3d9emu.backends.reference import ReferenceBackend  # noqa: F401
 
     BACKENDS.append("reference")
 except ImportError:

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from helpers import make_device
 
-import d3d9emu.explain
+import d3d9emu.lab.explain
 from d3d9emu import (
     D3DCLEAR_TARGET,
     D3DCLEAR_ZBUFFER,
@@ -50,10 +50,10 @@ from d3d9emu import (
     D3DXMatrixPerspectiveFovLH,
     IDirect3DDevice9,
 )
-from d3d9emu.explain import PixelExplanation, VertexLighting
+from d3d9emu.backends.reference.vertex import LightingBreakdown, light_vertices
 from d3d9emu.ffp.constants import FFConstants, LightConstants
 from d3d9emu.ffp.key import ShaderKey
-from d3d9emu.reference.vertex import LightingBreakdown, light_vertices
+from d3d9emu.lab.explain import PixelExplanation, VertexLighting
 
 BACKENDS = ["gl", "reference"]
 POINT, SPOT, DIRECTIONAL = 1, 2, 3
@@ -231,7 +231,7 @@ def test_recording_is_off_by_default_and_creates_nothing(monkeypatch: pytest.Mon
     def refuse(*args: object) -> None:
         raise AssertionError("an Explainer was made with recording off")
 
-    monkeypatch.setattr(d3d9emu.explain.Explainer, "__init__", refuse)
+    monkeypatch.setattr(d3d9emu.lab.explain.Explainer, "__init__", refuse)
     device = make_device(32, 32, backend="reference")
     assert device.emu.record_explanations is False
     device.SetRenderState(D3DRS_LIGHTING, 0)

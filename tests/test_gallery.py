@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from PIL import Image
 
-from d3d9emu.gallery import Renderer, Shot, figures, render_gallery
+from d3d9emu.lab.gallery import Renderer, Shot, figures, render_gallery
 
 
 def test_gallery_writes_each_figure_and_the_sheet(tmp_path) -> None:

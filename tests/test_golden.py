@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from d3d9emu.goldens import check_scene
+from d3d9emu.lab.goldens import check_scene
 
 GOLDEN = Path(__file__).parent / "golden"
 SCENE_FILES = sorted((GOLDEN / "scenes").glob("*.txt"))
@@ -19,7 +19,7 @@ SCENE_FILES = sorted((GOLDEN / "scenes").glob("*.txt"))
 
 def _has_reference_backend() -> bool:
     try:
-        return hasattr(importlib.import_module("d3d9emu.reference"), "ReferenceBackend")
+        return hasattr(importlib.import_module("d3d9emu.backends.reference"), "ReferenceBackend")
     except ImportError:
         return False
 
@@ -30,7 +30,7 @@ BACKENDS = [
         "reference",
         id="reference",
         marks=pytest.mark.skipif(
-            not _has_reference_backend(), reason="d3d9emu.reference has no ReferenceBackend yet"
+            not _has_reference_backend(), reason="d3d9emu.backends.reference has no ReferenceBackend yet"
         ),
     ),
 ]

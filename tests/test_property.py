@@ -7,7 +7,7 @@ failure replays). The properties:
 - a rejected call leaves the device state, the bindings and the image as they were;
 - no NaN or Inf reaches the output: none in the uniforms, the reference's vertex outputs or the GL vertex
   stage's outputs (transform feedback), and none in the lit colours before saturation, for every draw
-  whose inputs are finite (d3d9emu.stability.nonfinite_problems);
+  whose inputs are finite (d3d9emu.lab.stability.nonfinite_problems);
 - GL and the reference agree where the draw is well-conditioned. A vertex is well-conditioned when the
   reference's colours and fog factor move by less than 0.5/255 under random relative perturbations of
   1e-5 (about 170 float32 ulps) of every vertex position and normal and every prepared constant (matrices,
@@ -31,9 +31,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from d3d9emu import D3DLIGHT9, D3DMATERIAL9, D3DVIEWPORT9, F2DW, D3DError
-from d3d9emu import stability as stab
-from d3d9emu.backend import DrawCall
+from d3d9emu.ffp.drawcall import DrawCall
 from d3d9emu.fvf import decode_fvf
+from d3d9emu.lab import stability as stab
 from d3d9emu.structs import D3DCOLORVALUE, D3DVECTOR
 
 SIZE = 24

@@ -57,12 +57,12 @@ from d3d9emu import (
     D3DXMatrixLookAtLH,
     D3DXMatrixPerspectiveFovLH,
 )
-from d3d9emu.backend import create_backend
+from d3d9emu.backends import create_backend
+from d3d9emu.backends.reference import ReferenceBackend, light_vertices
+from d3d9emu.backends.reference.vertex import fog_from_distance
 from d3d9emu.errors import D3DError
 from d3d9emu.ffp.constants import FLT_MAX, FFConstants, LightConstants
 from d3d9emu.ffp.key import Fog, FogSource, ShaderKey, Source
-from d3d9emu.reference import ReferenceBackend, light_vertices
-from d3d9emu.reference.vertex import fog_from_distance
 
 RTOL = 1e-12
 POINT, SPOT, DIRECTIONAL = 1, 2, 3
@@ -671,8 +671,8 @@ def test_near_plane_clipping_matches_gl() -> None:
 
 
 def test_create_backend_falls_back_to_the_reference(monkeypatch: pytest.MonkeyPatch) -> None:
-    import d3d9emu.backend as backend_module
-    import d3d9emu.gl.backend as gl_backend
+    import d3d9emu.backends as backend_module
+    import d3d9emu.backends.gl.backend as gl_backend
 
     def no_context(kind: str | None = None) -> None:
         raise D3DError(0x8876086A, "no headless OpenGL 3.3 context could be made")

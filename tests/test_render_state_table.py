@@ -5,8 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from d3d9emu.constants import D3DRENDERSTATETYPE
+from d3d9emu.lab.render_state_doc import coverage_markdown
 from d3d9emu.state import RENDER_STATES
-from d3d9emu.tools.coverage import coverage_markdown
 
 
 def test_every_render_state_has_a_row_with_its_name() -> None:
@@ -17,4 +17,5 @@ def test_every_render_state_has_a_row_with_its_name() -> None:
 
 def test_coverage_page_is_current() -> None:
     page = Path(__file__).resolve().parent.parent / "docs" / "render_states.md"
-    assert page.read_text(encoding="utf-8") == coverage_markdown(), "run: python -m d3d9emu.tools.coverage"
+    expected = coverage_markdown()
+    assert page.read_text(encoding="utf-8") == expected, "run: python -m d3d9emu.lab.render_state_doc"

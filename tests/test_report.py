@@ -1,4 +1,4 @@
-"""``python -m d3d9emu.report --quick``: it runs, writes its files, and its numbers agree with other tests.
+"""``python -m d3d9emu.lab.report --quick``: it runs, writes its files, its numbers agree with other tests.
 
 What is asserted, and why:
 
@@ -26,7 +26,7 @@ from typing import Any
 
 import pytest
 
-from d3d9emu import report
+from d3d9emu.lab import report
 
 
 @pytest.fixture(scope="module")

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from d3d9emu.goldens import image_difference
+from d3d9emu.lab.goldens import image_difference
 
 ROOT = Path(__file__).resolve().parent.parent
 GOLDEN = ROOT / "tests" / "golden" / "images"

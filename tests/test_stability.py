@@ -1,4 +1,4 @@
-"""The stability catalogue (d3d9emu.stability) as tests, on the GL and the float64 reference backend.
+"""The stability catalogue (d3d9emu.lab.stability) as tests, on the GL and the float64 reference backend.
 
 Every case renders on both backends and must: agree within its tolerance (or its documented divergence),
 leave no NaN or Inf in the uniforms, the reference's vertex outputs or the GL vertex stage's outputs
@@ -18,10 +18,10 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from d3d9emu import stability
-from d3d9emu.goldens import image_difference
-from d3d9emu.reference.clip import clip_lines, clip_points, clip_triangles
-from d3d9emu.reference.vertex import safe_normalize_rows, saturate
+from d3d9emu.backends.reference.clip import clip_lines, clip_points, clip_triangles
+from d3d9emu.backends.reference.vertex import safe_normalize_rows, saturate
+from d3d9emu.lab import stability
+from d3d9emu.lab.goldens import image_difference
 from d3d9emu.scene import play
 
 CASES = stability.catalogue()
@@ -116,8 +116,8 @@ def test_nan_or_inf_positions_leave_later_draws_intact(name: str, backend: str) 
 def test_nan_fog_factor_saturates_to_zero() -> None:
     # D3D9: a NaN fog factor (FOGDENSITY NaN) saturates to 0, all fog (oracle scene stability_nonfinite,
     # dump nan_fog_density).
+    from d3d9emu.backends.reference.vertex import fog_from_distance
     from d3d9emu.ffp.key import Fog, FogSource, ShaderKey
-    from d3d9emu.reference.vertex import fog_from_distance
 
     key = ShaderKey(fog_source=FogSource.VERTEX_DEPTH, fog_mode=Fog.EXP)
     image, calls = stability.render("reference", BY_NAME["nan_fog_density"].draw, math.nan)

@@ -54,19 +54,19 @@ from d3d9emu import (
     D3DXMatrixLookAtLH,
     D3DXMatrixPerspectiveFovLH,
 )
-from d3d9emu.ffp.constants import FFConstants
-from d3d9emu.ffp.glsl import uniform_declarations, vertex_shader
-from d3d9emu.ffp.key import ShaderKey
-from d3d9emu.fvf import decode_fvf
-from d3d9emu.gl.backend import uniform_bytes
-from d3d9emu.gl.context import get_context
-from d3d9emu.reference.vertex import (
+from d3d9emu.backends.gl.backend import uniform_bytes
+from d3d9emu.backends.gl.context import get_context
+from d3d9emu.backends.reference.vertex import (
     decode_vertices,
     process_vertices,
     safe_normalize_rows,
     view_normals,
     view_positions,
 )
+from d3d9emu.ffp.constants import FFConstants
+from d3d9emu.ffp.glsl import uniform_declarations, vertex_shader
+from d3d9emu.ffp.key import ShaderKey
+from d3d9emu.fvf import decode_fvf
 
 FVF = D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_DIFFUSE | D3DFVF_SPECULAR
 VERTICES = 512

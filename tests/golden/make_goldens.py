@@ -40,9 +40,9 @@ from d3d9emu.d3dx.math import (
     D3DXMatrixTranslation,
     D3DXVec3Normalize,
 )
+from d3d9emu.lab.stability import golden_cases as stability_golden_cases
+from d3d9emu.lab.stability import scene_script as stability_scene_script
 from d3d9emu.scene import SceneScript, run_oracle
-from d3d9emu.stability import golden_cases as stability_golden_cases
-from d3d9emu.stability import scene_script as stability_scene_script
 from d3d9emu.structs import to_matrix_array
 
 HERE = Path(__file__).resolve().parent

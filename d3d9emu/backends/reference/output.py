@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..backend import RasterState
+from ...ffp.drawcall import RasterState
 from .raster import compare
 
 BLEND_ZERO, BLEND_ONE, BLEND_SRCCOLOR, BLEND_INVSRCCOLOR = 1, 2, 3, 4

@@ -29,7 +29,8 @@ from typing import Any
 
 import numpy as np
 
-from .errors import D3DError
+from ..errors import D3DError
+from ..headless import headless_device
 
 
 def float_bits(x: float) -> str:
@@ -107,7 +108,7 @@ class SceneScript:
         return self
 
     def xform(self, state: int, matrix: Any) -> SceneScript:
-        from .structs import to_matrix_array
+        from ..structs import to_matrix_array
 
         m = to_matrix_array(matrix).reshape(16)
         self.lines.append(f"xform {int(state)} " + " ".join(_num(v) for v in m))
@@ -193,12 +194,12 @@ class _Tokens:
         return int(token, 16)
 
     def color(self) -> Any:
-        from .structs import D3DCOLORVALUE
+        from ..structs import D3DCOLORVALUE
 
         return D3DCOLORVALUE(self.f(), self.f(), self.f(), self.f())
 
     def vector(self) -> Any:
-        from .structs import D3DVECTOR
+        from ..structs import D3DVECTOR
 
         return D3DVECTOR(self.f(), self.f(), self.f())
 
@@ -208,25 +209,14 @@ class _Tokens:
 
 def play(text: str, backend: str | None = None) -> PlayResult:
     """Plays a scene script on d3d9emu exactly as the oracle's player does on real D3D9."""
-    from . import d3dx
-    from .device import Direct3DCreate9
-    from .structs import D3DLIGHT9, D3DMATERIAL9, D3DPRESENT_PARAMETERS
+    from .. import d3dx
+    from ..structs import D3DLIGHT9, D3DMATERIAL9
 
     tokens = _Tokens(text)
     if tokens.next() != "size":
         raise ValueError("a scene script starts with: size W H")
     width, height = tokens.d(), tokens.d()
-    pp = D3DPRESENT_PARAMETERS(
-        Windowed=1,
-        SwapEffect=1,
-        BackBufferWidth=width,
-        BackBufferHeight=height,
-        BackBufferFormat=22,
-        EnableAutoDepthStencil=1,
-        AutoDepthStencilFormat=75,
-    )
-    d3d = Direct3DCreate9(32)
-    device = d3d.CreateDevice(0, 1, None, 0x20, pp, backend=backend, errors="return")
+    device = headless_device(width, height, backend, errors="return")
     calls: list[tuple[str, int]] = [("size", 0)]
     images: dict[str, np.ndarray] = {}
     mesh: Any = None

@@ -1,24 +1,21 @@
-"""What a backend is given: draw calls built from the device state. No GL here.
+"""The draw-call contract: what the device hands a backend, and what a backend must offer. No GL here.
 
-Two backends implement ``Backend``: the GL one (d3d9emu.gl) and the float64 reference
-(d3d9emu.reference). Both receive the same ``DrawCall``: the key, the prepared constants, the
-raster state and the raw vertex bytes.
+Two backends implement ``Backend``: the GL one (d3d9emu.backends.gl) and the float64 reference
+(d3d9emu.backends.reference). Both receive the same ``DrawCall``: the key, the prepared constants,
+the raster state and the raw vertex bytes.
 """
 
 from __future__ import annotations
 
-import os
-import warnings
 from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
 
-from .errors import D3DError
-from .ffp.constants import FFConstants
-from .ffp.key import ShaderKey
-from .fvf import VertexLayout
-from .state import DeviceState
+from ..fvf import VertexLayout
+from ..state import DeviceState
+from .constants import FFConstants
+from .key import ShaderKey
 
 D3DERR_NOTAVAILABLE = 0x8876086A
 RS_ZENABLE, RS_FILLMODE, RS_ZWRITEENABLE, RS_CULLMODE, RS_ZFUNC = 7, 8, 14, 22, 23
@@ -147,44 +144,3 @@ def vertex_indices(primitive_type: int, primitive_count: int) -> tuple[int, str]
     if primitive_type == 6:
         return primitive_count + 2, "triangle_fan"
     raise ValueError(f"unknown D3DPRIMITIVETYPE {primitive_type}")
-
-
-def create_backend(name: str | None = None) -> Backend:
-    """The backend named ``name`` ("gl", "egl", "osmesa" or "reference"), or D3D9EMU_BACKEND's, or GL.
-
-    Where no GL context can be made the reference backend renders instead, with a one-line warning;
-    a forced "egl" or "osmesa" that cannot be made raises D3DError(D3DERR_NOTAVAILABLE) instead.
-    """
-    choice = (name or os.environ.get("D3D9EMU_BACKEND") or "gl").lower()
-    if choice not in ("gl", "egl", "osmesa", "reference"):
-        raise ValueError(f'backend must be "gl", "egl", "osmesa" or "reference", not {choice!r}')
-    if choice == "reference":
-        from .reference import ReferenceBackend
-
-        return ReferenceBackend()
-    backend = _gl_backends.get(choice)
-    if backend is None:
-        try:
-            from .gl import GLBackend
-
-            # One GL backend per process and kind: devices share its context and its program cache.
-            backend = _gl_backends[choice] = GLBackend(None if choice == "gl" else choice)
-        except ImportError as error:
-            if choice != "gl":
-                raise
-            return _fallback(f"the GL backend cannot be imported ({error})")
-        except D3DError as error:
-            if error.hr != D3DERR_NOTAVAILABLE or choice != "gl":
-                raise
-            return _fallback(str(error))
-    return backend
-
-
-def _fallback(reason: str) -> Backend:
-    from .reference import ReferenceBackend
-
-    warnings.warn(f"d3d9emu: no GL, rendering with the float64 reference backend: {reason}", stacklevel=3)
-    return ReferenceBackend()
-
-
-_gl_backends: dict[str, Backend] = {}

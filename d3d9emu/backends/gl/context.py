@@ -11,7 +11,7 @@ from typing import Any
 
 import moderngl
 
-from ..errors import D3DError
+from ...errors import D3DError
 
 D3DERR_NOTAVAILABLE = 0x8876086A
 PACKAGES_HINT = (

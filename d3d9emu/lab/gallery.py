@@ -16,12 +16,10 @@ from dataclasses import dataclass, field
 
 from PIL import Image, ImageDraw
 
-from . import d3dutil as d3d
-from .constants import (
+from .. import d3dutil as d3d
+from ..constants import (
     D3DFILL_SOLID,
     D3DFILL_WIREFRAME,
-    D3DFMT_D24S8,
-    D3DFMT_X8R8G8B8,
     D3DRS_AMBIENT,
     D3DRS_FILLMODE,
     D3DRS_SHADEMODE,
@@ -32,7 +30,7 @@ from .constants import (
     D3DTS_VIEW,
     D3DTS_WORLD,
 )
-from .d3dx import (
+from ..d3dx import (
     D3DX_PI,
     D3DXCOLOR,
     D3DXVECTOR3,
@@ -41,9 +39,8 @@ from .d3dx import (
     D3DXMatrixPerspectiveFovLH,
     D3DXMatrixRotationX,
 )
-from .device import Direct3DCreate9
-from .progress import progress
-from .structs import D3DPRESENT_PARAMETERS
+from ..headless import headless_device
+from ..progress import progress
 
 ALL_TERMS = {"ambient", "diffuse", "specular", "emissive"}
 
@@ -134,16 +131,7 @@ class Renderer:
     """A device with a sphere, a camera and the lecture's helper lights."""
 
     def __init__(self, size: int, backend: str | None = None, slices: int = 24, stacks: int = 12) -> None:
-        pp = D3DPRESENT_PARAMETERS(
-            Windowed=1,
-            SwapEffect=1,
-            BackBufferWidth=size,
-            BackBufferHeight=size,
-            BackBufferFormat=D3DFMT_X8R8G8B8,
-            EnableAutoDepthStencil=1,
-            AutoDepthStencilFormat=D3DFMT_D24S8,
-        )
-        self.device = Direct3DCreate9(32).CreateDevice(0, 1, None, 0x20, pp, backend=backend)
+        self.device = headless_device(size, size, backend)
         self.sphere = D3DXCreateSphere(self.device, 1.0, slices, stacks, None)
         dev = self.device
         # D3DXCreateSphere's poles lie on z: stand the sphere up so the facets show as in the lecture.

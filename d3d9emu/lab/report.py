@@ -1,4 +1,4 @@
-"""``python -m d3d9emu.report``: error against run time, for the GL backend and for shading methods.
+"""``python -m d3d9emu.lab.report``: error against run time, for the GL backend and for shading methods.
 
 Table 1 (implementation error): fixed scenes rendered by the GL backend and by the float64 reference
 backend; per scene the GL image's error against the reference's and each backend's time per frame.
@@ -32,13 +32,13 @@ from typing import Any
 
 import numpy as np
 
-from . import d3dutil as d3d
-from .constants import (
+from .. import d3dutil as d3d
+from ..backends.reference.vertex import light_vertices, safe_normalize_rows
+from ..constants import (
     D3DCLEAR_TARGET,
     D3DCLEAR_ZBUFFER,
     D3DCULL_NONE,
     D3DFMT_A8R8G8B8,
-    D3DFMT_D24S8,
     D3DFOG_EXP2,
     D3DFOG_LINEAR,
     D3DFVF_NORMAL,
@@ -70,7 +70,7 @@ from .constants import (
     D3DTS_WORLD,
     F2DW,
 )
-from .d3dx import (
+from ..d3dx import (
     D3DX_PI,
     D3DXVECTOR3,
     D3DXCreateBox,
@@ -83,10 +83,9 @@ from .d3dx import (
     D3DXMatrixTranslation,
     D3DXVec3Normalize,
 )
-from .device import Direct3DCreate9
-from .progress import progress
-from .reference.vertex import light_vertices, safe_normalize_rows
-from .structs import D3DLIGHT9, D3DMATERIAL9, D3DPRESENT_PARAMETERS
+from ..headless import headless_device
+from ..progress import progress
+from ..structs import D3DLIGHT9, D3DMATERIAL9
 
 BACKENDS = ("gl", "reference")
 METHODS = ("flat", "gouraud", "per-pixel")
@@ -98,10 +97,7 @@ CLEAR_ALPHA0 = 0x00000000  # alpha 0: a drawn pixel (material alpha 1) is told f
 
 def make_device(width: int, height: int, backend: str) -> Any:
     """A windowed A8R8G8B8 device with a D24S8 depth buffer on ``backend`` ("gl" or "reference")."""
-    pp = D3DPRESENT_PARAMETERS(Windowed=1, SwapEffect=1, BackBufferWidth=width, BackBufferHeight=height,
-                               BackBufferFormat=D3DFMT_A8R8G8B8, EnableAutoDepthStencil=1,
-                               AutoDepthStencilFormat=D3DFMT_D24S8)
-    return Direct3DCreate9(32).CreateDevice(0, 1, None, 0x20, pp, backend=backend)
+    return headless_device(width, height, backend, back_buffer_format=D3DFMT_A8R8G8B8)
 
 
 class Frames:
@@ -842,7 +838,7 @@ def write(results: dict[str, Any], out: Path, with_plot: bool = True) -> list[Pa
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m d3d9emu.report", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="python -m d3d9emu.lab.report", description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="small sizes and few repeats (under a minute)")
     parser.add_argument("--out", default="report", help="folder for report.md, CSV, JSON and the plot")
     parser.add_argument("--no-plot", action="store_true", help="do not draw accuracy.png")

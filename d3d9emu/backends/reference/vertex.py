@@ -10,9 +10,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..ffp.constants import FLT_MAX, FFConstants, LightConstants
-from ..ffp.key import Fog, FogSource, ShaderKey, Source
-from ..fvf import PositionKind, VertexLayout
+from ...ffp.constants import FLT_MAX, FFConstants, LightConstants
+from ...ffp.key import Fog, FogSource, ShaderKey, Source
+from ...fvf import PositionKind, VertexLayout
 
 
 @dataclass
@@ -227,7 +227,7 @@ def light_vertices(
     are normalised here when ``key.normalize_normals``), ``diffuse`` and ``specular`` (N, 4) the vertex
     colours RGBA (white and zero where the vertex has none). Returns ``color0`` and ``color1``, (N, 4)
     each, clamped to [0, 1]. ``key.lighting`` must be true. A ``breakdown`` given is filled with each
-    light's share (d3d9emu.explain shows it).
+    light's share (d3d9emu.lab.explain shows it).
     """
     n_points = view_positions.shape[0]
     ambient_sum = np.zeros((n_points, 3))

@@ -14,7 +14,7 @@ case ``run_case`` measures
   reference's vertex outputs and in the GL vertex stage's outputs (captured by transform feedback),
 - pass or fail against the case's tolerance, and, where real D3D9 defines the result, that result.
 
-``python -m d3d9emu.stability`` prints the table and writes docs/stability.md.
+``python -m d3d9emu.lab.stability`` prints the table and writes docs/stability.md.
 """
 
 from __future__ import annotations
@@ -36,9 +36,8 @@ from typing import Any
 
 import numpy as np
 
-from .backend import DrawCall
-from .constants import F2DW
-from .d3dx.math import (
+from ..constants import F2DW
+from ..d3dx.math import (
     D3DXVECTOR3,
     D3DXMatrixLookAtLH,
     D3DXMatrixMultiply,
@@ -47,10 +46,12 @@ from .d3dx.math import (
     D3DXMatrixScaling,
     D3DXMatrixTranslation,
 )
-from .ffp.constants import FFConstants
-from .ffp.glsl import stage_uniforms, uniform_declarations, vertex_shader
-from .ffp.key import FogSource
-from .fvf import PositionKind
+from ..ffp.constants import FFConstants
+from ..ffp.drawcall import DrawCall
+from ..ffp.glsl import stage_uniforms, uniform_declarations, vertex_shader
+from ..ffp.key import FogSource
+from ..fvf import PositionKind
+from ..headless import headless_device
 
 D3DFMT_X8R8G8B8, D3DFMT_D24S8 = 22, 75
 CLEAR_TARGET_ZBUFFER = 3
@@ -169,19 +170,7 @@ class _Recorder:
 
 
 def make_device(backend: str, size: int = SIZE) -> Any:
-    from .device import Direct3DCreate9
-    from .structs import D3DPRESENT_PARAMETERS
-
-    pp = D3DPRESENT_PARAMETERS(
-        Windowed=1,
-        SwapEffect=1,
-        BackBufferWidth=size,
-        BackBufferHeight=size,
-        BackBufferFormat=D3DFMT_X8R8G8B8,
-        EnableAutoDepthStencil=1,
-        AutoDepthStencilFormat=D3DFMT_D24S8,
-    )
-    device = Direct3DCreate9(32).CreateDevice(0, 1, None, 0x20, pp, backend=backend)
+    device = headless_device(size, size, backend)
     device._backend = _Recorder(device._backend)
     return device
 
@@ -215,7 +204,7 @@ def image_diff(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 @contextlib.contextmanager
 def _unsaturated() -> Iterator[None]:
     """The reference's colours and fog factors before saturation (where NaN would become 0)."""
-    from .reference import vertex
+    from ..backends.reference import vertex
 
     saturate = vertex.saturate
     vertex.saturate = lambda values: values
@@ -227,7 +216,7 @@ def _unsaturated() -> Iterator[None]:
 
 def reference_outputs(call: DrawCall, saturated: bool = True) -> dict[str, np.ndarray]:
     """The reference vertex stage's float64 outputs of a recorded draw: colours, fog and clip position."""
-    from .reference.vertex import process_vertices
+    from ..backends.reference.vertex import process_vertices
 
     with contextlib.nullcontext() if saturated else _unsaturated(), np.errstate(all="ignore"):
         out = process_vertices(
@@ -241,7 +230,7 @@ def reference_outputs(call: DrawCall, saturated: bool = True) -> dict[str, np.nd
 
 def finite_input_vertices(call: DrawCall) -> np.ndarray:
     """Which vertices of a draw have only finite position and normal data."""
-    from .reference.vertex import decode_vertices
+    from ..backends.reference.vertex import decode_vertices
 
     data = decode_vertices(call.layout, call.vertices, call.stride, call.vertex_count)
     ok = np.isfinite(data.positions).all(axis=1)
@@ -253,7 +242,7 @@ def finite_input_vertices(call: DrawCall) -> np.ndarray:
 def float32_range_vertices(call: DrawCall) -> np.ndarray:
     """Which vertices a float32 pipeline can transform without overflow: every product of a position
     or normal component with a matrix entry, and the clip position, stay below FLT_MAX / 4."""
-    from .reference.vertex import decode_vertices
+    from ..backends.reference.vertex import decode_vertices
 
     data = decode_vertices(call.layout, call.vertices, call.stride, call.vertex_count)
     limit = FLT_MAX / 4
@@ -295,7 +284,7 @@ def constants_finite(constants: FFConstants) -> bool:
 
 def uniform_problems(call: DrawCall) -> list[str]:
     """Uniforms of the draw that would upload a NaN or an Inf (only meaningful for finite inputs)."""
-    from .gl.backend import uniform_bytes
+    from ..backends.gl.backend import uniform_bytes
 
     bad = []
     for name, glsl_type, count in uniform_declarations(call.key):
@@ -337,7 +326,7 @@ class GLVertexProbe:
     def outputs(self, call: DrawCall, saturated: bool = True) -> dict[str, np.ndarray]:
         import moderngl
 
-        from .gl.backend import uniform_bytes
+        from ..backends.gl.backend import uniform_bytes
 
         program, varyings = self._program(call, saturated)
         vertex_uniforms = stage_uniforms(call.key, "vertex")
@@ -580,7 +569,7 @@ def material(
     emissive: Sequence[float] = (0, 0, 0, 0),
     power: float = 0.0,
 ) -> None:
-    from .structs import D3DCOLORVALUE, D3DMATERIAL9
+    from ..structs import D3DCOLORVALUE, D3DMATERIAL9
 
     device.SetMaterial(
         D3DMATERIAL9(
@@ -608,7 +597,7 @@ def light(
     theta: float = 0.5,
     phi: float = 1.0,
 ) -> None:
-    from .structs import D3DCOLORVALUE, D3DLIGHT9, D3DVECTOR
+    from ..structs import D3DCOLORVALUE, D3DLIGHT9, D3DVECTOR
 
     device.SetLight(
         index,
@@ -1812,7 +1801,7 @@ _RESET_STATES = {
 
 def scene_script(cases: Sequence[Case], clear: int = 0xFF202040) -> Any:
     """One scene script that draws each case at its value and dumps it under the case's name."""
-    from .scene import SceneScript
+    from ..scene import SceneScript
 
     script = SceneScript(SIZE, SIZE)
     device = ScriptDevice(script)
@@ -1972,7 +1961,7 @@ def write_markdown(rows: Sequence[Row], path: Path, quick: bool) -> None:
     text = [
         "# Numerical stability: the catalogue of extreme cases",
         "",
-        "Generated by `python -m d3d9emu.stability` (also `python -m d3d9emu.report --stability`); "
+        "Generated by `python -m d3d9emu.lab.stability` (also `python -m d3d9emu.lab.report --stability`); "
         "the same cases run as tests in tests/test_stability.py.",
         "",
         f"- Machine: {machine()}",
@@ -2004,7 +1993,7 @@ def write_markdown(rows: Sequence[Row], path: Path, quick: bool) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="d3d9emu.stability", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="d3d9emu.lab.stability", description=__doc__.splitlines()[0])
     parser.add_argument("names", nargs="*", help="cases to run (default: all)")
     parser.add_argument("--quick", action="store_true", help="time fewer frames")
     parser.add_argument("--list", action="store_true", help="list the cases and exit")

@@ -1,4 +1,4 @@
-"""``python -m d3d9emu.bench``: the emulator's speed beside a native D3D9 program on the same machine.
+"""``python -m d3d9emu.lab.bench``: the emulator's speed beside a native D3D9 program on the same machine.
 
 Workloads (see docs/performance.md): tut04 (ms per frame at 640x480 with a read-back each frame),
 draws (us per draw: D3DXCreateBox draws each after SetMaterial and SetTransform, 3 lights), first frame
@@ -28,11 +28,10 @@ from typing import Any
 
 import numpy as np
 
-from . import (
+from .. import (
     D3DCLEAR_TARGET,
     D3DCLEAR_ZBUFFER,
     D3DCULL_NONE,
-    D3DFMT_D24S8,
     D3DFMT_X8R8G8B8,
     D3DFVF_NORMAL,
     D3DFVF_XYZ,
@@ -42,7 +41,6 @@ from . import (
     D3DLIGHT_SPOT,
     D3DMATERIAL9,
     D3DPOOL_SYSTEMMEM,
-    D3DPRESENT_PARAMETERS,
     D3DPT_TRIANGLELIST,
     D3DPT_TRIANGLESTRIP,
     D3DRS_AMBIENT,
@@ -61,24 +59,15 @@ from . import (
     D3DXMatrixRotationX,
     D3DXMatrixTranslation,
     D3DXVec3Normalize,
-    Direct3DCreate9,
 )
-from .scene import oracle_dir
+from ..headless import headless_device
+from ..scene import oracle_dir
 
 ORACLE_BENCH = os.environ.get("D3D9EMU_ORACLE_BENCH", str(oracle_dir() / "bench.exe"))
 
 
 def make_device(width: int, height: int, backend: str | None = None) -> Any:
-    pp = D3DPRESENT_PARAMETERS(
-        Windowed=1,
-        SwapEffect=1,
-        BackBufferWidth=width,
-        BackBufferHeight=height,
-        BackBufferFormat=D3DFMT_X8R8G8B8,
-        EnableAutoDepthStencil=1,
-        AutoDepthStencilFormat=D3DFMT_D24S8,
-    )
-    return Direct3DCreate9(32).CreateDevice(0, 1, None, 0x20, pp, backend=backend)
+    return headless_device(width, height, backend)
 
 
 def cylinder() -> np.ndarray:
@@ -213,7 +202,7 @@ def first_frame_seconds() -> float:
     code = (
         "import time; t = time.perf_counter()\n"
         "import d3d9emu as d\n"
-        "from d3d9emu.bench import Scene\n"
+        "from d3d9emu.lab.bench import Scene\n"
         "s = Scene(64, 64); s.tut04(0)\n"
         "d.D3DXSaveSurfaceToFile(PATH, d.D3DXIFF_PNG, s.system, None, None)\n"
         "print(time.perf_counter() - t)\n"
@@ -313,7 +302,7 @@ def big_mesh(triangles: int) -> dict[str, float]:
 def _everything_key_and_constants(call: Any) -> tuple[Any, Any]:
     """One shader with every feature compiled in (8 lights of each type, specular, vertex fog), with
     the lights the scene lacks given zero colours and fog that leaves the colour as it is."""
-    from .ffp.key import Fog, FogSource
+    from ..ffp.key import Fog, FogSource
 
     key = dataclasses.replace(
         call.key,
@@ -459,7 +448,7 @@ def table(results: dict[str, Any]) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m d3d9emu.bench", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="python -m d3d9emu.lab.bench", description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="small sizes (CI): runs, asserts nothing")
     parser.add_argument("--json", default=None, help="also write the results as JSON here")
     args = parser.parse_args(argv)

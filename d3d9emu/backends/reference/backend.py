@@ -20,10 +20,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..backend import DrawCall, vertex_indices
-from ..ffp.constants import FFConstants
-from ..ffp.glsl import fragment_shader, vertex_shader
-from ..ffp.key import FogSource, ShaderKey
+from ...ffp.constants import FFConstants
+from ...ffp.drawcall import DrawCall, vertex_indices
+from ...ffp.glsl import fragment_shader, vertex_shader
+from ...ffp.key import FogSource, ShaderKey
 from .clip import clip_lines, clip_points, clip_triangles
 from .output import ReferenceTarget, merge, quantize_depth
 from .raster import (

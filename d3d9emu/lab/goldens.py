@@ -13,8 +13,8 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from .device import EmulatorWarning
-from .scene import parse_calls, play
+from ..device import EmulatorWarning
+from ..scene import parse_calls, play
 
 CLOSE_LEVEL, CLOSE_SHARE = 2, 0.99
 FAR_LEVEL, FAR_SHARE = 24, 0.002

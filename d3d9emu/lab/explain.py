@@ -32,10 +32,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .backend import DrawCall, vertex_indices
-from .ffp.key import FogSource
-from .reference import ReferenceBackend, ReferenceTarget
-from .reference.backend import (
+from ..backends.reference import ReferenceBackend, ReferenceTarget
+from ..backends.reference.backend import (
     ATTRIBUTES,
     CLIP_COLUMNS,
     COLOR0,
@@ -52,9 +50,9 @@ from .reference.backend import (
     _vertex_rows,
     shade,
 )
-from .reference.clip import clip_lines, clip_points, clip_triangles
-from .reference.output import to_unorm8
-from .reference.raster import (
+from ..backends.reference.clip import clip_lines, clip_points, clip_triangles
+from ..backends.reference.output import to_unorm8
+from ..backends.reference.raster import (
     Scissor,
     front_kept,
     line_fragments,
@@ -64,11 +62,13 @@ from .reference.raster import (
     to_screen,
     triangle_fragments,
 )
-from .reference.vertex import LightingBreakdown, fog_from_distance, light_vertices, process_vertices
-from .resources import FMT_X8R8G8B8
+from ..backends.reference.vertex import LightingBreakdown, fog_from_distance, light_vertices, process_vertices
+from ..ffp.drawcall import DrawCall, vertex_indices
+from ..ffp.key import FogSource
+from ..resources import FMT_X8R8G8B8
 
 if TYPE_CHECKING:
-    from .device import IDirect3DDevice9
+    from ..device import IDirect3DDevice9
 
 LIGHT_TYPES = {1: "point", 2: "spot", 3: "directional"}
 PRIMITIVE_TYPES = {

@@ -9,12 +9,12 @@ from typing import Any
 import moderngl
 import numpy as np
 
-from ..backend import DrawCall, RasterState, vertex_indices
-from ..errors import ShaderCompileError
-from ..ffp.constants import PART_OF_FIELD, PARTS, FFConstants
-from ..ffp.glsl import fragment_shader, uniform_declarations, vertex_shader
-from ..ffp.key import ShaderKey
-from ..fvf import PositionKind
+from ...errors import ShaderCompileError
+from ...ffp.constants import PART_OF_FIELD, PARTS, FFConstants
+from ...ffp.drawcall import DrawCall, RasterState, vertex_indices
+from ...ffp.glsl import fragment_shader, uniform_declarations, vertex_shader
+from ...ffp.key import ShaderKey
+from ...fvf import PositionKind
 from .context import GLContext, GLFunctions, get_context
 
 GL_FRONT_AND_BACK, GL_POINT, GL_LINE, GL_FILL = 0x0408, 0x1B00, 0x1B01, 0x1B02
