@@ -13,7 +13,7 @@ import functools
 import struct
 import warnings
 from collections.abc import Callable
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import Any, TypeVar
 
 import numpy as np
 
@@ -27,10 +27,11 @@ from .constants import (
     E_INVALIDARG,
     HRESULT,
 )
+from .emu import EmuExtras, Prepared
 from .errors import D3DError
-from .ffp.constants import ConstantsCache, FFConstants
+from .ffp.constants import ConstantsCache
 from .ffp.drawcall import Backend, DrawCall, RasterState, vertex_indices
-from .ffp.key import ALL_TERMS, ShaderKey, shader_key
+from .ffp.key import ShaderKey, shader_key
 from .fvf import PositionKind, decode_fvf, fvf_is_valid
 from .resources import (
     FMT_A8R8G8B8,
@@ -56,9 +57,6 @@ from .structs import (
     matrix_from_array,
     to_matrix_array,
 )
-
-if TYPE_CHECKING:
-    from .lab.explain import Explainer, PixelExplanation
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -217,67 +215,6 @@ def _check_buffer_length(device: IDirect3DDevice9, method: str, length: int) -> 
         )
 
 
-class EmuExtras:
-    """The emulator's own extras, beyond D3D9 (``device.emu``)."""
-
-    def __init__(self, device: IDirect3DDevice9) -> None:
-        self._device = device
-        self.lighting_terms: set[str] = set(ALL_TERMS)
-        self.per_pixel_lighting = False
-        self._recording = False
-        self.explainer: Explainer | None = None  # made when record_explanations is first switched on
-
-    @property
-    def record_explanations(self) -> bool:
-        """Whether draws and clears are recorded for ``explain_pixel`` (off by default; d3d9emu.lab.explain).
-
-        Switching it on starts a fresh recording; switching it off keeps what was recorded.
-        """
-        return self._recording
-
-    @record_explanations.setter
-    def record_explanations(self, on: bool) -> None:
-        if on and not self._recording:
-            from .lab.explain import Explainer
-
-            self.explainer = Explainer(self._device)
-        self._recording = bool(on)
-
-    def explain_pixel(self, x: int, y: int) -> PixelExplanation:
-        """Why pixel (x, y) has its colour: the primitive last drawn there, its lighting per light, the
-        interpolation, fog and the 8-bit colour read back (see d3d9emu.lab.explain)."""
-        if self.explainer is None:
-            raise ValueError("explain_pixel: nothing was recorded; set device.emu.record_explanations = True")
-        return self.explainer.explain(x, y)
-
-    def _record_draw(self, call: DrawCall) -> None:
-        assert self.explainer is not None
-        self.explainer.record_draw(call)
-
-    def _record_clear(
-        self, rects: list[tuple[int, int, int, int]], color: int | None, z: float | None
-    ) -> None:
-        assert self.explainer is not None
-        self.explainer.record_clear(rects, color, z)
-
-    @property
-    def backend(self) -> str:
-        """What renders: e.g. "moderngl EGL: llvmpipe (LLVM 15.0.6, 256 bits)"."""
-        return self._device._backend.description
-
-    def current_key(self) -> ShaderKey:
-        """The shader key a draw with the current FVF would use."""
-        return self._device._key(decode_fvf(self._device._state.fvf))
-
-    def shader_source(self) -> tuple[str, str]:
-        """(vertex GLSL, fragment GLSL) for the current state and FVF."""
-        return self._device._backend.shader_source(self.current_key())
-
-    def cache_info(self) -> dict[str, int]:
-        """Program cache statistics: programs, hits, misses (and compilations)."""
-        return self._device._backend.cache_info()
-
-
 class IDirect3DDevice9:
     """A device rendering the D3D9 fixed-function pipeline through a backend (GL or the reference)."""
 
@@ -315,7 +252,9 @@ class IDirect3DDevice9:
         self._key_cache: tuple[tuple[Any, ...], ShaderKey] | None = None
         self._raster_cache: tuple[tuple[Any, ...], RasterState] | None = None
         self._constants = ConstantsCache()
-        self.emu = EmuExtras(self)
+        self.emu = EmuExtras(
+            self, self._state, backend, self._target, self._has_depth, self._prepare, self._snapshot
+        )
         backend.clear(self._target, [(0, 0, width, height)], 0xFF000000, 1.0)
 
     # --- helpers --------------------------------------------------------------------------------
@@ -331,12 +270,26 @@ class IDirect3DDevice9:
         if self._released:
             raise self._fail(method, "the device was released")
 
+    def _snapshot(self) -> tuple[Any, ...]:
+        state = self._state
+        return (
+            dict(state.render_states),
+            {k: v.tobytes() for k, v in state.transforms.items()},
+            repr(state.material),  # repr: a NaN field compares equal to itself
+            repr(state.lights),
+            list(state.enabled_lights),
+            list(state.light_slots),
+            repr(state.viewport),
+            state.fvf,
+            state.version,
+            self._stream,
+            self._indices,
+            self._in_scene,
+        )
+
     def _changed(self, group: str) -> None:
         self._state.version += 1
         self._state.versions[group] += 1
-
-    def _read_target(self, target: Any) -> np.ndarray:
-        return self._backend.read_color(target)
 
     def _read_target_bgra(self, target: Any, out: np.ndarray) -> None:
         direct = getattr(self._backend, "read_bgra_into", None)
@@ -350,11 +303,6 @@ class IDirect3DDevice9:
         forget = getattr(self._backend, "forget_buffer", None)
         if forget is not None:
             forget(buffer)
-
-    def _key(self, layout: Any) -> ShaderKey:
-        return shader_key(
-            self._state, layout, frozenset(self.emu.lighting_terms), self.emu.per_pixel_lighting
-        )
 
     # --- render states --------------------------------------------------------------------------
     @d3d_method
@@ -754,13 +702,11 @@ class IDirect3DDevice9:
                 (max(r.x1, box[0]), max(r.y1, box[1]), min(r.x2, box[2]), min(r.y2, box[3]))
                 for r in rect_list[:count]
             ]
-        self._backend.clear(
-            self._target, rects, color if flags & CLEAR_TARGET else None, z if flags & CLEAR_ZBUFFER else None
-        )
-        if self.emu.record_explanations:
-            self.emu._record_clear(
-                rects, color if flags & CLEAR_TARGET else None, z if flags & CLEAR_ZBUFFER else None
-            )
+        clear_color = color if flags & CLEAR_TARGET else None
+        clear_z = z if flags & CLEAR_ZBUFFER else None
+        self._backend.clear(self._target, rects, clear_color, clear_z)
+        for observer in self.emu.observers:
+            observer.on_clear(rects, clear_color, clear_z)
         return D3D_OK
 
     @d3d_method
@@ -894,10 +840,10 @@ class IDirect3DDevice9:
         needed, _ = vertex_indices(primitive_type, count)
         return primitive_type, count, needed
 
-    def _prepare(self) -> tuple[ShaderKey, FFConstants, RasterState]:
+    def _prepare(self) -> Prepared:
         """The key, constants and raster state of a draw now; each recomputed only when its inputs changed."""
         v = self._state.versions
-        terms = frozenset(self.emu.lighting_terms)
+        terms = self.emu.terms
         key_stamp = (v["rs"], v["lights"], v["fvf"], v["projection"], terms, self.emu.per_pixel_lighting)
         if self._key_cache is None or self._key_cache[0] != key_stamp:
             layout = decode_fvf(self._state.fvf)
@@ -909,7 +855,7 @@ class IDirect3DDevice9:
             if not self._has_depth:
                 raster = dataclasses.replace(raster, z_enable=False)
             self._raster_cache = (raster_stamp, raster)
-        return key, self._constants.prepare(self._state, key), self._raster_cache[1]
+        return Prepared(key, self._constants.prepare(self._state, key), self._raster_cache[1])
 
     def _submit(
         self,
@@ -928,11 +874,11 @@ class IDirect3DDevice9:
         if count == 0 or layout.position_kind is PositionKind.NONE:
             # D3D9: an FVF without a position draws nothing (oracle scene odd_fvf_draws).
             return
-        key, constants, raster = self._prepare()
+        prepared = self._prepare()
         call = DrawCall(
-            key,
-            constants,
-            raster,
+            prepared.key,
+            prepared.constants,
+            prepared.raster,
             primitive_type,
             count,
             layout,
@@ -947,8 +893,8 @@ class IDirect3DDevice9:
             index_start,
         )
         self._backend.draw(self._target, call)
-        if self.emu.record_explanations:
-            self.emu._record_draw(call)
+        for observer in self.emu.observers:
+            observer.on_draw(call)
 
     def _stream_vertices(
         self, method: str, first_vertex: int, vertex_count: int

@@ -96,6 +96,11 @@ class _Buffer(_Resource):
         self.version = 0
         self._locks = 0
 
+    @property
+    def lock_count(self) -> int:
+        """Beyond D3D9: how many Locks are not yet matched by an Unlock."""
+        return self._locks
+
     def _lock_range(self, offset: int, size: int) -> tuple[int, int]:
         length = self.data.nbytes
         if offset < 0 or size < 0:

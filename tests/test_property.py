@@ -31,6 +31,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from d3d9emu import D3DLIGHT9, D3DMATERIAL9, D3DVIEWPORT9, F2DW, D3DError
+from d3d9emu.emu import DrawRecorder
 from d3d9emu.ffp.drawcall import DrawCall
 from d3d9emu.fvf import decode_fvf
 from d3d9emu.lab import stability as stab
@@ -317,27 +318,13 @@ def bad_calls(draw: st.DrawFn) -> tuple[str, tuple[Any, ...]]:
 
 # --- running a sequence ---------------------------------------------------------------------------
 def snapshot(device: Any) -> tuple[Any, ...]:
-    state = device._state
-    return (
-        dict(state.render_states),
-        {k: v.tobytes() for k, v in state.transforms.items()},
-        repr(state.material),  # repr: a NaN field compares equal to itself
-        repr(state.lights),
-        list(state.enabled_lights),
-        list(state.light_slots),
-        repr(state.viewport),
-        state.fvf,
-        state.version,
-        device._stream,
-        device._indices,
-        device._in_scene,
-    )
+    return device.emu.snapshot()
 
 
 @functools.cache
 def gl_probe() -> stab.GLVertexProbe:
     """One transform-feedback probe for the module, on the GL context every device shares."""
-    return stab.GLVertexProbe(stab.make_device("gl", 8)._backend.inner)
+    return stab.GLVertexProbe(stab.make_device("gl", 8).emu.renderer)
 
 
 Played = tuple[dict[str, Any], dict[str, list[DrawCall]], list[int]]
@@ -346,6 +333,9 @@ Played = tuple[dict[str, Any], dict[str, list[DrawCall]], list[int]]
 def play(ops: list[tuple[str, tuple[Any, ...]]]) -> Played:
     """Plays ``ops`` on a GL and a reference device; returns their images, recorded draws and HRESULTs."""
     devices = {name: stab.make_device(name, SIZE) for name in ("gl", "reference")}
+    calls = {name: DrawRecorder() for name in devices}
+    for name, device in devices.items():
+        device.emu.observers.append(calls[name])
     results = []
     try:
         for device in devices.values():
@@ -371,7 +361,7 @@ def play(ops: list[tuple[str, tuple[Any, ...]]]) -> Played:
         for name, device in devices.items():
             device.EndScene()
             images[name] = device.GetRenderTarget(0).to_array()
-        return images, {name: list(device._backend.calls) for name, device in devices.items()}, results
+        return images, {name: list(calls[name].calls) for name in devices}, results
     finally:
         for device in devices.values():
             device.Release()

@@ -625,8 +625,6 @@ def test_reference_backend_identifies_itself() -> None:
     backend = ReferenceBackend()
     assert "float64" in backend.description
     assert backend.cache_info()["programs"] == 0
-    vertex, fragment = backend.shader_source(ShaderKey())
-    assert "void main()" in vertex and "void main()" in fragment
 
 
 FLOOR_VERTEX = np.dtype([("position", "<f4", (3,)), ("normal", "<f4", (3,)), ("diffuse", "<u4")])

@@ -34,7 +34,7 @@ GOLDEN = [(scene, case) for scene, cases in stability.golden_cases().items() for
 def probe() -> Iterator[stability.GLVertexProbe]:
     device = stability.make_device("gl", 8)
     try:
-        yield stability.GLVertexProbe(device._backend.inner)
+        yield stability.GLVertexProbe(device.emu.renderer)
     finally:
         device.Release()
 

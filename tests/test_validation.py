@@ -12,7 +12,6 @@ them), and using a released object is a use-after-free in C, which the probe can
 
 from __future__ import annotations
 
-import copy
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -77,24 +76,12 @@ class Scene:
     def snapshot(self) -> tuple[Any, ...]:
         """Everything a call could change: the device state, bindings, scene flag, resources, the image."""
         device = self.device
-        state = device._state
         return (
-            dict(state.render_states),
-            {k: v.tobytes() for k, v in state.transforms.items()},
-            copy.deepcopy(state.material),
-            copy.deepcopy(state.lights),
-            list(state.enabled_lights),
-            list(state.light_slots),
-            copy.deepcopy(state.viewport),
-            state.fvf,
-            state.version,
-            device._stream,
-            device._indices,
-            device._in_scene,
+            device.emu.snapshot(),
             self.vb.data.tobytes(),
-            self.vb._locks,
+            self.vb.lock_count,
             self.ib.data.tobytes(),
-            self.ib._locks,
+            self.ib.lock_count,
             device.GetRenderTarget(0).to_array().tobytes(),
         )
 

@@ -121,7 +121,8 @@ def _random_state(seed: int) -> tuple[ShaderKey, FFConstants, np.ndarray]:
     world[3, :3] = rng.normal(0.0, 0.3, 3)
     device.SetTransform(D3DTS_WORLD, world)
     device.SetFVF(FVF)
-    key, constants, _ = device._prepare()
+    prepared = device.emu.prepared()
+    key, constants = prepared.key, prepared.constants
     device.Release()
 
     layout = decode_fvf(FVF)

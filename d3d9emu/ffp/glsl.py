@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 from contextlib import contextmanager
 
-from .key import Fog, FogSource, ShaderKey, Source
+from .key import Fog, FogSource, LightingTerm, ShaderKey, Source
 
 GLSL_VERSION = "#version 330 core"
 
@@ -182,7 +182,7 @@ def _helpers(w: GlslWriter) -> None:
     w.line()
 
 
-def _lighting_function(w: GlslWriter, key: ShaderKey) -> None:
+def _lighting_function(w: GlslWriter, key: ShaderKey, saturate_colors: bool = True) -> None:
     """``void light_vertex(position, normal, vertex colours, out colour0, out colour1)``: D3D9 lighting."""
     terms = key.lighting_terms
     lit_specular = key.specular and key.has_normal
@@ -250,23 +250,28 @@ def _lighting_function(w: GlslWriter, key: ShaderKey) -> None:
         w.line(f"vec4 ambient_color = {_material(key, 'ambient')};")
         w.line(f"vec4 emissive_color = {_material(key, 'emissive')};")
         w.line("vec3 lit = vec3(0.0);")
-        if "emissive" in terms:
+        if LightingTerm.EMISSIVE in terms:
             w.line("lit += emissive_color.rgb;")
-        if "ambient" in terms:
+        if LightingTerm.AMBIENT in terms:
             w.line("lit += finite(ambient_color.rgb * (global_ambient + finite(ambient_sum)));")
-        if "diffuse" in terms:
+        if LightingTerm.DIFFUSE in terms:
             w.line("lit += finite(diffuse_color.rgb * finite(diffuse_sum));")
-        w.line("color0 = saturate(vec4(lit, diffuse_color.a));")
+        clamp = "saturate" if saturate_colors else ""
+        w.line(f"color0 = {clamp}(vec4(lit, diffuse_color.a));")
         if lit_specular:
             w.line(f"vec4 specular_color = {_material(key, 'specular')};")
-            scale = "specular_sum" if "specular" in terms else "vec3(0.0)"
-            w.line(f"color1 = saturate(vec4(specular_color.rgb * finite({scale}), specular_color.a));")
+            scale = "specular_sum" if LightingTerm.SPECULAR in terms else "vec3(0.0)"
+            w.line(f"color1 = {clamp}(vec4(specular_color.rgb * finite({scale}), specular_color.a));")
         else:
             w.line("color1 = vec4(0.0);")
 
 
-def vertex_shader(key: ShaderKey) -> str:
-    """GLSL of the vertex stage for ``key``."""
+def vertex_shader(key: ShaderKey, saturate_colors: bool = True) -> str:
+    """GLSL of the vertex stage for ``key``.
+
+    ``saturate_colors=False`` (for tools, never for drawing) leaves the lit colours as summed, before
+    D3D9's clamp would turn a NaN into 0.
+    """
     w = GlslWriter()
     w.line(GLSL_VERSION)
     w.line(f"// d3d9emu fixed-function vertex stage for {key.describe()}")
@@ -291,7 +296,7 @@ def vertex_shader(key: ShaderKey) -> str:
     w.line()
     _helpers(w)
     if key.lighting and not key.per_pixel:
-        _lighting_function(w, key)
+        _lighting_function(w, key, saturate_colors)
         w.line()
     with w.block("void main()"):
         diffuse_in = "in_diffuse.zyxw / 255.0;" if key.has_diffuse else "vec4(1.0);"

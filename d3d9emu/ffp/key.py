@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
-from enum import IntEnum
+from enum import IntEnum, IntFlag
 
 import numpy as np
 
@@ -48,6 +49,38 @@ class FogSource(IntEnum):
     TABLE_W = 5  # per pixel, w
 
 
+class LightingTerm(IntFlag):
+    """The terms of the lighting equation that are rendered (``device.emu.lighting_terms``)."""
+
+    AMBIENT = 1
+    DIFFUSE = 2
+    SPECULAR = 4
+    EMISSIVE = 8
+
+
+ALL_TERMS = LightingTerm.AMBIENT | LightingTerm.DIFFUSE | LightingTerm.SPECULAR | LightingTerm.EMISSIVE
+TERM_NAMES: dict[str, LightingTerm] = {term.name.lower(): term for term in LightingTerm}  # type: ignore[union-attr]
+
+
+def lighting_terms(terms: LightingTerm | Iterable[str]) -> LightingTerm:
+    """A LightingTerm from itself or from names ("ambient", "diffuse", "specular", "emissive")."""
+    if isinstance(terms, LightingTerm):
+        return terms
+    if isinstance(terms, str):
+        raise ValueError(f"lighting terms are a set of names, not the string {terms!r}")
+    result = LightingTerm(0)
+    for name in terms:
+        term = TERM_NAMES.get(name) if isinstance(name, str) else None
+        if term is None:
+            raise ValueError(f"unknown lighting term {name!r}: the terms are {', '.join(TERM_NAMES)}")
+        result |= term
+    return result
+
+
+def term_names(terms: LightingTerm) -> set[str]:
+    return {name for name, term in TERM_NAMES.items() if term in terms}
+
+
 @dataclass(frozen=True, slots=True)
 class ShaderKey:
     """Everything that changes the generated GLSL, and nothing else."""
@@ -71,8 +104,11 @@ class ShaderKey:
     fog_mode: Fog = Fog.NONE
     flat: bool = False
     alpha_test: bool = False
-    lighting_terms: frozenset[str] = frozenset({"ambient", "diffuse", "specular", "emissive"})
+    lighting_terms: LightingTerm = ALL_TERMS
     per_pixel: bool = False
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "lighting_terms", lighting_terms(self.lighting_terms))
 
     @property
     def light_count(self) -> int:
@@ -87,13 +123,10 @@ class ShaderKey:
             if value != getattr(default, name):
                 if isinstance(value, IntEnum):
                     value = value.name
-                elif isinstance(value, frozenset):
-                    value = "{" + ",".join(sorted(value)) + "}"
+                elif isinstance(value, LightingTerm):
+                    value = "{" + ",".join(sorted(term_names(value))) + "}"
                 parts.append(f"{name}={value}")
         return "ShaderKey(" + ", ".join(parts) + ")"
-
-
-ALL_TERMS = frozenset({"ambient", "diffuse", "specular", "emissive"})
 
 
 def is_affine_projection(projection: np.ndarray) -> bool:
@@ -116,7 +149,7 @@ def _source(value: int, layout: VertexLayout) -> Source:
 def shader_key(
     state: DeviceState,
     layout: VertexLayout,
-    lighting_terms: frozenset[str] = ALL_TERMS,
+    terms: LightingTerm = ALL_TERMS,
     per_pixel: bool = False,
 ) -> ShaderKey:
     """The canonical key of the state a draw with ``layout`` would see."""
@@ -193,6 +226,6 @@ def shader_key(
         fog_mode=fog_mode,
         flat=flat,
         alpha_test=alpha_test,
-        lighting_terms=frozenset(lighting_terms),
+        lighting_terms=terms,
         per_pixel=per_pixel and has_lights,
     )

@@ -341,7 +341,7 @@ def leaving_out(frames: int, mesh_triangles: int) -> dict[str, float]:
     results: dict[str, float] = {}
     tut04 = Scene(640, 480)
     _, mesh, _ = mesh_frame(mesh_triangles)
-    backend = tut04.device._backend  # one GL backend per process: both scenes draw through it
+    backend = tut04.device.emu.renderer  # one GL backend per process: both scenes draw through it
     for name, frame in (("tut04", tut04.tut04), ("mesh", mesh)):
         specialised = median_ms(frame, frames)
         original = backend.draw

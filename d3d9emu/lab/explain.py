@@ -276,7 +276,7 @@ class Explainer:
     def __init__(self, device: IDirect3DDevice9) -> None:
         self._device = device
         self._backend = ReferenceBackend()
-        target = device._target
+        target = device.emu.render_target
         self._target = ReferenceTarget.create(target.width, target.height)
         if isinstance(target, ReferenceTarget):
             self._target.color[:] = target.color
@@ -297,11 +297,11 @@ class Explainer:
         """How many draws were recorded since recording began."""
         return self._sequence
 
-    def record_draw(self, call: DrawCall) -> None:
+    def on_draw(self, call: DrawCall) -> None:
         """Keeps a copy of ``call`` (its bytes, constants and the D3D9 indices of its lights)."""
         lights: tuple[int, ...] = ()
         if call.key.lighting:
-            active = self._device._state.active_lights()
+            active = self._device.emu.active_lights()
             lights = tuple(i for kind in (3, 1, 2) for i, light in active if light.Type == kind)
         # The fields with defaults name the buffers drawn from, for the GL backend's upload caches: the
         # copy keeps none of them alive.
@@ -318,13 +318,13 @@ class Explainer:
         if len(self._pending) > PRUNE_AT:
             self._replay()
 
-    def record_clear(
+    def on_clear(
         self, rects: list[tuple[int, int, int, int]], color: int | None, z: float | None
     ) -> None:
         """Clears the owner target like the device's; a colour clear leaves its pixels without owner."""
         width, height = self._target.width, self._target.height
         whole = any(x1 <= 0 and y1 <= 0 and x2 >= width and y2 >= height for x1, y1, x2, y2 in rects)
-        if whole and color is not None and (z is not None or not self._device._has_depth):
+        if whole and color is not None and (z is not None or not self._device.emu.has_depth_buffer):
             self._draws, self._first_ids, self._pending = [], [], []
         self._pending.append((rects, color, z))
 
@@ -332,7 +332,7 @@ class Explainer:
         pending, self._pending = self._pending, []
         for op in pending:
             if isinstance(op, _Recorded):
-                op.first_id = self._backend._next_primitive
+                op.first_id = self._backend.next_primitive_id
                 self._backend.draw(self._target, op.call)
                 self._draws.append(op)
                 self._first_ids.append(op.first_id)
@@ -348,7 +348,7 @@ class Explainer:
         kept = []
         for index, record in enumerate(self._draws):
             last = index + 1 == len(self._draws)
-            end = self._backend._next_primitive if last else self._first_ids[index + 1]
+            end = self._backend.next_primitive_id if last else self._first_ids[index + 1]
             lo = np.searchsorted(owned, record.first_id)
             if lo < owned.size and owned[lo] < end:
                 kept.append(record)
@@ -434,7 +434,8 @@ class Explainer:
         else:
             vertex_lighting = [_unlit(int(v), out.color0[v], out.color1[v]) for v in corners]
 
-        back_buffer = self._device._back_buffer
+        back_buffer = self._device.GetBackBuffer(0, 0, 0)
+        back_buffer.Release()  # GetBackBuffer added a reference; the device keeps its own
         read_back = back_buffer.to_array()[y, x]
         read = (int(read_back[0]), int(read_back[1]), int(read_back[2]), int(read_back[3]))
         reference = self._target.color[y, x]

@@ -485,7 +485,9 @@ def _torus_hits(origin: np.ndarray, dirs: np.ndarray, tube: float, ring: float) 
 def exact_image(dev: Any, shape: Shape) -> tuple[np.ndarray, np.ndarray]:
     """(H, W, 3) colours of the D3D9 lighting of the device's state on the analytic shape, float64, and
     the (H, W) mask of pixels whose ray hits it."""
-    key, constants, _ = dev._prepare()  # the same prepared state (view-space lights) both backends draw
+    prepared = dev.emu.prepared()
+    # the same prepared state (view-space lights) both backends draw
+    key, constants = prepared.key, prepared.constants
     desc = dev.GetRenderTarget(0)
     width, height = desc.width, desc.height
     rays = pixel_rays(constants.projection, constants.viewport, width, height).reshape(-1, 3)
@@ -574,7 +576,7 @@ def run_table1(settings: Settings, tick: Callable[[], None]) -> list[dict[str, A
             frames = Frames(dev)
             times[backend], images[backend] = frames.timed(draw, settings.repeats[backend], scene.clear)
             if backend == "reference":
-                interior = interior_mask(dev._target.primitive)
+                interior = interior_mask(dev.emu.primitive_ids())
             dev.Release()
             tick()
         row: dict[str, Any] = {"scene": scene.name, "what": scene.what, "width": width, "height": height}

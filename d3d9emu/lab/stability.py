@@ -20,7 +20,6 @@ case ``run_case`` measures
 from __future__ import annotations
 
 import argparse
-import contextlib
 import dataclasses
 import math
 import os
@@ -29,7 +28,7 @@ import statistics
 import sys
 import time
 import warnings
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -154,30 +153,12 @@ class Row:
 
 
 # --- devices, frames and recorded draws -----------------------------------------------------------
-class _Recorder:
-    """Wraps a device's backend and keeps a copy of every draw call it is given."""
-
-    def __init__(self, inner: Any) -> None:
-        self.inner = inner
-        self.calls: list[DrawCall] = []
-
-    def draw(self, target: Any, call: DrawCall) -> None:
-        self.calls.append(dataclasses.replace(call, vertices=np.array(call.vertices, copy=True)))
-        self.inner.draw(target, call)
-
-    def __getattr__(self, name: str) -> Any:
-        return getattr(self.inner, name)
-
-
 def make_device(backend: str, size: int = SIZE) -> Any:
-    device = headless_device(size, size, backend)
-    device._backend = _Recorder(device._backend)
-    return device
+    return headless_device(size, size, backend)
 
 
 def frame(device: Any, draw: Draw, x: float, clear: int = 0xFF202040) -> np.ndarray:
     """Clears, draws one scene with stiff input ``x`` and reads the (H, W, 3) image back."""
-    device._backend.calls.clear()
     device.Clear(0, None, CLEAR_TARGET_ZBUFFER, clear, 1.0, 0)
     device.BeginScene()
     draw(device, x)
@@ -189,8 +170,9 @@ def render(backend: str, draw: Draw, x: float, size: int = SIZE) -> tuple[np.nda
     """The image of ``draw`` at ``x`` on a fresh device of ``backend``, and its draw calls."""
     device = make_device(backend, size)
     try:
-        image = frame(device, draw, x)
-        return image, list(device._backend.calls)
+        with device.emu.recorded_draws() as calls:
+            image = frame(device, draw, x)
+        return image, calls
     finally:
         device.Release()
 
@@ -201,26 +183,13 @@ def image_diff(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 # --- float outputs of the reference and the GL vertex stage ----------------------------------------
-@contextlib.contextmanager
-def _unsaturated() -> Iterator[None]:
-    """The reference's colours and fog factors before saturation (where NaN would become 0)."""
-    from ..backends.reference import vertex
-
-    saturate = vertex.saturate
-    vertex.saturate = lambda values: values
-    try:
-        yield
-    finally:
-        vertex.saturate = saturate
-
-
 def reference_outputs(call: DrawCall, saturated: bool = True) -> dict[str, np.ndarray]:
     """The reference vertex stage's float64 outputs of a recorded draw: colours, fog and clip position."""
     from ..backends.reference.vertex import process_vertices
 
-    with contextlib.nullcontext() if saturated else _unsaturated(), np.errstate(all="ignore"):
+    with np.errstate(all="ignore"):
         out = process_vertices(
-            call.key, call.constants, call.layout, call.vertices, call.stride, call.vertex_count
+            call.key, call.constants, call.layout, call.vertices, call.stride, call.vertex_count, saturated
         )
     result = {"color0": out.color0, "color1": out.color1, "clip": out.clip}
     if out.fog is not None:
@@ -313,12 +282,8 @@ class GLVertexProbe:
                 FogSource.VERTEX_RANGE,
             ):
                 varyings.append("fog_factor")
-            source = vertex_shader(call.key)
-            if not saturated:
-                # The lit colours as summed, before saturate() would turn a NaN into 0.
-                if call.key.lighting and "saturate(vec4(" not in source:
-                    raise RuntimeError("the vertex GLSL no longer calls saturate(); update GLVertexProbe")
-                source = source.replace("saturate(vec4(", "(vec4(")
+            # unsaturated: the lit colours as summed, before saturate() would turn a NaN into 0
+            source = vertex_shader(call.key, saturate_colors=saturated)
             program = self.ctx.program(vertex_shader=source, varyings=varyings)
             cached = self.programs[(call.key, saturated)] = (program, varyings)
         return cached
@@ -1834,7 +1799,7 @@ def run_catalogue(quick: bool = False, names: Sequence[str] | None = None) -> li
     probe = None
     device = make_device("gl", 8)
     try:
-        probe = GLVertexProbe(device._backend.inner)
+        probe = GLVertexProbe(device.emu.renderer)
         return [run_case(case, quick, probe) for case in cases]
     finally:
         device.Release()

@@ -167,9 +167,6 @@ class GLBackend:
         self.programs[key] = cached
         return cached
 
-    def shader_source(self, key: ShaderKey) -> tuple[str, str]:
-        return vertex_shader(key), fragment_shader(key)
-
     def cache_info(self) -> dict[str, int]:
         return {
             "programs": len(self.programs),

@@ -22,7 +22,6 @@ import numpy as np
 
 from ...ffp.constants import FFConstants
 from ...ffp.drawcall import DrawCall, vertex_indices
-from ...ffp.glsl import fragment_shader, vertex_shader
 from ...ffp.key import FogSource, ShaderKey
 from .clip import clip_lines, clip_points, clip_triangles
 from .output import ReferenceTarget, merge, quantize_depth
@@ -196,6 +195,11 @@ class ReferenceBackend:
     def __init__(self) -> None:
         self._next_primitive = 0
 
+    @property
+    def next_primitive_id(self) -> int:
+        """The id the next primitive drawn will write into a target's ``primitive`` array."""
+        return self._next_primitive
+
     def create_target(self, width: int, height: int) -> ReferenceTarget:
         return ReferenceTarget.create(width, height)
 
@@ -223,10 +227,6 @@ class ReferenceBackend:
 
     def read_color(self, target: ReferenceTarget) -> np.ndarray:
         return target.color.copy()
-
-    def shader_source(self, key: ShaderKey) -> tuple[str, str]:
-        # The GLSL documents the same equations step by step; this backend does not run it.
-        return vertex_shader(key), fragment_shader(key)
 
     def cache_info(self) -> dict[str, int]:
         return {"programs": 0, "hits": 0, "misses": 0, "compilations": 0}

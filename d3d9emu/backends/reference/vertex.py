@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ...ffp.constants import FLT_MAX, FFConstants, LightConstants
-from ...ffp.key import Fog, FogSource, ShaderKey, Source
+from ...ffp.key import Fog, FogSource, LightingTerm, ShaderKey, Source
 from ...fvf import PositionKind, VertexLayout
 
 
@@ -72,22 +72,23 @@ class LightingBreakdown:
 
     def _finish(
         self,
-        terms: frozenset[str],
+        terms: LightingTerm,
         global_ambient: np.ndarray,
         colors: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None],
     ) -> None:
         """Applies the material colours (emissive, ambient, diffuse, specular or None) to the shares."""
         emissive, ambient, diffuse, specular = colors
         zero = np.zeros((emissive.shape[0], 3))
-        self.emissive = emissive[:, :3] if "emissive" in terms else zero
-        self.global_ambient = ambient[:, :3] * global_ambient[None, :3] if "ambient" in terms else zero
+        self.emissive = emissive[:, :3] if LightingTerm.EMISSIVE in terms else zero
+        ambient_on = LightingTerm.AMBIENT in terms
+        self.global_ambient = ambient[:, :3] * global_ambient[None, :3] if ambient_on else zero
         for share in self.lights:
-            share.ambient = ambient[:, :3] * share.ambient_light if "ambient" in terms else zero
+            share.ambient = ambient[:, :3] * share.ambient_light if ambient_on else zero
             share.diffuse = zero
-            if share.diffuse_light is not None and "diffuse" in terms:
+            if share.diffuse_light is not None and LightingTerm.DIFFUSE in terms:
                 share.diffuse = diffuse[:, :3] * share.diffuse_light
             share.specular = zero
-            if specular is not None and share.specular_light is not None and "specular" in terms:
+            if specular is not None and share.specular_light is not None and LightingTerm.SPECULAR in terms:
                 share.specular = specular[:, :3] * share.specular_light
 
 
@@ -137,6 +138,10 @@ def saturate(values: np.ndarray) -> np.ndarray:
     # D3D9: a NaN colour saturates to 0: a NaN normal darkens its vertex and the triangles blend from
     # it (oracle scene stability_nonfinite, dump nan_normal); the GL backend's saturate() does the same.
     return np.where(np.isnan(values), 0.0, np.clip(values, 0.0, 1.0))
+
+
+def _unclamped(values: np.ndarray) -> np.ndarray:
+    return values
 
 
 def finite32(values: np.ndarray) -> np.ndarray:
@@ -220,6 +225,7 @@ def light_vertices(
     diffuse: np.ndarray,
     specular: np.ndarray,
     breakdown: LightingBreakdown | None = None,
+    saturate_outputs: bool = True,
 ) -> tuple[np.ndarray, np.ndarray]:
     """D3D9 fixed-function lighting of N points in float64.
 
@@ -227,8 +233,9 @@ def light_vertices(
     are normalised here when ``key.normalize_normals``), ``diffuse`` and ``specular`` (N, 4) the vertex
     colours RGBA (white and zero where the vertex has none). Returns ``color0`` and ``color1``, (N, 4)
     each, clamped to [0, 1]. ``key.lighting`` must be true. A ``breakdown`` given is filled with each
-    light's share (d3d9emu.lab.explain shows it).
+    light's share (d3d9emu.lab.explain shows it). ``saturate_outputs=False`` (for tools) skips the clamp.
     """
+    clamp = saturate if saturate_outputs else _unclamped
     n_points = view_positions.shape[0]
     ambient_sum = np.zeros((n_points, 3))
     diffuse_sum = np.zeros((n_points, 3))
@@ -292,20 +299,20 @@ def light_vertices(
     emissive_color = _material_color(key.emissive_source, constants.material_emissive, diffuse, specular)
     terms = key.lighting_terms
     lit = np.zeros((n_points, 3))
-    if "emissive" in terms:
+    if LightingTerm.EMISSIVE in terms:
         lit += emissive_color[:, :3]
-    if "ambient" in terms:
+    if LightingTerm.AMBIENT in terms:
         lit += finite32(ambient_color[:, :3] * (constants.global_ambient[None, :3] + finite32(ambient_sum)))
-    if "diffuse" in terms:
+    if LightingTerm.DIFFUSE in terms:
         lit += finite32(diffuse_color[:, :3] * finite32(diffuse_sum))
     # D3D9: colours are clamped once, after all lights are summed (negative lights subtract); the alpha
     # is the diffuse colour's (D3D9 "Diffuse Lighting", "Light Properties").
-    color0 = saturate(np.concatenate([lit, diffuse_color[:, 3:4]], axis=1))
+    color0 = clamp(np.concatenate([lit, diffuse_color[:, 3:4]], axis=1))
     if lit_specular:
         specular_color = _material_color(key.specular_source, constants.material_specular, diffuse, specular)
-        scale = specular_sum if "specular" in terms else np.zeros_like(specular_sum)
+        scale = specular_sum if LightingTerm.SPECULAR in terms else np.zeros_like(specular_sum)
         color1 = np.concatenate([specular_color[:, :3] * finite32(scale), specular_color[:, 3:4]], axis=1)
-        color1 = saturate(color1)
+        color1 = clamp(color1)
     else:
         # D3D9: lit vertices without specular lighting (SPECULARENABLE FALSE, or no normal or light) add
         # no specular colour (oracle scene no_normal, dump no_lights_specular).
@@ -316,7 +323,9 @@ def light_vertices(
     return color0, color1
 
 
-def fog_from_distance(key: ShaderKey, constants: FFConstants, distance: np.ndarray) -> np.ndarray:
+def fog_from_distance(
+    key: ShaderKey, constants: FFConstants, distance: np.ndarray, saturate_outputs: bool = True
+) -> np.ndarray:
     """The fog factor (1 unfogged, 0 fogged) of ``key.fog_mode`` at ``distance``, clamped to [0, 1]."""
     if key.fog_mode is Fog.LINEAR:
         span = constants.fog_end - constants.fog_start
@@ -334,11 +343,15 @@ def fog_from_distance(key: ShaderKey, constants: FFConstants, distance: np.ndarr
         with np.errstate(over="ignore", invalid="ignore"):  # density 1e30: exp(-inf) = 0, as in float32
             exponent = constants.fog_density * distance
             factor = np.exp(-exponent) if key.fog_mode is Fog.EXP else np.exp(-(exponent**2))
-    return saturate(factor)
+    return saturate(factor) if saturate_outputs else factor
 
 
 def vertex_fog(
-    key: ShaderKey, constants: FFConstants, view_pos: np.ndarray | None, vertex_specular: np.ndarray
+    key: ShaderKey,
+    constants: FFConstants,
+    view_pos: np.ndarray | None,
+    vertex_specular: np.ndarray,
+    saturate_outputs: bool = True,
 ) -> np.ndarray | None:
     """(N,) per-vertex fog factors, or None when fog is off or evaluated per pixel (table fog).
 
@@ -349,18 +362,29 @@ def vertex_fog(
         # D3D9: with both fog modes NONE (or pretransformed vertices) the fog factor is the alpha of the
         # vertex's own specular colour, 0 without one, whatever lighting computes (D3D9 "Light
         # Properties"; oracle scene fog_specular_alpha, dump lit_material_specular_alpha).
-        return saturate(vertex_specular[:, 3])
+        alpha = vertex_specular[:, 3]
+        return saturate(alpha) if saturate_outputs else alpha
     if source is FogSource.VERTEX_DEPTH and view_pos is not None:
-        return fog_from_distance(key, constants, np.abs(view_pos[:, 2]))
+        return fog_from_distance(key, constants, np.abs(view_pos[:, 2]), saturate_outputs)
     if source is FogSource.VERTEX_RANGE and view_pos is not None:
-        return fog_from_distance(key, constants, np.sqrt(np.einsum("ij,ij->i", view_pos, view_pos)))
+        distance = np.sqrt(np.einsum("ij,ij->i", view_pos, view_pos))
+        return fog_from_distance(key, constants, distance, saturate_outputs)
     return None
 
 
 def process_vertices(
-    key: ShaderKey, constants: FFConstants, layout: VertexLayout, data: np.ndarray, stride: int, count: int
+    key: ShaderKey,
+    constants: FFConstants,
+    layout: VertexLayout,
+    data: np.ndarray,
+    stride: int,
+    count: int,
+    saturate_outputs: bool = True,
 ) -> VertexOutput:
-    """Runs the whole vertex stage on the first ``count`` vertices of ``data``."""
+    """Runs the whole vertex stage on the first ``count`` vertices of ``data``.
+
+    ``saturate_outputs=False`` (for tools, never for drawing) leaves colours and fog factors unclamped.
+    """
     decoded = decode_vertices(layout, data, stride, count)
     vertex_diffuse = decoded.diffuse if decoded.diffuse is not None else np.ones((count, 4))
     vertex_specular = decoded.specular if decoded.specular is not None else np.zeros((count, 4))
@@ -380,14 +404,16 @@ def process_vertices(
             normals = view_normals(key, constants, decoded.normals)
         else:
             normals = np.zeros((count, 3))
-        color0, color1 = light_vertices(key, constants, view_pos, normals, vertex_diffuse, vertex_specular)
+        color0, color1 = light_vertices(
+            key, constants, view_pos, normals, vertex_diffuse, vertex_specular, None, saturate_outputs
+        )
     else:
         color0, color1 = vertex_diffuse, vertex_specular
     return VertexOutput(
         clip=clip,
         color0=color0,
         color1=color1,
-        fog=vertex_fog(key, constants, view_pos, vertex_specular),
+        fog=vertex_fog(key, constants, view_pos, vertex_specular, saturate_outputs),
         view_positions=view_pos,
         normals=normals,
         vertex_diffuse=vertex_diffuse,
