@@ -8,6 +8,7 @@ from enum import IntEnum, IntFlag
 
 import numpy as np
 
+from ..constants import D3DLIGHT_DIRECTIONAL, D3DLIGHT_POINT, D3DLIGHT_SPOT
 from ..fvf import PositionKind, VertexLayout
 from ..state import DeviceState
 
@@ -19,6 +20,15 @@ RS_AMBIENTMATERIALSOURCE, RS_EMISSIVEMATERIALSOURCE = 147, 148
 LIGHT_POINT, LIGHT_SPOT, LIGHT_DIRECTIONAL = 1, 2, 3
 SHADE_FLAT = 1
 CMP_ALWAYS = 8
+
+
+LIGHT_GROUPS: tuple[tuple[str, int], ...] = (
+    ("directional", D3DLIGHT_DIRECTIONAL),
+    ("point", D3DLIGHT_POINT),
+    ("spot", D3DLIGHT_SPOT),
+)
+"""The one order of the light groups, by D3DLIGHTTYPE: the key counts them, the constants list them and
+the shaders loop over them in this order (the order of enabling within a group is kept)."""
 
 
 class Source(IntEnum):
