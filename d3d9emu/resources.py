@@ -2,66 +2,53 @@
 
 from __future__ import annotations
 
-import functools
-from collections.abc import Callable
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
-from .constants import D3D_OK, D3DERR_INVALIDCALL, HRESULT
+from .arguments import uint
+from .constants import (
+    D3D_OK,
+    D3DERR_INVALIDCALL,
+    D3DFMT_INDEX16,
+    D3DFMT_VERTEXDATA,
+    D3DFMT_X8R8G8B8,
+    D3DRTYPE_INDEXBUFFER,
+    D3DRTYPE_SURFACE,
+    D3DRTYPE_VERTEXBUFFER,
+    HRESULT,
+)
 from .errors import D3DError
 from .fvf import decode_fvf
+from .interface import D3DObject, d3d_method, fail
 from .structs import D3DINDEXBUFFER_DESC, D3DLOCKED_RECT, D3DSURFACE_DESC, D3DVERTEXBUFFER_DESC, RECT
 
 if TYPE_CHECKING:
     from PIL import Image
 
-    from .device import IDirect3DDevice9
 
-FMT_A8R8G8B8, FMT_X8R8G8B8, FMT_INDEX16, FMT_INDEX32 = 21, 22, 101, 102
-RTYPE_SURFACE, RTYPE_VERTEXBUFFER, RTYPE_INDEXBUFFER = 1, 6, 7
-POOL_DEFAULT, POOL_SYSTEMMEM = 0, 2
+class BackendSeam(Protocol):
+    """What a resource may ask of the backend behind its device."""
 
+    def read_target_bgra(self, target: Any, out: np.ndarray) -> None:
+        """Reads a render target into ``out`` ((H, 4 W) uint8) in D3DFMT_X8R8G8B8's byte order."""
 
-F = TypeVar("F", bound=Callable[..., Any])
-
-
-def d3d_method(func: F) -> F:
-    """Returns the HRESULT of a D3DError when the owning device was created with ``errors="return"``."""
-
-    @functools.wraps(func)
-    def wrapper(self: _Resource, *args: Any, **kwargs: Any) -> Any:
-        try:
-            return func(self, *args, **kwargs)
-        except D3DError as error:
-            if getattr(self._device, "_errors", "raise") == "return":
-                return HRESULT(error.hr) if error.hr in HRESULT._value2member_map_ else error.hr
-            raise
-
-    return wrapper  # type: ignore[return-value]
+    def forget_buffer(self, buffer: Any) -> None:
+        """Frees what the backend keeps for a released buffer."""
 
 
-class _Resource:
-    """Reference counting and the released-object check shared by every resource."""
+class Resource(D3DObject):
+    """Reference counting and the released-object check shared by every resource.
 
-    _device: IDirect3DDevice9 | None
+    ``device`` is the creating IDirect3DDevice9 (GetDevice returns it; the resource shares its error
+    mode), ``seam`` what the resource may ask of the backend.
+    """
 
-    def __init__(self, device: IDirect3DDevice9) -> None:
+    def __init__(self, device: Any, seam: BackendSeam) -> None:
+        super().__init__(owner=device)
         self._device = device
+        self._seam = seam
         self._refs = 1
-
-    def _fail(self, method: str, message: str) -> D3DError:
-        return D3DError(D3DERR_INVALIDCALL, f"{type(self).__name__}::{method}: {message}")
-
-    def _uint(self, name: str, value: Any) -> int:
-        """A UINT argument of Lock: an integer (a negative one is the huge UINT it would be in C)."""
-        if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
-            raise self._fail("Lock", f"{name} must be an integer, got {type(value).__name__}")
-        return int(value) & 0xFFFFFFFF
-
-    def _alive(self, method: str) -> None:
-        if self._refs <= 0:
-            raise self._fail(method, "the object was released")
 
     def AddRef(self) -> int:
         """ULONG AddRef()"""
@@ -73,23 +60,23 @@ class _Resource:
         if self._refs > 0:
             self._refs -= 1
             if self._refs == 0:
+                self._released = True
                 self._destroy()
         return self._refs
 
     def _destroy(self) -> None:
         pass
 
-    def GetDevice(self) -> IDirect3DDevice9:
+    def GetDevice(self) -> Any:
         """HRESULT GetDevice(IDirect3DDevice9 **ppDevice)"""
-        assert self._device is not None
         return self._device
 
 
-class _Buffer(_Resource):
+class Buffer(Resource):
     """Shared Lock/Unlock of vertex and index buffers over a byte array."""
 
-    def __init__(self, device: IDirect3DDevice9, length: int, usage: int, pool: int) -> None:
-        super().__init__(device)
+    def __init__(self, device: Any, seam: BackendSeam, length: int, usage: int, pool: int) -> None:
+        super().__init__(device, seam)
         self.data = np.zeros(length, dtype=np.uint8)
         self.usage = usage
         self.pool = pool
@@ -104,44 +91,39 @@ class _Buffer(_Resource):
     def _lock_range(self, offset: int, size: int) -> tuple[int, int]:
         length = self.data.nbytes
         if offset < 0 or size < 0:
-            raise self._fail("Lock", f"OffsetToLock {offset} and SizeToLock {size} must not be negative")
+            raise fail(f"OffsetToLock {offset} and SizeToLock {size} must not be negative")
         # D3D9: Wine returns D3D_OK and a pointer past the end for ranges beyond the buffer (scene
         # validation_probe, vb_lock_*_beyond_end); no memory lies there, so they are rejected.
         if offset > length:
-            raise self._fail("Lock", f"OffsetToLock {offset} lies beyond the buffer's {length} bytes")
+            raise fail(f"OffsetToLock {offset} lies beyond the buffer's {length} bytes")
         if size == 0:
             size = length - offset
         if offset + size > length:
-            raise self._fail(
-                "Lock", f"OffsetToLock {offset} + SizeToLock {size} exceeds the buffer's {length} bytes"
-            )
+            raise fail(f"OffsetToLock {offset} + SizeToLock {size} exceeds the buffer's {length} bytes")
         return offset, size
 
     def _lock_bytes(self, offset: int, size: int) -> np.ndarray:
-        self._alive("Lock")
-        start, size = self._lock_range(self._uint("OffsetToLock", offset), self._uint("SizeToLock", size))
+        start, size = self._lock_range(uint("OffsetToLock", offset), uint("SizeToLock", size))
         self._locks += 1
         return self.data[start : start + size]
 
     @d3d_method
     def Unlock(self) -> HRESULT:
         """HRESULT Unlock()"""
-        self._alive("Unlock")
         if self._locks > 0:
             self._locks -= 1
         self.version += 1
         return D3D_OK
 
     def _destroy(self) -> None:
-        if self._device is not None:
-            self._device._forget_buffer(self)
+        self._seam.forget_buffer(self)
 
 
-class IDirect3DVertexBuffer9(_Buffer):
+class IDirect3DVertexBuffer9(Buffer):
     """A vertex buffer. Lock returns a writable numpy view of the locked range."""
 
-    def __init__(self, device: IDirect3DDevice9, length: int, usage: int, fvf: int, pool: int) -> None:
-        super().__init__(device, length, usage, pool)
+    def __init__(self, device: Any, seam: BackendSeam, length: int, usage: int, fvf: int, pool: int) -> None:
+        super().__init__(device, seam, length, usage, pool)
         self.fvf = fvf
 
     @d3d_method
@@ -162,10 +144,9 @@ class IDirect3DVertexBuffer9(_Buffer):
     @d3d_method
     def GetDesc(self) -> D3DVERTEXBUFFER_DESC:
         """HRESULT GetDesc(D3DVERTEXBUFFER_DESC *pDesc)"""
-        self._alive("GetDesc")
         return D3DVERTEXBUFFER_DESC(
-            Format=100,
-            Type=RTYPE_VERTEXBUFFER,
+            Format=D3DFMT_VERTEXDATA,
+            Type=D3DRTYPE_VERTEXBUFFER,
             Usage=self.usage,
             Pool=self.pool,
             Size=self.data.nbytes,
@@ -173,13 +154,13 @@ class IDirect3DVertexBuffer9(_Buffer):
         )
 
 
-class IDirect3DIndexBuffer9(_Buffer):
+class IDirect3DIndexBuffer9(Buffer):
     """An index buffer of 16- or 32-bit indices."""
 
-    def __init__(self, device: IDirect3DDevice9, length: int, usage: int, fmt: int, pool: int) -> None:
-        super().__init__(device, length, usage, pool)
+    def __init__(self, device: Any, seam: BackendSeam, length: int, usage: int, fmt: int, pool: int) -> None:
+        super().__init__(device, seam, length, usage, pool)
         self.format = fmt
-        self.dtype = np.dtype("<u2") if fmt == FMT_INDEX16 else np.dtype("<u4")
+        self.dtype = np.dtype("<u2") if fmt == D3DFMT_INDEX16 else np.dtype("<u4")
         self._range_cache: dict[tuple[int, int, int], tuple[int, int]] = {}
 
     @d3d_method
@@ -199,7 +180,7 @@ class IDirect3DIndexBuffer9(_Buffer):
         key = (self.version, start, count)
         cached = self._range_cache.get(key)
         if cached is None:
-            window = self.indices()[start:start + count]
+            window = self.indices()[start : start + count]
             cached = (int(window.min()), int(window.max())) if window.size else (0, 0)
             if len(self._range_cache) > 64:
                 self._range_cache.clear()
@@ -209,17 +190,16 @@ class IDirect3DIndexBuffer9(_Buffer):
     @d3d_method
     def GetDesc(self) -> D3DINDEXBUFFER_DESC:
         """HRESULT GetDesc(D3DINDEXBUFFER_DESC *pDesc)"""
-        self._alive("GetDesc")
         return D3DINDEXBUFFER_DESC(
             Format=self.format,
-            Type=RTYPE_INDEXBUFFER,
+            Type=D3DRTYPE_INDEXBUFFER,
             Usage=self.usage,
             Pool=self.pool,
             Size=self.data.nbytes,
         )
 
 
-class IDirect3DSurface9(_Resource):
+class IDirect3DSurface9(Resource):
     """A surface: the back buffer (its pixels live in the backend) or an offscreen plain surface.
 
     Memory layout is D3D9's: X8R8G8B8 rows of B, G, R, X bytes.
@@ -227,7 +207,8 @@ class IDirect3DSurface9(_Resource):
 
     def __init__(
         self,
-        device: IDirect3DDevice9,
+        device: Any,
+        seam: BackendSeam,
         width: int,
         height: int,
         fmt: int,
@@ -236,7 +217,7 @@ class IDirect3DSurface9(_Resource):
         render_target: Any = None,
         lockable: bool = True,
     ) -> None:
-        super().__init__(device)
+        super().__init__(device, seam)
         self.width = width
         self.height = height
         self.format = fmt
@@ -251,10 +232,9 @@ class IDirect3DSurface9(_Resource):
     @d3d_method
     def GetDesc(self) -> D3DSURFACE_DESC:
         """HRESULT GetDesc(D3DSURFACE_DESC *pDesc)"""
-        self._alive("GetDesc")
         return D3DSURFACE_DESC(
             Format=self.format,
-            Type=RTYPE_SURFACE,
+            Type=D3DRTYPE_SURFACE,
             Usage=self.usage,
             Pool=self.pool,
             MultiSampleType=0,
@@ -271,10 +251,9 @@ class IDirect3DSurface9(_Resource):
                 out[:] = self.memory
                 return out
             return self.memory
-        assert self._device is not None
         if out is None:
             out = np.empty((self.height, self.pitch), dtype=np.uint8)
-        self._device._read_target_bgra(self.render_target, out)
+        self._seam.read_target_bgra(self.render_target, out)
         return out
 
     @d3d_method
@@ -283,14 +262,12 @@ class IDirect3DSurface9(_Resource):
 
         pBits is a (rows, Pitch) uint8 numpy array over the surface memory (or over the locked rectangle).
         """
-        self._alive("LockRect")
         if not self.lockable:
-            raise self._fail(
-                "LockRect",
+            raise fail(
                 "the surface is not lockable (a back buffer needs D3DPRESENTFLAG_LOCKABLE_BACKBUFFER)",
             )
         if self._locked is not None:
-            raise self._fail("LockRect", "the surface is already locked")
+            raise fail("the surface is already locked")
         memory = self._bgrx()
         self._locked = memory
         if pRect is None:
@@ -298,8 +275,7 @@ class IDirect3DSurface9(_Resource):
         left, top, right, bottom = pRect.left, pRect.top, pRect.right, pRect.bottom
         if not (0 <= left < right <= self.width and 0 <= top < bottom <= self.height):
             self._locked = None
-            raise self._fail(
-                "LockRect",
+            raise fail(
                 f"pRect ({left}, {top}, {right}, {bottom}) is outside the {self.width}x{self.height} surface",
             )
         return D3DLOCKED_RECT(Pitch=self.pitch, pBits=memory[top:bottom, 4 * left : 4 * right])
@@ -307,19 +283,19 @@ class IDirect3DSurface9(_Resource):
     @d3d_method
     def UnlockRect(self) -> HRESULT:
         """HRESULT UnlockRect()"""
-        self._alive("UnlockRect")
         if self._locked is None:
-            raise self._fail("UnlockRect", "the surface is not locked")
+            raise fail("the surface is not locked")
         self._locked = None
         return D3D_OK
 
     # --- beyond D3D9 ----------------------------------------------------------------------------
     def to_array(self) -> np.ndarray:
         """The pixels as an (Height, Width, 4) uint8 RGBA array (alpha 255 for X8R8G8B8)."""
-        self._alive("to_array")
+        if self._released:
+            raise D3DError(D3DERR_INVALIDCALL, f"{self._interface}::to_array: the object was released")
         bgrx = self._bgrx().reshape(self.height, self.width, 4)
         rgba = bgrx[:, :, [2, 1, 0, 3]].copy()
-        if self.format == FMT_X8R8G8B8:
+        if self.format == D3DFMT_X8R8G8B8:
             rgba[:, :, 3] = 255
         return rgba
 
@@ -328,7 +304,7 @@ class IDirect3DSurface9(_Resource):
         from PIL import Image
 
         rgba = self.to_array()
-        if self.format == FMT_X8R8G8B8:
+        if self.format == D3DFMT_X8R8G8B8:
             return Image.fromarray(np.ascontiguousarray(rgba[:, :, :3]), "RGB")
         return Image.fromarray(rgba, "RGBA")
 

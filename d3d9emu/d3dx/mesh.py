@@ -6,31 +6,45 @@ from typing import Any
 
 import numpy as np
 
-from ..constants import D3D_OK, D3DERR_INVALIDCALL, HRESULT
+from ..constants import (
+    D3D_OK,
+    D3DERR_INVALIDCALL,
+    D3DFMT_INDEX16,
+    D3DFMT_INDEX32,
+    D3DFVF_NORMAL,
+    D3DFVF_XYZ,
+    D3DPOOL_MANAGED,
+    D3DPT_TRIANGLELIST,
+    D3DXIFF_BMP,
+    D3DXIFF_PNG,
+    HRESULT,
+)
 from ..errors import D3DError
+from ..interface import D3DObject, d3d_method
 from ..resources import IDirect3DIndexBuffer9, IDirect3DSurface9, IDirect3DVertexBuffer9
 from . import shapes
 
-FVF_XYZ_NORMAL = 0x012
-FMT_INDEX16, FMT_INDEX32, POOL_MANAGED = 101, 102, 1
-D3DXIFF_BMP, D3DXIFF_PNG = 0, 3
-TRIANGLELIST = 4
+FVF_XYZ_NORMAL = D3DFVF_XYZ | D3DFVF_NORMAL
+BYTES_PER_VERTEX = 24  # D3DFVF_XYZ | D3DFVF_NORMAL: six floats
 
 
-class ID3DXMesh:
+class ID3DXMesh(D3DObject):
     """A D3DX mesh: one vertex buffer (D3DFVF_XYZ | D3DFVF_NORMAL), one index buffer, one subset."""
 
+    _released_message = "the mesh was released"
+
     def __init__(self, device: Any, vertices: np.ndarray, faces: np.ndarray) -> None:
+        super().__init__(owner=device)
         self._device = device
         self._fvf = FVF_XYZ_NORMAL
         self._num_vertices = int(vertices.shape[0])
         self._num_faces = int(faces.shape[0])
-        index_format = FMT_INDEX32 if faces.dtype == np.uint32 else FMT_INDEX16
+        index_format = D3DFMT_INDEX32 if faces.dtype == np.uint32 else D3DFMT_INDEX16
         self._vb: IDirect3DVertexBuffer9 = device.CreateVertexBuffer(
-            vertices.nbytes, 0, self._fvf, POOL_MANAGED
+            vertices.nbytes, 0, self._fvf, D3DPOOL_MANAGED
         )
         self._ib: IDirect3DIndexBuffer9 = device.CreateIndexBuffer(
-            faces.nbytes, 0, index_format, POOL_MANAGED
+            faces.nbytes, 0, index_format, D3DPOOL_MANAGED
         )
         self._vb.Lock(0, 0, 0).view(np.uint8)[:] = (
             np.ascontiguousarray(vertices, dtype=np.float32).view(np.uint8).reshape(-1)
@@ -38,25 +52,20 @@ class ID3DXMesh:
         self._vb.Unlock()
         self._ib.Lock(0, 0, 0).view(np.uint8)[:] = np.ascontiguousarray(faces).view(np.uint8).reshape(-1)
         self._ib.Unlock()
-        self._released = False
 
-    def _alive(self, method: str) -> None:
-        if self._released:
-            raise D3DError(D3DERR_INVALIDCALL, f"ID3DXMesh::{method}: the mesh was released")
-
+    @d3d_method
     def DrawSubset(self, AttribId: int) -> HRESULT:
         """HRESULT DrawSubset(DWORD AttribId)
 
         Sets the mesh's FVF, stream 0 and index buffer on the device, as D3DX does, then draws.
         """
-        self._alive("DrawSubset")
         if AttribId != 0:
             return D3D_OK  # D3DX: a subset the mesh lacks draws nothing
         device = self._device
         device.SetFVF(self._fvf)
-        device.SetStreamSource(0, self._vb, 0, 24)
+        device.SetStreamSource(0, self._vb, 0, BYTES_PER_VERTEX)
         device.SetIndices(self._ib)
-        return device.DrawIndexedPrimitive(TRIANGLELIST, 0, 0, self._num_vertices, 0, self._num_faces)
+        return device.DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 0, self._num_vertices, 0, self._num_faces)
 
     def GetNumVertices(self) -> int:
         """DWORD GetNumVertices()"""
@@ -72,7 +81,7 @@ class ID3DXMesh:
 
     def GetNumBytesPerVertex(self) -> int:
         """DWORD GetNumBytesPerVertex()"""
-        return 24
+        return BYTES_PER_VERTEX
 
     def GetVertexBuffer(self) -> IDirect3DVertexBuffer9:
         """HRESULT GetVertexBuffer(LPDIRECT3DVERTEXBUFFER9 *ppVB)"""
@@ -82,18 +91,18 @@ class ID3DXMesh:
         """HRESULT GetIndexBuffer(LPDIRECT3DINDEXBUFFER9 *ppIB)"""
         return self._ib
 
+    @d3d_method
     def LockVertexBuffer(self, Flags: int = 0) -> np.ndarray:
         """HRESULT LockVertexBuffer(DWORD Flags, LPVOID *ppData)"""
-        self._alive("LockVertexBuffer")
         return self._vb.Lock(0, 0, Flags)
 
     def UnlockVertexBuffer(self) -> HRESULT:
         """HRESULT UnlockVertexBuffer()"""
         return self._vb.Unlock()
 
+    @d3d_method
     def LockIndexBuffer(self, Flags: int = 0) -> np.ndarray:
         """HRESULT LockIndexBuffer(DWORD Flags, LPVOID *ppData)"""
-        self._alive("LockIndexBuffer")
         return self._ib.Lock(0, 0, Flags)
 
     def UnlockIndexBuffer(self) -> HRESULT:
