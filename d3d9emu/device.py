@@ -661,7 +661,7 @@ class IDirect3DDevice9(D3DObject):
             )
         if dst.format != src.format and {dst.format, src.format} != {D3DFMT_X8R8G8B8, D3DFMT_A8R8G8B8}:
             raise fail("pDestSurface's format differs from the render target's")
-        src._bgrx(out=dst.memory)
+        src.bgrx_pixels(out=dst.memory)
         return D3D_OK
 
     @d3d_method

@@ -243,8 +243,9 @@ class IDirect3DSurface9(Resource):
             Height=self.height,
         )
 
-    def _bgrx(self, out: np.ndarray | None = None) -> np.ndarray:
-        """The pixels in memory order (rows of B, G, R, X), read back for a render target."""
+    def bgrx_pixels(self, out: np.ndarray | None = None) -> np.ndarray:
+        """Beyond D3D9: the pixels in memory order (rows of B, G, R, X), read back for a render target,
+        into ``out`` if given."""
         if self.render_target is None:
             assert self.memory is not None
             if out is not None:
@@ -268,7 +269,7 @@ class IDirect3DSurface9(Resource):
             )
         if self._locked is not None:
             raise fail("the surface is already locked")
-        memory = self._bgrx()
+        memory = self.bgrx_pixels()
         self._locked = memory
         if pRect is None:
             return D3DLOCKED_RECT(Pitch=self.pitch, pBits=memory)
@@ -293,7 +294,7 @@ class IDirect3DSurface9(Resource):
         """The pixels as an (Height, Width, 4) uint8 RGBA array (alpha 255 for X8R8G8B8)."""
         if self._released:
             raise D3DError(D3DERR_INVALIDCALL, f"{self._interface}::to_array: the object was released")
-        bgrx = self._bgrx().reshape(self.height, self.width, 4)
+        bgrx = self.bgrx_pixels().reshape(self.height, self.width, 4)
         rgba = bgrx[:, :, [2, 1, 0, 3]].copy()
         if self.format == D3DFMT_X8R8G8B8:
             rgba[:, :, 3] = 255

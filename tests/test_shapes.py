@@ -268,12 +268,12 @@ def test_sinf_cosf_match_the_oracle_runtime() -> None:
     angles = np.array([2.35619497, 0.842866361, -6.9895, 0.5, 1e-5], np.float32)
     sines = [0x3F3504EE, 0x3F3F1E1D, 0xBF262722, 0x3EF57744, 0x3727C5AC]
     cosines = [0xBF3504F9, 0x3F2A52C9, 0x3F42C118, 0x3F60A940, 0x3F800000]
-    assert _bits(shapes._sinf(angles)).tolist() == sines  # the oracle's ucrtbase sinf, bit for bit
-    assert _bits(shapes._cosf(angles)).tolist() == cosines
+    assert _bits(shapes.crt_sinf(angles)).tolist() == sines  # the oracle's ucrtbase sinf, bit for bit
+    assert _bits(shapes.crt_cosf(angles)).tolist() == cosines
     grid = np.linspace(-7, 7, 20001).astype(np.float32)
     exact = np.sin(grid.astype(np.float64))
     ulp = np.spacing(np.abs(exact).astype(np.float32)).astype(np.float64)
-    assert np.all(np.abs(shapes._sinf(grid) - exact) <= ulp)
+    assert np.all(np.abs(shapes.crt_sinf(grid) - exact) <= ulp)
 
 
 # --- teapot ----------------------------------------------------------------------------------

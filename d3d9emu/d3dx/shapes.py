@@ -123,11 +123,13 @@ def _trig(angle: np.ndarray, cosine: bool) -> np.ndarray:
     return out.reshape(np.shape(angle))
 
 
-def _sinf(angle: np.ndarray) -> np.ndarray:
+def crt_sinf(angle: np.ndarray) -> np.ndarray:
+    """float32 sinf as the C runtime's (D3DX's own shapes are built with it)."""
     return _trig(angle, cosine=False)
 
 
-def _cosf(angle: np.ndarray) -> np.ndarray:
+def crt_cosf(angle: np.ndarray) -> np.ndarray:
+    """float32 cosf as the C runtime's."""
     return _trig(angle, cosine=True)
 
 
@@ -192,7 +194,7 @@ def box_geometry(width: float, height: float, depth: float) -> Geometry:
 def _slice_table(slices: int) -> tuple[np.ndarray, np.ndarray]:
     step = _f32(_f32(_f32(-2.0) * D3DX_PI) / _f32(slices))
     angles = _accumulate(_f32(D3DX_PI / _f32(2.0)), step, slices)
-    return _sinf(angles), _cosf(angles)
+    return crt_sinf(angles), crt_cosf(angles)
 
 
 def sphere_geometry(radius: float, slices: int, stacks: int) -> Geometry:
@@ -203,7 +205,7 @@ def sphere_geometry(radius: float, slices: int, stacks: int) -> Geometry:
     sin_p, cos_p = _slice_table(slices)
     theta_step = _f32(D3DX_PI / _f32(stacks))
     theta = _accumulate(theta_step, theta_step, stacks - 1)
-    sin_t, cos_t = _sinf(theta), _cosf(theta)
+    sin_t, cos_t = crt_sinf(theta), crt_cosf(theta)
 
     n = 2 + slices * (stacks - 1)
     vertices = np.zeros((n, 6), np.float32)
@@ -312,8 +314,8 @@ def torus_geometry(inner_radius: float, outer_radius: float, sides: int, rings: 
     theta_step = _f32(_f32(D3DX_PI / _f32(rings)) * _f32(-2.0))
     phi = _accumulate(_f32(0.0), phi_step, sides)
     theta = _accumulate(_f32(0.0), theta_step, rings)
-    sin_p, cos_p = _sinf(phi), _cosf(phi)
-    sin_t, cos_t = _sinf(theta), _cosf(theta)
+    sin_p, cos_p = crt_sinf(phi), crt_cosf(phi)
+    sin_t, cos_t = crt_sinf(theta), crt_cosf(theta)
 
     n = sides * rings
     vertices = np.zeros((rings, sides, 6), np.float32)
