@@ -5,8 +5,9 @@
 with the reference backend into an owner target of the device's size; that target's per-pixel
 primitive id, written after the depth test like the real render, names the draw and the primitive
 that last wrote each pixel. ``device.emu.explain_pixel(x, y)`` then evaluates that primitive once
-more at the pixel centre with the reference backend's own steps (vertex stage, clipping, snapping,
-coverage, perspective-correct interpolation, shading) and returns a ``PixelExplanation``.
+more at the pixel centre with the reference backend's own steps (``assemble``: the vertex stage and
+primitive assembly; ``rasterise``: clipping, snapping, culling, the fill mode, coverage and
+perspective-correct interpolation; ``shade``) and returns a ``PixelExplanation``.
 
 Choices made here:
 
@@ -32,54 +33,56 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..backends.reference import ReferenceBackend, ReferenceTarget
-from ..backends.reference.backend import (
-    ATTRIBUTES,
-    CLIP_COLUMNS,
+from ..backends.reference import (
     COLOR0,
     COLOR1,
-    FILL_POINT,
-    FILL_WIREFRAME,
-    FLAT_COLUMNS,
-    FOG,
     NORMAL,
     VERTEX_DIFFUSE,
     VERTEX_SPECULAR,
     VIEW_POSITION,
-    _primitives,
-    _vertex_rows,
-    shade,
-)
-from ..backends.reference.clip import clip_lines, clip_points, clip_triangles
-from ..backends.reference.output import to_unorm8
-from ..backends.reference.raster import (
+    LightingBreakdown,
+    LightShare,
+    Primitives,
+    ReferenceBackend,
+    ReferenceTarget,
     Scissor,
-    front_kept,
-    line_fragments,
-    point_pixels,
-    signed_area,
-    snap,
-    to_screen,
-    triangle_fragments,
+    assemble,
+    fog_factor,
+    light_vertices,
+    rasterise,
+    shade,
+    to_unorm8,
+    unfogged_color,
+    viewport_depth,
 )
-from ..backends.reference.vertex import LightingBreakdown, fog_from_distance, light_vertices, process_vertices
-from ..ffp.drawcall import DrawCall, vertex_indices
-from ..ffp.key import FogSource
-from ..resources import FMT_X8R8G8B8
+from ..constants import (
+    D3DBACKBUFFER_TYPE_MONO,
+    D3DFMT_X8R8G8B8,
+    D3DLIGHTTYPE,
+    D3DPRIMITIVETYPE,
+    D3DPT_LINELIST,
+    D3DPT_LINESTRIP,
+    D3DPT_POINTLIST,
+    D3DPT_TRIANGLEFAN,
+    D3DPT_TRIANGLELIST,
+    D3DPT_TRIANGLESTRIP,
+)
+from ..ffp.drawcall import DrawCall
+from ..ffp.key import LIGHT_GROUPS
 
 if TYPE_CHECKING:
     from ..device import IDirect3DDevice9
 
-LIGHT_TYPES = {1: "point", 2: "spot", 3: "directional"}
-PRIMITIVE_TYPES = {
-    1: "D3DPT_POINTLIST",
-    2: "D3DPT_LINELIST",
-    3: "D3DPT_LINESTRIP",
-    4: "D3DPT_TRIANGLELIST",
-    5: "D3DPT_TRIANGLESTRIP",
-    6: "D3DPT_TRIANGLEFAN",
+LIGHT_TYPES = {kind.value: kind.name.removeprefix("D3DLIGHT_").lower() for kind in D3DLIGHTTYPE}
+PRIMITIVE_TYPES = {kind.value: kind.name for kind in D3DPRIMITIVETYPE}
+PRIMITIVE_NAMES = {
+    D3DPT_POINTLIST: "point",
+    D3DPT_LINELIST: "line",
+    D3DPT_LINESTRIP: "line",
+    D3DPT_TRIANGLELIST: "triangle",
+    D3DPT_TRIANGLESTRIP: "triangle",
+    D3DPT_TRIANGLEFAN: "triangle",
 }
-PRIMITIVE_NAMES = {1: "point", 2: "line", 3: "line", 4: "triangle", 5: "triangle", 6: "triangle"}
 # More draws than this are pruned of those no pixel belongs to any more, so memory stays bounded.
 PRUNE_AT = 512
 
@@ -259,7 +262,8 @@ class _Recorded:
 
 @dataclass
 class _Fragment:
-    attributes: np.ndarray  # (ATTRIBUTES + k,): the interpolated attributes, then the vertex weights
+    attributes: np.ndarray  # (ATTRIBUTES,) the interpolated attributes
+    weights: np.ndarray  # (k,) perspective-correct weights of the primitive's own vertices
     z: float  # z / w
     w: float
 
@@ -297,12 +301,19 @@ class Explainer:
         """How many draws were recorded since recording began."""
         return self._sequence
 
+    @property
+    def draws_kept(self) -> int:
+        """How many recorded draws are kept as possible owners (a full clear, or pruning, drops the
+        draws no pixel belongs to any more)."""
+        self._replay()
+        return len(self._draws)
+
     def on_draw(self, call: DrawCall) -> None:
         """Keeps a copy of ``call`` (its bytes, constants and the D3D9 indices of its lights)."""
         lights: tuple[int, ...] = ()
         if call.key.lighting:
             active = self._device.emu.active_lights()
-            lights = tuple(i for kind in (3, 1, 2) for i, light in active if light.Type == kind)
+            lights = tuple(i for _, kind in LIGHT_GROUPS for i, light in active if light.Type == kind)
         # The fields with defaults name the buffers drawn from, for the GL backend's upload caches: the
         # copy keeps none of them alive.
         hints = {f.name: f.default for f in dataclasses.fields(call) if f.default is not dataclasses.MISSING}
@@ -318,9 +329,7 @@ class Explainer:
         if len(self._pending) > PRUNE_AT:
             self._replay()
 
-    def on_clear(
-        self, rects: list[tuple[int, int, int, int]], color: int | None, z: float | None
-    ) -> None:
+    def on_clear(self, rects: list[tuple[int, int, int, int]], color: int | None, z: float | None) -> None:
         """Clears the owner target like the device's; a colour clear leaves its pixels without owner."""
         width, height = self._target.width, self._target.height
         whole = any(x1 <= 0 and y1 <= 0 and x2 >= width and y2 >= height for x1, y1, x2, y2 in rects)
@@ -377,78 +386,29 @@ class Explainer:
         record, primitive = self._owner(x, y)
         call = record.call
         key, constants, raster = call.key, call.constants, call.raster
-        out = process_vertices(key, constants, call.layout, call.vertices, call.stride, call.vertex_count)
-        rows = _vertex_rows(out)
-        needed, _ = vertex_indices(call.primitive_type, call.primitive_count)
-        if call.indices is not None:
-            indices = np.asarray(call.indices[:needed], dtype=np.int64)
-        else:
-            indices = np.arange(needed, dtype=np.int64)
-        indices = np.clip(indices, 0, call.vertex_count - 1)
-        corners = _primitives(call.primitive_type, call.primitive_count, indices)[primitive]
-        k = corners.size
-        vertices = rows[corners]
-        if key.flat and k > 1:
-            vertices[1:, FLAT_COLUMNS] = vertices[:1, FLAT_COLUMNS]
-        # Columns of the identity travel through clipping and interpolation beside the attributes, so
-        # that they come out as the weights of the primitive's own vertices.
-        tagged = np.concatenate([vertices, np.eye(k)], axis=1)[None]
-        fragment = _fragment(call, tagged, x, y)
-        attributes = fragment.attributes[:ATTRIBUTES]
-        weights = fragment.attributes[ATTRIBUTES:]
-        linear = weights * vertices[:, 3]
+        primitives = assemble(call)
+        assert primitives is not None  # the draw wrote a pixel
+        corners = primitives.indices[primitive]
+        vertices = primitives.vertices[primitive]
+        fragment = _fragment(call, vertices, x, y)
+        linear = fragment.weights * vertices[:, 3]
         screen_weights = linear / linear.sum()
 
-        min_z, max_z = raster.depth_range
-        depth = np.array([min_z + np.clip(fragment.z, 0.0, 1.0) * (max_z - min_z)])
+        depth = viewport_depth(raster, np.array([fragment.z]))
         w = np.array([fragment.w])
-        row = attributes[None]
+        row = fragment.attributes[None]
         color = np.clip(shade(key, constants, row, depth, w)[0], 0.0, 1.0)
-        unfogged = shade(dataclasses.replace(key, fog_source=FogSource.NONE), constants, row, depth, w)[0]
-        fog = _fog_factor(call, attributes, depth, w)
-
+        fog = fog_factor(key, constants, row, depth, w)
         pixel_lighting = None
         if key.per_pixel:
-            pixel_lighting = _lighting(
-                call,
-                record.lights,
-                np.array([-1]),
-                row[:, VIEW_POSITION],
-                row[:, NORMAL],
-                row[:, VERTEX_DIFFUSE],
-                row[:, VERTEX_SPECULAR],
-            )[0]
+            pixel_lighting = _pixel_lighting(call, record.lights, row)
             color0, color1 = np.array(pixel_lighting.color0), np.array(pixel_lighting.color1)
         else:
-            color0, color1 = attributes[COLOR0], attributes[COLOR1]
-        if key.lighting and out.view_positions is not None and out.normals is not None:
-            vertex_lighting = _lighting(
-                call,
-                record.lights,
-                corners,
-                out.view_positions[corners],
-                out.normals[corners],
-                out.vertex_diffuse[corners],
-                out.vertex_specular[corners],
-            )
-        else:
-            vertex_lighting = [_unlit(int(v), out.color0[v], out.color1[v]) for v in corners]
+            color0, color1 = row[0, COLOR0], row[0, COLOR1]
 
-        back_buffer = self._device.GetBackBuffer(0, 0, 0)
-        back_buffer.Release()  # GetBackBuffer added a reference; the device keeps its own
-        read_back = back_buffer.to_array()[y, x]
-        read = (int(read_back[0]), int(read_back[1]), int(read_back[2]), int(read_back[3]))
+        read, target_format = self._read_back(x, y)
         reference = self._target.color[y, x]
         rounded = to_unorm8(color)
-        notes = []
-        if raster.blend:
-            notes.append("alpha blending is on: the pixel mixes this fragment with what lay beneath it")
-        if raster.color_write != 0xF:
-            notes.append(f"COLORWRITEENABLE 0x{raster.color_write:X} keeps some channels from beneath")
-        if back_buffer.format == FMT_X8R8G8B8:
-            notes.append("the target is X8R8G8B8: it keeps no alpha, which reads back as 255")
-        if key.lighting and not key.specular:
-            notes.append("SPECULARENABLE is FALSE: colour1 is not added")
         return PixelExplanation(
             x=x,
             y=y,
@@ -457,18 +417,18 @@ class Explainer:
             primitive_type=call.primitive_type,
             fill=raster.fill,
             vertices=tuple(int(v) for v in corners),
-            weights=tuple(float(v) for v in weights),
+            weights=tuple(float(v) for v in fragment.weights),
             screen_weights=tuple(float(v) for v in screen_weights),
             depth=float(depth[0]),
-            w=float(fragment.w),
+            w=fragment.w,
             flat=key.flat,
             per_pixel=key.per_pixel,
-            vertex_lighting=tuple(vertex_lighting),
+            vertex_lighting=tuple(_vertex_lighting(call, record.lights, primitives, corners)),
             pixel_lighting=pixel_lighting,
             color0=_rgba(color0),
             color1=_rgba(color1),
-            before_fog=_rgba(unfogged),
-            fog=fog,
+            before_fog=_rgba(unfogged_color(key, constants, row)[0]),
+            fog=None if fog is None else float(fog[0]),
             fog_source=key.fog_source.name.lower(),
             fog_color=_rgb(constants.fog_color),
             computed=_rgba(color),
@@ -476,8 +436,15 @@ class Explainer:
             reference_color=(int(reference[0]), int(reference[1]), int(reference[2]), int(reference[3])),
             color=read,
             difference=_rgba(np.array(read, dtype=np.float64) - color * 255.0),
-            notes=tuple(notes),
+            notes=_notes(call, target_format),
         )
+
+    def _read_back(self, x: int, y: int) -> tuple[tuple[int, int, int, int], int]:
+        """(RGBA of pixel (x, y) read back from the device's back buffer, the back buffer's D3DFORMAT)."""
+        back_buffer = self._device.GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO)
+        back_buffer.Release()  # GetBackBuffer added a reference; the device keeps its own
+        pixel = back_buffer.to_array()[y, x]
+        return (int(pixel[0]), int(pixel[1]), int(pixel[2]), int(pixel[3])), back_buffer.GetDesc().Format
 
 
 def _copied(value: Any) -> Any:
@@ -500,20 +467,41 @@ def _copied(value: Any) -> Any:
     return clone
 
 
-def _fog_factor(call: DrawCall, attributes: np.ndarray, depth: np.ndarray, w: np.ndarray) -> float | None:
-    source = call.key.fog_source
-    if source is FogSource.NONE:
-        return None
-    if source is FogSource.TABLE_Z:
-        return float(fog_from_distance(call.key, call.constants, depth)[0])
-    if source is FogSource.TABLE_W:
-        return float(fog_from_distance(call.key, call.constants, w)[0])
-    return float(np.clip(attributes[FOG], 0.0, 1.0))
+def _notes(call: DrawCall, target_format: int) -> tuple[str, ...]:
+    """What else shaped the pixel beyond the fragment's colour."""
+    raster, key = call.raster, call.key
+    notes = []
+    if raster.blend:
+        notes.append("alpha blending is on: the pixel mixes this fragment with what lay beneath it")
+    if raster.color_write != 0xF:
+        notes.append(f"COLORWRITEENABLE 0x{raster.color_write:X} keeps some channels from beneath")
+    if target_format == D3DFMT_X8R8G8B8:
+        notes.append("the target is X8R8G8B8: it keeps no alpha, which reads back as 255")
+    if key.lighting and not key.specular:
+        notes.append("SPECULARENABLE is FALSE: colour1 is not added")
+    return tuple(notes)
 
 
 def _unlit(vertex: int, color0: np.ndarray, color1: np.ndarray) -> VertexLighting:
     zero = (0.0, 0.0, 0.0)
     return VertexLighting(vertex, False, zero, zero, (), _rgba(color0), _rgba(color1))
+
+
+def _vertex_lighting(
+    call: DrawCall, light_indices: tuple[int, ...], primitives: Primitives, corners: np.ndarray
+) -> list[VertexLighting]:
+    """The lighting of the primitive's vertices, as its vertex stage computed it."""
+    out = primitives.output
+    if not call.key.lighting or out.view_positions is None or out.normals is None:
+        return [_unlit(int(v), out.color0[v], out.color1[v]) for v in corners]
+    inputs = (out.view_positions, out.normals, out.vertex_diffuse, out.vertex_specular)
+    return _lighting(call, light_indices, corners, *(values[corners] for values in inputs))
+
+
+def _pixel_lighting(call: DrawCall, light_indices: tuple[int, ...], row: np.ndarray) -> VertexLighting:
+    """Per-pixel lighting: the terms evaluated at the pixel from its (1, ATTRIBUTES) interpolated row."""
+    inputs = (VIEW_POSITION, NORMAL, VERTEX_DIFFUSE, VERTEX_SPECULAR)
+    return _lighting(call, light_indices, np.array([-1]), *(row[:, columns] for columns in inputs))[0]
 
 
 def _lighting(
@@ -531,118 +519,48 @@ def _lighting(
         call.key, call.constants, positions, normals, diffuse, specular, breakdown=breakdown
     )
     assert breakdown.emissive is not None and breakdown.global_ambient is not None
-    result = []
-    for i, vertex in enumerate(vertices):
-        contributions = []
-        for share in breakdown.lights:
-            assert share.ambient is not None and share.diffuse is not None and share.specular is not None
-            contributions.append(
-                LightContribution(
-                    light=light_indices[share.slot],
-                    type=LIGHT_TYPES.get(share.type, str(share.type)),
-                    n_dot_l=None if share.n_dot_l is None else float(share.n_dot_l[i]),
-                    distance=None if share.distance is None else float(share.distance[i]),
-                    attenuation=float(share.attenuation[i]),
-                    spot=None if share.spot is None else float(share.spot[i]),
-                    half=None if share.half is None else _rgb(share.half[i]),
-                    n_dot_h=None if share.n_dot_h is None else float(share.n_dot_h[i]),
-                    ambient=_rgb(share.ambient[i]),
-                    diffuse=_rgb(share.diffuse[i]),
-                    specular=_rgb(share.specular[i]),
-                )
-            )
-        result.append(
-            VertexLighting(
-                vertex=int(vertex),
-                lit=True,
-                emissive=_rgb(breakdown.emissive[i]),
-                global_ambient=_rgb(breakdown.global_ambient[i]),
-                lights=tuple(contributions),
-                color0=_rgba(color0[i]),
-                color1=_rgba(color1[i]),
-            )
+    return [
+        VertexLighting(
+            vertex=int(vertex),
+            lit=True,
+            emissive=_rgb(breakdown.emissive[i]),
+            global_ambient=_rgb(breakdown.global_ambient[i]),
+            lights=tuple(_contribution(share, i, light_indices) for share in breakdown.lights),
+            color0=_rgba(color0[i]),
+            color1=_rgba(color1[i]),
         )
-    return result
+        for i, vertex in enumerate(vertices)
+    ]
 
 
-def _fragment(call: DrawCall, tagged: np.ndarray, x: int, y: int) -> _Fragment:
-    """The fragment the (1, k, C) primitive gives pixel (x, y), found as the reference backend finds it."""
-    raster = call.raster
-    scissor = Scissor(x, y, x + 1, y + 1)
-    found: _Fragment | None
-    if tagged.shape[1] == 3:
-        clipped = clip_triangles(tagged)
-        tri = clipped.vertices
-        sx, sy, _, _ = to_screen(tri, raster.viewport)
-        xs, ys = snap(sx), snap(sy)
-        area = signed_area(xs, ys)
-        kept = front_kept(area, raster.cull)
-        tri, xs, ys, area, edges = tri[kept], xs[kept], ys[kept], area[kept], clipped.edges[kept]
-        if raster.fill == FILL_POINT:
-            found = _point_fragment(call, tri.reshape(-1, tri.shape[2]), scissor)
-        elif raster.fill == FILL_WIREFRAME:
-            segments = np.stack([tri, np.roll(tri, -1, axis=1)], axis=2)
-            found = _line_fragment(call, segments[edges], scissor)
-        else:
-            flip = area < 0
-            tri[flip] = tri[flip][:, [0, 2, 1]]
-            xs[flip] = xs[flip][:, [0, 2, 1]]
-            ys[flip] = ys[flip][:, [0, 2, 1]]
-            found = _triangle_fragment(call, tri, xs, ys, scissor)
-    elif tagged.shape[1] == 2:
-        found = _line_fragment(call, clip_lines(tagged)[0], scissor)
-    else:
-        points = tagged[:, 0]
-        found = _point_fragment(call, points[clip_points(points)], scissor)
-    if found is None:
+def _contribution(share: LightShare, i: int, light_indices: tuple[int, ...]) -> LightContribution:
+    """Point ``i``'s part of one light's share."""
+    assert share.ambient is not None and share.diffuse is not None and share.specular is not None
+    return LightContribution(
+        light=light_indices[share.slot],
+        type=LIGHT_TYPES.get(share.type, str(share.type)),
+        n_dot_l=None if share.n_dot_l is None else float(share.n_dot_l[i]),
+        distance=None if share.distance is None else float(share.distance[i]),
+        attenuation=float(share.attenuation[i]),
+        spot=None if share.spot is None else float(share.spot[i]),
+        half=None if share.half is None else _rgb(share.half[i]),
+        n_dot_h=None if share.n_dot_h is None else float(share.n_dot_h[i]),
+        ambient=_rgb(share.ambient[i]),
+        diffuse=_rgb(share.diffuse[i]),
+        specular=_rgb(share.specular[i]),
+    )
+
+
+def _fragment(call: DrawCall, vertices: np.ndarray, x: int, y: int) -> _Fragment:
+    """The fragment the primitive of (k, C) ``vertices`` gives pixel (x, y): the reference rasteriser's
+    last one there, as the last one drawn is the one written."""
+    found = None
+    for batch in rasterise(vertices[None], call.raster, Scissor(x, y, x + 1, y + 1), with_weights=True):
+        if batch.x.size:
+            found = batch
+    if found is None or found.weights is None:
         raise RuntimeError(
             f"explain_pixel: the recorded primitive owning pixel ({x}, {y}) gives it no fragment when "
             "evaluated again; the explanation and the reference rasteriser disagree"
         )
-    return found
-
-
-def _triangle_fragment(
-    call: DrawCall, tri: np.ndarray, xs: np.ndarray, ys: np.ndarray, scissor: Scissor
-) -> _Fragment | None:
-    _, _, z, inv_w = to_screen(tri, call.raster.viewport)
-    found = None
-    for frag in triangle_fragments(xs, ys, scissor):
-        if frag.triangle.size:
-            t, weights = frag.triangle[-1], frag.weights[-1]
-            # As the reference backend: depth linear in screen space from vertex 0, attributes with 1/w.
-            zt = z[t]
-            depth = zt[0] + weights[1] * (zt[1] - zt[0]) + weights[2] * (zt[2] - zt[0])
-            q = weights * inv_w[t]
-            total = q.sum()
-            q /= total
-            attributes = np.einsum("fi,fic->fc", q[None], tri[t][None, :, CLIP_COLUMNS:])[0]
-            found = _Fragment(attributes, float(depth), float(1.0 / total))
-    return found
-
-
-def _line_fragment(call: DrawCall, segments: np.ndarray, scissor: Scissor) -> _Fragment | None:
-    if segments.shape[0] == 0:
-        return None
-    sx, sy, z, inv_w = to_screen(segments, call.raster.viewport)
-    frag = line_fragments(sx, sy, scissor)
-    if frag.segment.size == 0:
-        return None
-    s, t = frag.segment[-1], frag.t[-1]
-    depth = z[s, 0] + t * (z[s, 1] - z[s, 0])
-    q = np.array([(1.0 - t) * inv_w[s, 0], t * inv_w[s, 1]])
-    total = q.sum()
-    q /= total
-    attributes = np.einsum("fi,fic->fc", q[None], segments[s][None, :, CLIP_COLUMNS:])[0]
-    return _Fragment(attributes, float(depth), float(1.0 / total))
-
-
-def _point_fragment(call: DrawCall, points: np.ndarray, scissor: Scissor) -> _Fragment | None:
-    if points.shape[0] == 0:
-        return None
-    sx, sy, z, inv_w = to_screen(points, call.raster.viewport)
-    index, _, _ = point_pixels(sx, sy, scissor)
-    if index.size == 0:
-        return None
-    i = index[-1]
-    return _Fragment(points[i, CLIP_COLUMNS:].copy(), float(z[i]), float(1.0 / inv_w[i]))
+    return _Fragment(found.attributes[-1], found.weights[-1], float(found.z[-1]), float(found.w[-1]))

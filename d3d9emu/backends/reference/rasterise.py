@@ -1,0 +1,186 @@
+"""The rasterise step: a draw's primitives to fragments, through clipping, the viewport, snapping,
+culling, the fill mode, coverage and perspective-correct interpolation.
+
+The reference backend draws with it, and d3d9emu.lab.explain evaluates one primitive at one pixel
+with it, so an explanation takes exactly the steps the rendering took.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...constants import D3DFILL_POINT, D3DFILL_WIREFRAME
+from ...ffp.drawcall import RasterState
+from .clip import clip_lines, clip_points, clip_triangles
+from .primitives import CLIP_COLUMNS
+from .raster import (
+    Scissor,
+    front_kept,
+    line_fragments,
+    point_pixels,
+    signed_area,
+    snap,
+    to_screen,
+    triangle_fragments,
+)
+
+
+@dataclass
+class Fragments:
+    """A batch of fragments in draw order: covered pixels and what is interpolated at each."""
+
+    primitive: np.ndarray  # (F,) index of the primitive (before clipping) among those rasterised
+    x: np.ndarray  # (F,) pixel column
+    y: np.ndarray  # (F,) pixel row
+    z: np.ndarray  # (F,) z/w, linear in screen space
+    w: np.ndarray  # (F,) clip-space w, perspective-correct
+    attributes: np.ndarray  # (F, A) the attribute columns, perspective-correct
+    weights: np.ndarray | None = None  # (F, k) perspective-correct weights of the primitive's own vertices
+
+
+def rasterise(
+    vertices: np.ndarray,
+    raster: RasterState,
+    scissor: Scissor,
+    columns: np.ndarray | None = None,
+    with_weights: bool = False,
+) -> Iterator[Fragments]:
+    """The fragments of (P, k, CLIP_COLUMNS + A) primitives (k = 1 points, 2 lines, 3 triangles).
+
+    ``columns`` names the attribute columns the caller reads (all when None); of the others a
+    fragment may hold zero. ``with_weights`` adds to each fragment the weights of its primitive's own
+    k vertices (before clipping), as the attributes were interpolated.
+    """
+    count, k, width = vertices.shape
+    n_attributes = width - CLIP_COLUMNS
+    columns = np.arange(n_attributes) if columns is None else np.asarray(columns)
+    if with_weights:
+        # Columns of the identity travel through clipping and interpolation beside the attributes, so
+        # that they come out as the weights of the primitive's own vertices.
+        vertices = np.concatenate([vertices, np.broadcast_to(np.eye(k), (count, k, k))], axis=2)
+        columns = np.concatenate([columns, n_attributes + np.arange(k)])
+    for batch in _primitive_fragments(vertices, raster, scissor, columns):
+        if with_weights:
+            batch.weights = batch.attributes[:, n_attributes:]
+            batch.attributes = batch.attributes[:, :n_attributes]
+        yield batch
+
+
+def _primitive_fragments(
+    vertices: np.ndarray, raster: RasterState, scissor: Scissor, columns: np.ndarray
+) -> Iterator[Fragments]:
+    if vertices.shape[1] == 3:
+        yield from _triangles(vertices, raster, scissor, columns)
+    elif vertices.shape[1] == 2:
+        segments, parent = clip_lines(vertices)
+        yield from _lines(segments, parent, raster, scissor, columns)
+    else:
+        points = vertices[:, 0]
+        keep = clip_points(points)
+        yield from _points(points[keep], keep, raster, scissor)
+
+
+def _triangles(
+    vertices: np.ndarray, raster: RasterState, scissor: Scissor, columns: np.ndarray
+) -> Iterator[Fragments]:
+    clipped = clip_triangles(vertices)
+    tri = clipped.vertices
+    if tri.shape[0] == 0:
+        return
+    sx, sy, _, _ = to_screen(tri, raster.viewport)
+    x, y = snap(sx), snap(sy)
+    area = signed_area(x, y)
+    kept = front_kept(area, raster.cull)
+    tri, x, y, area = tri[kept], x[kept], y[kept], area[kept]
+    primitive = clipped.parent[kept]
+    if raster.fill == D3DFILL_POINT:
+        yield from _points(tri.reshape(-1, tri.shape[2]), np.repeat(primitive, 3), raster, scissor)
+    elif raster.fill == D3DFILL_WIREFRAME:
+        edges = clipped.edges[kept]
+        segments = np.stack([tri, np.roll(tri, -1, axis=1)], axis=2)  # (T, 3, 2, C)
+        edge_primitive = np.repeat(primitive, 3)[edges.reshape(-1)]
+        yield from _lines(segments[edges], edge_primitive, raster, scissor, columns)
+    else:
+        yield from _filled_triangles(tri, x, y, area, primitive, raster, scissor, columns)
+
+
+def _filled_triangles(
+    tri: np.ndarray,
+    x: np.ndarray,
+    y: np.ndarray,
+    area: np.ndarray,
+    primitive: np.ndarray,
+    raster: RasterState,
+    scissor: Scissor,
+    columns: np.ndarray,
+) -> Iterator[Fragments]:
+    # Make every triangle clockwise so that one edge-function sign and one top-left test serve all.
+    flip = area < 0
+    tri[flip] = tri[flip][:, [0, 2, 1]]
+    x[flip] = x[flip][:, [0, 2, 1]]
+    y[flip] = y[flip][:, [0, 2, 1]]
+    _, _, z, inv_w = to_screen(tri, raster.viewport)
+    values = tri[:, :, CLIP_COLUMNS + columns]
+    n_attributes = tri.shape[2] - CLIP_COLUMNS
+    for frag in triangle_fragments(x, y, scissor):
+        t = frag.triangle
+        # D3D9: depth (z/w) is interpolated linearly in screen space, colours, fog and texture
+        # coordinates perspective-correctly, with 1/w (D3D9 "Rasterization Rules", "Fog Formulas").
+        # Written from vertex 0 so that a constant depth stays bitwise constant (24-bit ties).
+        zt = z[t]
+        depth = (
+            zt[:, 0] + frag.weights[:, 1] * (zt[:, 1] - zt[:, 0]) + frag.weights[:, 2] * (zt[:, 2] - zt[:, 0])
+        )
+        q = frag.weights * inv_w[t]
+        yield _perspective_correct(primitive[t], frag.x, frag.y, depth, q, values[t], columns, n_attributes)
+
+
+def _lines(
+    segments: np.ndarray,
+    primitive: np.ndarray,
+    raster: RasterState,
+    scissor: Scissor,
+    columns: np.ndarray,
+) -> Iterator[Fragments]:
+    if segments.shape[0] == 0:
+        return
+    sx, sy, z, inv_w = to_screen(segments, raster.viewport)
+    frag = line_fragments(sx, sy, scissor)
+    s, t = frag.segment, frag.t
+    depth = z[s, 0] + t * (z[s, 1] - z[s, 0])
+    q = np.stack([(1.0 - t) * inv_w[s, 0], t * inv_w[s, 1]], axis=1)
+    values = segments[:, :, CLIP_COLUMNS + columns][s]
+    n_attributes = segments.shape[2] - CLIP_COLUMNS
+    yield _perspective_correct(primitive[s], frag.x, frag.y, depth, q, values, columns, n_attributes)
+
+
+def _points(
+    points: np.ndarray, primitive: np.ndarray, raster: RasterState, scissor: Scissor
+) -> Iterator[Fragments]:
+    if points.shape[0] == 0:
+        return
+    sx, sy, z, inv_w = to_screen(points, raster.viewport)
+    index, px, py = point_pixels(sx, sy, scissor)
+    yield Fragments(primitive[index], px, py, z[index], 1.0 / inv_w[index], points[index, CLIP_COLUMNS:])
+
+
+def _perspective_correct(
+    primitive: np.ndarray,
+    x: np.ndarray,
+    y: np.ndarray,
+    z: np.ndarray,
+    q: np.ndarray,
+    values: np.ndarray,
+    columns: np.ndarray,
+    n_attributes: int,
+) -> Fragments:
+    """Fragments whose ``columns`` are the (F, k, n) corner ``values`` weighted by ``q`` (F, k), the
+    screen-space weights times each corner's 1/w, normalised here."""
+    total = q.sum(axis=1)
+    q = q / total[:, None]
+    attributes = np.zeros((q.shape[0], n_attributes))
+    attributes[:, columns] = np.einsum("fi,fic->fc", q, values)
+    return Fragments(primitive, x, y, z, 1.0 / total, attributes)
