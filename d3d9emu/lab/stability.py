@@ -1769,7 +1769,7 @@ def scene_script(cases: Sequence[Case], clear: int = 0xFF202040) -> Any:
     from ..scene import SceneScript
 
     script = SceneScript(SIZE, SIZE)
-    device = ScriptDevice(script)
+    device = script.device
     for case in cases:
         for state in (TS_WORLD, TS_VIEW, TS_PROJECTION):
             script.xform(state, np.eye(4))
