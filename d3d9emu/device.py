@@ -79,7 +79,17 @@ from .resources import (
     IDirect3DSurface9,
     IDirect3DVertexBuffer9,
 )
-from .state import RENDER_STATES, TRANSFORM_GROUPS, DeviceState, default_light
+from .state import (
+    FVF_FEEDS,
+    LIGHT_FEEDS,
+    MATERIAL_FEEDS,
+    RENDER_STATES,
+    TRANSFORM_FEEDS,
+    VIEWPORT_FEEDS,
+    DeviceState,
+    Feeds,
+    default_light,
+)
 from .structs import (
     D3DCAPS9,
     D3DLIGHT9,
@@ -193,7 +203,7 @@ class IDirect3DDevice9(D3DObject):
         self._indices: IDirect3DIndexBuffer9 | None = None
         self._warned: set[object] = set()
         self._key_cache: tuple[tuple[Any, ...], ShaderKey] | None = None
-        self._raster_cache: tuple[tuple[Any, ...], RasterState] | None = None
+        self._raster_cache: tuple[int, RasterState] | None = None
         self._constants = ConstantsCache()
         self.emu = EmuExtras(
             self, self._state, backend, self._target, self._has_depth, self._prepare, self._snapshot
@@ -223,10 +233,6 @@ class IDirect3DDevice9(D3DObject):
             self._in_scene,
         )
 
-    def _changed(self, group: str) -> None:
-        self._state.version += 1
-        self._state.versions[group] += 1
-
     # --- render states --------------------------------------------------------------------------
     @d3d_method
     def SetRenderState(self, State: int, Value: int) -> HRESULT:
@@ -245,7 +251,7 @@ class IDirect3DDevice9(D3DObject):
             return D3D_OK
         if self._state.render_states[state] != value:
             self._state.render_states[state] = value
-            self._changed("rs")
+            self._state.changed(info.feeds)
             if not info.emulated and value != info.default and state not in self._warned:
                 self._warned.add(state)
                 warnings.warn(
@@ -282,7 +288,7 @@ class IDirect3DDevice9(D3DObject):
         """HRESULT SetTransform(D3DTRANSFORMSTATETYPE State, const D3DMATRIX *pMatrix)"""
         state = self._transform_state(State)
         self._state.transforms[state] = matrix("pMatrix", pMatrix)
-        self._changed(TRANSFORM_GROUPS.get(state, "other"))
+        self._state.changed(TRANSFORM_FEEDS.get(state, Feeds.NOTHING))
         return D3D_OK
 
     @d3d_method
@@ -299,7 +305,7 @@ class IDirect3DDevice9(D3DObject):
         state = self._transform_state(State)
         product = matrix("pMatrix", pMatrix) @ self._state.transform(state)
         self._state.transforms[state] = product.astype(np.float32).astype(np.float64)
-        self._changed(TRANSFORM_GROUPS.get(state, "other"))
+        self._state.changed(TRANSFORM_FEEDS.get(state, Feeds.NOTHING))
         return D3D_OK
 
     # --- material and lights --------------------------------------------------------------------
@@ -309,7 +315,7 @@ class IDirect3DDevice9(D3DObject):
         if not isinstance(pMaterial, D3DMATERIAL9):
             raise fail(f"pMaterial must be a D3DMATERIAL9, got {type(pMaterial).__name__}")
         self._state.material = material_copy(pMaterial)
-        self._changed("material")
+        self._state.changed(MATERIAL_FEEDS)
         return D3D_OK
 
     @d3d_method
@@ -338,7 +344,7 @@ class IDirect3DDevice9(D3DObject):
                 if value < 0:
                     raise fail(f"pLight.{name} is {value}; attenuation must not be negative")
         self._state.lights[index] = rounded_copy(pLight)
-        self._changed("lights")
+        self._state.changed(LIGHT_FEEDS)
         return D3D_OK
 
     @d3d_method
@@ -359,7 +365,7 @@ class IDirect3DDevice9(D3DObject):
             # (IDirect3DDevice9::LightEnable reference page; oracle scene default_light).
             self._state.lights[index] = default_light()
         self._state.enable_light(index, enable)
-        self._changed("lights")
+        self._state.changed(LIGHT_FEEDS)
         return D3D_OK
 
     @d3d_method
@@ -395,7 +401,7 @@ class IDirect3DDevice9(D3DObject):
                 f"the {width}x{height} render target",
             )
         self._state.viewport = rounded_copy(vp)
-        self._changed("viewport")
+        self._state.changed(VIEWPORT_FEEDS)
         return D3D_OK
 
     @d3d_method
@@ -416,7 +422,7 @@ class IDirect3DDevice9(D3DObject):
             )
         if self._state.fvf != fvf:
             self._state.fvf = fvf
-            self._changed("fvf")
+            self._state.changed(FVF_FEEDS)
         return D3D_OK
 
     @d3d_method
@@ -701,12 +707,12 @@ class IDirect3DDevice9(D3DObject):
         """The key, constants and raster state of a draw now; each recomputed only when its inputs changed."""
         v = self._state.versions
         terms = self.emu.terms
-        key_stamp = (v["rs"], v["lights"], v["fvf"], v["projection"], terms, self.emu.per_pixel_lighting)
+        key_stamp = (v[Feeds.KEY], terms, self.emu.per_pixel_lighting)
         if self._key_cache is None or self._key_cache[0] != key_stamp:
             layout = decode_fvf(self._state.fvf)
             self._key_cache = (key_stamp, shader_key(self._state, layout, terms, self.emu.per_pixel_lighting))
         key = self._key_cache[1]
-        raster_stamp = (v["rs"], v["viewport"])
+        raster_stamp = v[Feeds.RASTER]
         if self._raster_cache is None or self._raster_cache[0] != raster_stamp:
             raster = RasterState.from_state(self._state)
             if not self._has_depth:

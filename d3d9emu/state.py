@@ -9,11 +9,11 @@ from __future__ import annotations
 import copy
 import struct
 from dataclasses import dataclass, field
-from enum import Enum
+from enum import Enum, IntFlag
 
 import numpy as np
 
-from .constants import F2DW
+from .constants import D3DLIGHT_DIRECTIONAL, D3DTS_PROJECTION, D3DTS_VIEW, D3DTS_WORLD, F2DW
 from .structs import D3DLIGHT9, D3DMATERIAL9, D3DVIEWPORT9
 
 
@@ -27,115 +27,142 @@ class Kind(Enum):
     COLOR = "color"
 
 
+class Feeds(IntFlag):
+    """What a piece of device state feeds: the prepared things a draw recomputes when it changes.
+
+    KEY: the shader key (the code); RASTER: the raster state; the others: the constants part of
+    that name (d3d9emu.ffp.constants.ConstantsCache).
+    """
+
+    NOTHING = 0
+    KEY = 1
+    RASTER = 2
+    TRANSFORMS = 4
+    VIEWPORT = 8
+    MATERIAL = 16
+    RENDER_STATE_CONSTANTS = 32
+    LIGHTS = 64
+
+
+K, R, C = Feeds.KEY, Feeds.RASTER, Feeds.RENDER_STATE_CONSTANTS
+NONE = Feeds.NOTHING
+
+
 @dataclass(frozen=True)
 class RenderStateInfo:
     number: int
     name: str
     default: int
     kind: Kind
-    emulated: bool
+    feeds: Feeds
+
+    @property
+    def emulated(self) -> bool:
+        """Whether rendering reads the state (a state that feeds nothing is stored only)."""
+        return self.feeds != Feeds.NOTHING
 
 
 _f = F2DW  # a float render state's default as its DWORD bits
 
 
-# (name, number, default DWORD, kind, emulated). Defaults are those of the D3DRENDERSTATETYPE reference
+# (name, number, default DWORD, kind, what it feeds: K key, R raster state, C render-state constants;
+# NONE: stored only, not emulated yet). Defaults are those of the D3DRENDERSTATETYPE reference
 # page; D3DRS_ZENABLE's default depends on EnableAutoDepthStencil and is fixed up at CreateDevice.
-_TABLE: tuple[tuple[str, int, int, Kind, bool], ...] = (
-    ("D3DRS_ZENABLE", 7, 1, Kind.ENUM, True),
-    ("D3DRS_FILLMODE", 8, 3, Kind.ENUM, True),
-    ("D3DRS_SHADEMODE", 9, 2, Kind.ENUM, True),
-    ("D3DRS_ZWRITEENABLE", 14, 1, Kind.BOOL, True),
-    ("D3DRS_ALPHATESTENABLE", 15, 0, Kind.BOOL, True),
-    ("D3DRS_LASTPIXEL", 16, 1, Kind.BOOL, False),
-    ("D3DRS_SRCBLEND", 19, 2, Kind.ENUM, True),
-    ("D3DRS_DESTBLEND", 20, 1, Kind.ENUM, True),
-    ("D3DRS_CULLMODE", 22, 3, Kind.ENUM, True),
-    ("D3DRS_ZFUNC", 23, 4, Kind.ENUM, True),
-    ("D3DRS_ALPHAREF", 24, 0, Kind.DWORD, True),
-    ("D3DRS_ALPHAFUNC", 25, 8, Kind.ENUM, True),
-    ("D3DRS_DITHERENABLE", 26, 0, Kind.BOOL, False),
-    ("D3DRS_ALPHABLENDENABLE", 27, 0, Kind.BOOL, True),
-    ("D3DRS_FOGENABLE", 28, 0, Kind.BOOL, True),
-    ("D3DRS_SPECULARENABLE", 29, 0, Kind.BOOL, True),
-    ("D3DRS_FOGCOLOR", 34, 0, Kind.COLOR, True),
-    ("D3DRS_FOGTABLEMODE", 35, 0, Kind.ENUM, True),
-    ("D3DRS_FOGSTART", 36, _f(0.0), Kind.FLOAT, True),
-    ("D3DRS_FOGEND", 37, _f(1.0), Kind.FLOAT, True),
-    ("D3DRS_FOGDENSITY", 38, _f(1.0), Kind.FLOAT, True),
-    ("D3DRS_RANGEFOGENABLE", 48, 0, Kind.BOOL, True),
-    ("D3DRS_STENCILENABLE", 52, 0, Kind.BOOL, False),
-    ("D3DRS_STENCILFAIL", 53, 1, Kind.ENUM, False),
-    ("D3DRS_STENCILZFAIL", 54, 1, Kind.ENUM, False),
-    ("D3DRS_STENCILPASS", 55, 1, Kind.ENUM, False),
-    ("D3DRS_STENCILFUNC", 56, 8, Kind.ENUM, False),
-    ("D3DRS_STENCILREF", 57, 0, Kind.DWORD, False),
-    ("D3DRS_STENCILMASK", 58, 0xFFFFFFFF, Kind.DWORD, False),
-    ("D3DRS_STENCILWRITEMASK", 59, 0xFFFFFFFF, Kind.DWORD, False),
-    ("D3DRS_TEXTUREFACTOR", 60, 0xFFFFFFFF, Kind.COLOR, False),
-    *((f"D3DRS_WRAP{i}", 128 + i, 0, Kind.DWORD, False) for i in range(8)),
-    ("D3DRS_CLIPPING", 136, 1, Kind.BOOL, False),
-    ("D3DRS_LIGHTING", 137, 1, Kind.BOOL, True),
-    ("D3DRS_AMBIENT", 139, 0, Kind.COLOR, True),
-    ("D3DRS_FOGVERTEXMODE", 140, 0, Kind.ENUM, True),
-    ("D3DRS_COLORVERTEX", 141, 1, Kind.BOOL, True),
-    ("D3DRS_LOCALVIEWER", 142, 1, Kind.BOOL, True),
-    ("D3DRS_NORMALIZENORMALS", 143, 0, Kind.BOOL, True),
-    ("D3DRS_DIFFUSEMATERIALSOURCE", 145, 1, Kind.ENUM, True),
-    ("D3DRS_SPECULARMATERIALSOURCE", 146, 2, Kind.ENUM, True),
-    ("D3DRS_AMBIENTMATERIALSOURCE", 147, 0, Kind.ENUM, True),
-    ("D3DRS_EMISSIVEMATERIALSOURCE", 148, 0, Kind.ENUM, True),
-    ("D3DRS_VERTEXBLEND", 151, 0, Kind.ENUM, False),
-    ("D3DRS_CLIPPLANEENABLE", 152, 0, Kind.DWORD, False),
-    ("D3DRS_POINTSIZE", 154, _f(1.0), Kind.FLOAT, False),
-    ("D3DRS_POINTSIZE_MIN", 155, _f(1.0), Kind.FLOAT, False),
-    ("D3DRS_POINTSPRITEENABLE", 156, 0, Kind.BOOL, False),
-    ("D3DRS_POINTSCALEENABLE", 157, 0, Kind.BOOL, False),
-    ("D3DRS_POINTSCALE_A", 158, _f(1.0), Kind.FLOAT, False),
-    ("D3DRS_POINTSCALE_B", 159, _f(0.0), Kind.FLOAT, False),
-    ("D3DRS_POINTSCALE_C", 160, _f(0.0), Kind.FLOAT, False),
-    ("D3DRS_MULTISAMPLEANTIALIAS", 161, 1, Kind.BOOL, False),
-    ("D3DRS_MULTISAMPLEMASK", 162, 0xFFFFFFFF, Kind.DWORD, False),
-    ("D3DRS_PATCHEDGESTYLE", 163, 0, Kind.ENUM, False),
-    ("D3DRS_DEBUGMONITORTOKEN", 165, 0, Kind.ENUM, False),
-    ("D3DRS_POINTSIZE_MAX", 166, _f(64.0), Kind.FLOAT, False),
-    ("D3DRS_INDEXEDVERTEXBLENDENABLE", 167, 0, Kind.BOOL, False),
-    ("D3DRS_COLORWRITEENABLE", 168, 0xF, Kind.DWORD, True),
-    ("D3DRS_TWEENFACTOR", 170, _f(0.0), Kind.FLOAT, False),
-    ("D3DRS_BLENDOP", 171, 1, Kind.ENUM, True),
-    ("D3DRS_POSITIONDEGREE", 172, 3, Kind.ENUM, False),
-    ("D3DRS_NORMALDEGREE", 173, 1, Kind.ENUM, False),
-    ("D3DRS_SCISSORTESTENABLE", 174, 0, Kind.BOOL, False),
-    ("D3DRS_SLOPESCALEDEPTHBIAS", 175, _f(0.0), Kind.FLOAT, False),
-    ("D3DRS_ANTIALIASEDLINEENABLE", 176, 0, Kind.BOOL, False),
-    ("D3DRS_MINTESSELLATIONLEVEL", 178, _f(1.0), Kind.FLOAT, False),
-    ("D3DRS_MAXTESSELLATIONLEVEL", 179, _f(1.0), Kind.FLOAT, False),
-    ("D3DRS_ADAPTIVETESS_X", 180, _f(0.0), Kind.FLOAT, False),
-    ("D3DRS_ADAPTIVETESS_Y", 181, _f(0.0), Kind.FLOAT, False),
-    ("D3DRS_ADAPTIVETESS_Z", 182, _f(1.0), Kind.FLOAT, False),
-    ("D3DRS_ADAPTIVETESS_W", 183, _f(0.0), Kind.FLOAT, False),
-    ("D3DRS_ENABLEADAPTIVETESSELLATION", 184, 0, Kind.BOOL, False),
-    ("D3DRS_TWOSIDEDSTENCILMODE", 185, 0, Kind.BOOL, False),
-    ("D3DRS_CCW_STENCILFAIL", 186, 1, Kind.ENUM, False),
-    ("D3DRS_CCW_STENCILZFAIL", 187, 1, Kind.ENUM, False),
-    ("D3DRS_CCW_STENCILPASS", 188, 1, Kind.ENUM, False),
-    ("D3DRS_CCW_STENCILFUNC", 189, 8, Kind.ENUM, False),
-    ("D3DRS_COLORWRITEENABLE1", 190, 0xF, Kind.DWORD, False),
-    ("D3DRS_COLORWRITEENABLE2", 191, 0xF, Kind.DWORD, False),
-    ("D3DRS_COLORWRITEENABLE3", 192, 0xF, Kind.DWORD, False),
-    ("D3DRS_BLENDFACTOR", 193, 0xFFFFFFFF, Kind.COLOR, True),
-    ("D3DRS_SRGBWRITEENABLE", 194, 0, Kind.BOOL, False),
-    ("D3DRS_DEPTHBIAS", 195, _f(0.0), Kind.FLOAT, False),
-    *((f"D3DRS_WRAP{i}", 198 + i - 8, 0, Kind.DWORD, False) for i in range(8, 16)),
-    ("D3DRS_SEPARATEALPHABLENDENABLE", 206, 0, Kind.BOOL, True),
-    ("D3DRS_SRCBLENDALPHA", 207, 2, Kind.ENUM, True),
-    ("D3DRS_DESTBLENDALPHA", 208, 1, Kind.ENUM, True),
-    ("D3DRS_BLENDOPALPHA", 209, 1, Kind.ENUM, True),
+_TABLE: tuple[tuple[str, int, int, Kind, Feeds], ...] = (
+    ("D3DRS_ZENABLE", 7, 1, Kind.ENUM, R),
+    ("D3DRS_FILLMODE", 8, 3, Kind.ENUM, R),
+    ("D3DRS_SHADEMODE", 9, 2, Kind.ENUM, K),
+    ("D3DRS_ZWRITEENABLE", 14, 1, Kind.BOOL, R),
+    ("D3DRS_ALPHATESTENABLE", 15, 0, Kind.BOOL, K),
+    ("D3DRS_LASTPIXEL", 16, 1, Kind.BOOL, NONE),
+    ("D3DRS_SRCBLEND", 19, 2, Kind.ENUM, R),
+    ("D3DRS_DESTBLEND", 20, 1, Kind.ENUM, R),
+    ("D3DRS_CULLMODE", 22, 3, Kind.ENUM, R),
+    ("D3DRS_ZFUNC", 23, 4, Kind.ENUM, R),
+    ("D3DRS_ALPHAREF", 24, 0, Kind.DWORD, C),
+    ("D3DRS_ALPHAFUNC", 25, 8, Kind.ENUM, K | C),
+    ("D3DRS_DITHERENABLE", 26, 0, Kind.BOOL, NONE),
+    ("D3DRS_ALPHABLENDENABLE", 27, 0, Kind.BOOL, R),
+    ("D3DRS_FOGENABLE", 28, 0, Kind.BOOL, K),
+    ("D3DRS_SPECULARENABLE", 29, 0, Kind.BOOL, K),
+    ("D3DRS_FOGCOLOR", 34, 0, Kind.COLOR, C),
+    ("D3DRS_FOGTABLEMODE", 35, 0, Kind.ENUM, K),
+    ("D3DRS_FOGSTART", 36, _f(0.0), Kind.FLOAT, C),
+    ("D3DRS_FOGEND", 37, _f(1.0), Kind.FLOAT, C),
+    ("D3DRS_FOGDENSITY", 38, _f(1.0), Kind.FLOAT, C),
+    ("D3DRS_RANGEFOGENABLE", 48, 0, Kind.BOOL, K),
+    ("D3DRS_STENCILENABLE", 52, 0, Kind.BOOL, NONE),
+    ("D3DRS_STENCILFAIL", 53, 1, Kind.ENUM, NONE),
+    ("D3DRS_STENCILZFAIL", 54, 1, Kind.ENUM, NONE),
+    ("D3DRS_STENCILPASS", 55, 1, Kind.ENUM, NONE),
+    ("D3DRS_STENCILFUNC", 56, 8, Kind.ENUM, NONE),
+    ("D3DRS_STENCILREF", 57, 0, Kind.DWORD, NONE),
+    ("D3DRS_STENCILMASK", 58, 0xFFFFFFFF, Kind.DWORD, NONE),
+    ("D3DRS_STENCILWRITEMASK", 59, 0xFFFFFFFF, Kind.DWORD, NONE),
+    ("D3DRS_TEXTUREFACTOR", 60, 0xFFFFFFFF, Kind.COLOR, NONE),
+    *((f"D3DRS_WRAP{i}", 128 + i, 0, Kind.DWORD, NONE) for i in range(8)),
+    ("D3DRS_CLIPPING", 136, 1, Kind.BOOL, NONE),
+    ("D3DRS_LIGHTING", 137, 1, Kind.BOOL, K),
+    ("D3DRS_AMBIENT", 139, 0, Kind.COLOR, C),
+    ("D3DRS_FOGVERTEXMODE", 140, 0, Kind.ENUM, K),
+    ("D3DRS_COLORVERTEX", 141, 1, Kind.BOOL, K),
+    ("D3DRS_LOCALVIEWER", 142, 1, Kind.BOOL, K),
+    ("D3DRS_NORMALIZENORMALS", 143, 0, Kind.BOOL, K),
+    ("D3DRS_DIFFUSEMATERIALSOURCE", 145, 1, Kind.ENUM, K),
+    ("D3DRS_SPECULARMATERIALSOURCE", 146, 2, Kind.ENUM, K),
+    ("D3DRS_AMBIENTMATERIALSOURCE", 147, 0, Kind.ENUM, K),
+    ("D3DRS_EMISSIVEMATERIALSOURCE", 148, 0, Kind.ENUM, K),
+    ("D3DRS_VERTEXBLEND", 151, 0, Kind.ENUM, NONE),
+    ("D3DRS_CLIPPLANEENABLE", 152, 0, Kind.DWORD, NONE),
+    ("D3DRS_POINTSIZE", 154, _f(1.0), Kind.FLOAT, NONE),
+    ("D3DRS_POINTSIZE_MIN", 155, _f(1.0), Kind.FLOAT, NONE),
+    ("D3DRS_POINTSPRITEENABLE", 156, 0, Kind.BOOL, NONE),
+    ("D3DRS_POINTSCALEENABLE", 157, 0, Kind.BOOL, NONE),
+    ("D3DRS_POINTSCALE_A", 158, _f(1.0), Kind.FLOAT, NONE),
+    ("D3DRS_POINTSCALE_B", 159, _f(0.0), Kind.FLOAT, NONE),
+    ("D3DRS_POINTSCALE_C", 160, _f(0.0), Kind.FLOAT, NONE),
+    ("D3DRS_MULTISAMPLEANTIALIAS", 161, 1, Kind.BOOL, NONE),
+    ("D3DRS_MULTISAMPLEMASK", 162, 0xFFFFFFFF, Kind.DWORD, NONE),
+    ("D3DRS_PATCHEDGESTYLE", 163, 0, Kind.ENUM, NONE),
+    ("D3DRS_DEBUGMONITORTOKEN", 165, 0, Kind.ENUM, NONE),
+    ("D3DRS_POINTSIZE_MAX", 166, _f(64.0), Kind.FLOAT, NONE),
+    ("D3DRS_INDEXEDVERTEXBLENDENABLE", 167, 0, Kind.BOOL, NONE),
+    ("D3DRS_COLORWRITEENABLE", 168, 0xF, Kind.DWORD, R),
+    ("D3DRS_TWEENFACTOR", 170, _f(0.0), Kind.FLOAT, NONE),
+    ("D3DRS_BLENDOP", 171, 1, Kind.ENUM, R),
+    ("D3DRS_POSITIONDEGREE", 172, 3, Kind.ENUM, NONE),
+    ("D3DRS_NORMALDEGREE", 173, 1, Kind.ENUM, NONE),
+    ("D3DRS_SCISSORTESTENABLE", 174, 0, Kind.BOOL, NONE),
+    ("D3DRS_SLOPESCALEDEPTHBIAS", 175, _f(0.0), Kind.FLOAT, NONE),
+    ("D3DRS_ANTIALIASEDLINEENABLE", 176, 0, Kind.BOOL, NONE),
+    ("D3DRS_MINTESSELLATIONLEVEL", 178, _f(1.0), Kind.FLOAT, NONE),
+    ("D3DRS_MAXTESSELLATIONLEVEL", 179, _f(1.0), Kind.FLOAT, NONE),
+    ("D3DRS_ADAPTIVETESS_X", 180, _f(0.0), Kind.FLOAT, NONE),
+    ("D3DRS_ADAPTIVETESS_Y", 181, _f(0.0), Kind.FLOAT, NONE),
+    ("D3DRS_ADAPTIVETESS_Z", 182, _f(1.0), Kind.FLOAT, NONE),
+    ("D3DRS_ADAPTIVETESS_W", 183, _f(0.0), Kind.FLOAT, NONE),
+    ("D3DRS_ENABLEADAPTIVETESSELLATION", 184, 0, Kind.BOOL, NONE),
+    ("D3DRS_TWOSIDEDSTENCILMODE", 185, 0, Kind.BOOL, NONE),
+    ("D3DRS_CCW_STENCILFAIL", 186, 1, Kind.ENUM, NONE),
+    ("D3DRS_CCW_STENCILZFAIL", 187, 1, Kind.ENUM, NONE),
+    ("D3DRS_CCW_STENCILPASS", 188, 1, Kind.ENUM, NONE),
+    ("D3DRS_CCW_STENCILFUNC", 189, 8, Kind.ENUM, NONE),
+    ("D3DRS_COLORWRITEENABLE1", 190, 0xF, Kind.DWORD, NONE),
+    ("D3DRS_COLORWRITEENABLE2", 191, 0xF, Kind.DWORD, NONE),
+    ("D3DRS_COLORWRITEENABLE3", 192, 0xF, Kind.DWORD, NONE),
+    ("D3DRS_BLENDFACTOR", 193, 0xFFFFFFFF, Kind.COLOR, R),
+    ("D3DRS_SRGBWRITEENABLE", 194, 0, Kind.BOOL, NONE),
+    ("D3DRS_DEPTHBIAS", 195, _f(0.0), Kind.FLOAT, NONE),
+    *((f"D3DRS_WRAP{i}", 198 + i - 8, 0, Kind.DWORD, NONE) for i in range(8, 16)),
+    ("D3DRS_SEPARATEALPHABLENDENABLE", 206, 0, Kind.BOOL, R),
+    ("D3DRS_SRCBLENDALPHA", 207, 2, Kind.ENUM, R),
+    ("D3DRS_DESTBLENDALPHA", 208, 1, Kind.ENUM, R),
+    ("D3DRS_BLENDOPALPHA", 209, 1, Kind.ENUM, R),
 )
 
 RENDER_STATES: dict[int, RenderStateInfo] = {
-    number: RenderStateInfo(number, name, default, kind, emulated)
-    for name, number, default, kind, emulated in _TABLE
+    number: RenderStateInfo(number, name, default, kind, feeds)
+    for name, number, default, kind, feeds in _TABLE
 }
 
 
@@ -160,7 +187,7 @@ def default_light() -> D3DLIGHT9:
     # D3D9: a white directional light along +z, diffuse alpha 0 (D3D9 LightEnable reference page; DXVK
     # and Wine install the same light; the oracle's default_light scene shows it lighting).
     light = D3DLIGHT9()
-    light.Type = 3
+    light.Type = D3DLIGHT_DIRECTIONAL
     light.Diffuse.r = light.Diffuse.g = light.Diffuse.b = 1.0
     light.Direction.z = 1.0
     return light
@@ -168,11 +195,17 @@ def default_light() -> D3DLIGHT9:
 
 MAX_ACTIVE_LIGHTS = 8
 IDENTITY = np.eye(4, dtype=np.float64)
-CHANGE_GROUPS = ("rs", "world", "view", "projection", "material", "lights", "viewport", "fvf", "other")
-TRANSFORM_GROUPS = {256: "world", 2: "view", 3: "projection"}
-TS_VIEW = 2
-TS_PROJECTION = 3
-TS_WORLD = 256
+# What the device state other than render states feeds. World and view make the transforms; the view
+# also moves the lights into view space; the projection decides z or w table fog (the key).
+TRANSFORM_FEEDS: dict[int, Feeds] = {
+    D3DTS_WORLD: Feeds.TRANSFORMS,
+    D3DTS_VIEW: Feeds.TRANSFORMS | Feeds.LIGHTS,
+    D3DTS_PROJECTION: Feeds.TRANSFORMS | Feeds.KEY,
+}
+MATERIAL_FEEDS = Feeds.MATERIAL
+LIGHT_FEEDS = Feeds.KEY | Feeds.LIGHTS
+VIEWPORT_FEEDS = Feeds.VIEWPORT | Feeds.RASTER
+FVF_FEEDS = Feeds.KEY
 
 
 @dataclass
@@ -192,14 +225,19 @@ class DeviceState:
     light_slots: list[int | None] = field(default_factory=lambda: [None] * MAX_ACTIVE_LIGHTS)
     viewport: D3DVIEWPORT9 = field(default_factory=D3DVIEWPORT9)
     fvf: int = 0
-    # Bumped on every change that can alter what a draw computes, so prepared constants can be cached;
-    # ``versions`` counts per group ("rs", "world", "view", "projection", "material", "lights",
-    # "viewport", "fvf", "other") so a draw recomputes only the groups that changed.
+    # ``version`` counts every change; ``versions`` counts, per Feeds member, the changes that feed it,
+    # so a draw recomputes only what changed (the key, the raster state, each constants part).
     version: int = 0
-    versions: dict[str, int] = field(default_factory=lambda: dict.fromkeys(CHANGE_GROUPS, 0))
+    versions: dict[Feeds, int] = field(default_factory=lambda: dict.fromkeys(Feeds, 0))
 
     def __post_init__(self) -> None:
         self.viewport = D3DVIEWPORT9(X=0, Y=0, Width=self.width, Height=self.height, MinZ=0.0, MaxZ=1.0)
+
+    def changed(self, feeds: Feeds) -> None:
+        """Counts a change of state that feeds ``feeds``."""
+        self.version += 1
+        for member in _MEMBERS[feeds]:
+            self.versions[member] += 1
 
     def rs(self, number: int) -> int:
         return self.render_states[number]
@@ -238,3 +276,9 @@ class DeviceState:
 
     def snapshot(self) -> DeviceState:
         return copy.deepcopy(self)
+
+
+# the single members of every combination, so that changed() loops over a tuple
+_MEMBERS: dict[Feeds, tuple[Feeds, ...]] = {
+    Feeds(value): tuple(m for m in Feeds if m and m & value) for value in range(2 ** len(Feeds))
+}

@@ -2,11 +2,44 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
-from d3d9emu.constants import D3DRENDERSTATETYPE
+import pytest
+
+from d3d9emu.constants import (
+    D3DBLEND_INVSRCALPHA,
+    D3DBLEND_SRCALPHA,
+    D3DBLENDOP_SUBTRACT,
+    D3DCMP_GREATER,
+    D3DFOG_LINEAR,
+    D3DFVF_DIFFUSE,
+    D3DFVF_NORMAL,
+    D3DFVF_SPECULAR,
+    D3DFVF_XYZ,
+    D3DLIGHT_DIRECTIONAL,
+    D3DLIGHT_POINT,
+    D3DLIGHT_SPOT,
+    D3DRENDERSTATETYPE,
+    D3DRS_ALPHAFUNC,
+    D3DRS_ALPHATESTENABLE,
+    D3DRS_BLENDOPALPHA,
+    D3DRS_DESTBLENDALPHA,
+    D3DRS_FOGENABLE,
+    D3DRS_FOGVERTEXMODE,
+    D3DRS_SEPARATEALPHABLENDENABLE,
+    D3DRS_SPECULARENABLE,
+    D3DRS_SRCBLENDALPHA,
+    F2DW,
+    TRUE,
+)
+from d3d9emu.ffp.constants import FFConstants, prepare_constants
+from d3d9emu.ffp.drawcall import RasterState
+from d3d9emu.ffp.key import ShaderKey, shader_key
+from d3d9emu.fvf import decode_fvf
 from d3d9emu.lab.render_state_doc import coverage_markdown
-from d3d9emu.state import RENDER_STATES
+from d3d9emu.state import RENDER_STATES, DeviceState, Feeds
+from d3d9emu.structs import D3DLIGHT9
 
 
 def test_every_render_state_has_a_row_with_its_name() -> None:
@@ -19,3 +52,64 @@ def test_coverage_page_is_current() -> None:
     page = Path(__file__).resolve().parent.parent / "docs" / "render_states.md"
     expected = coverage_markdown()
     assert page.read_text(encoding="utf-8") == expected, "run: python -m d3d9emu.lab.render_state_doc"
+
+
+# --- what each render state feeds -----------------------------------------------------------------
+def _lit_fogged_state() -> DeviceState:
+    """A state in which every emulated render state matters: lit, specular, fogged, alpha-tested."""
+    state = DeviceState(16, 16)
+    rs = state.render_states
+    rs[D3DRS_SPECULARENABLE] = TRUE
+    rs[D3DRS_FOGENABLE] = TRUE
+    rs[D3DRS_FOGVERTEXMODE] = D3DFOG_LINEAR
+    rs[D3DRS_ALPHATESTENABLE] = TRUE
+    rs[D3DRS_ALPHAFUNC] = D3DCMP_GREATER
+    rs[D3DRS_SEPARATEALPHABLENDENABLE] = TRUE
+    rs[D3DRS_SRCBLENDALPHA] = D3DBLEND_SRCALPHA
+    rs[D3DRS_DESTBLENDALPHA] = D3DBLEND_INVSRCALPHA
+    rs[D3DRS_BLENDOPALPHA] = D3DBLENDOP_SUBTRACT
+    for index, light_type in enumerate((D3DLIGHT_POINT, D3DLIGHT_SPOT, D3DLIGHT_DIRECTIONAL)):
+        light = D3DLIGHT9(Type=light_type, Range=10.0, Attenuation0=1.0, Theta=0.5, Phi=1.0, Falloff=1.0)
+        light.Direction.z = 1.0
+        state.lights[index] = light
+        state.enable_light(index, True)
+    return state
+
+
+def _prepared(state: DeviceState, key: ShaderKey | None) -> tuple[ShaderKey, FFConstants, RasterState]:
+    """The key of ``state``, and its constants prepared for ``key`` (for the state's own key if None):
+    constants that differ only because the key differs are the key's doing, which the cache stamps hold."""
+    own_key = shader_key(state, decode_fvf(LIT_FVF))
+    return own_key, prepare_constants(state, key or own_key), RasterState.from_state(state)
+
+
+def _constants_bytes(constants: FFConstants) -> bytes:
+    return repr(dataclasses.replace(constants, parts=())).encode()
+
+
+LIT_FVF = D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_DIFFUSE | D3DFVF_SPECULAR
+TRIAL_VALUES = (0, 1, 2, 3, 4, 5, 6, 7, 8, 15, 0x80FF4020, F2DW(0.25), F2DW(3.0))
+
+
+@pytest.mark.parametrize("number", sorted(RENDER_STATES), ids=lambda n: RENDER_STATES[n].name)
+def test_a_render_state_changes_only_what_the_table_says_it_feeds(number: int) -> None:
+    """The Feeds column decides which prepared things a SetRenderState recomputes: a state that changed
+    the key (or the constants, or the raster state) without saying so would leave a stale cache."""
+    info = RENDER_STATES[number]
+    base = _lit_fogged_state()
+    key, constants, raster = _prepared(base, None)
+    seen = Feeds.NOTHING
+    for value in TRIAL_VALUES:
+        state = _lit_fogged_state()
+        state.render_states[number] = value
+        other_key, other_constants, other_raster = _prepared(state, key)
+        seen |= Feeds.KEY if other_key != key else Feeds.NOTHING
+        seen |= (
+            Feeds.RENDER_STATE_CONSTANTS
+            if _constants_bytes(other_constants) != _constants_bytes(constants)
+            else Feeds.NOTHING
+        )
+        seen |= Feeds.RASTER if other_raster != raster else Feeds.NOTHING
+    assert seen & ~info.feeds == Feeds.NOTHING, f"{info.name} also feeds {seen & ~info.feeds!r}"
+    if info.emulated:
+        assert seen != Feeds.NOTHING, f"{info.name} is marked emulated but changes nothing a draw prepares"

@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from ..state import DeviceState, decode_color
+from ..state import DeviceState, Feeds, decode_color
 from ..structs import D3DCOLORVALUE, D3DLIGHT9
 from .key import LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT, ShaderKey
 
@@ -221,14 +221,16 @@ class ConstantsCache:
         v = state.versions
         transforms = self._part(
             "transforms",
-            (v["world"], v["view"], v["projection"], key.has_normal),
+            (v[Feeds.TRANSFORMS], key.has_normal),
             lambda: _transform_part(state, key.has_normal),
         )
-        viewport = self._part("viewport", (v["viewport"],), lambda: _viewport_part(state))
-        material = self._part("material", (v["material"],), lambda: _material_part(state))
-        render_states = self._part("rs", (v["rs"],), lambda: _render_state_part(state))
+        viewport = self._part("viewport", (v[Feeds.VIEWPORT],), lambda: _viewport_part(state))
+        material = self._part("material", (v[Feeds.MATERIAL],), lambda: _material_part(state))
+        render_states = self._part(
+            "rs", (v[Feeds.RENDER_STATE_CONSTANTS],), lambda: _render_state_part(state)
+        )
         lights = self._part(
-            "lights", (v["lights"], v["view"], key.lighting), lambda: _light_part(state, key.lighting)
+            "lights", (v[Feeds.LIGHTS], key.lighting), lambda: _light_part(state, key.lighting)
         )
         return FFConstants(
             **transforms,

@@ -7,7 +7,9 @@ from __future__ import annotations
 
 import sys
 
-from ..state import RENDER_STATES, Kind, dword_to_float
+from ..state import RENDER_STATES, Feeds, Kind, dword_to_float
+
+FEED_NAMES = {Feeds.KEY: "shader key", Feeds.RENDER_STATE_CONSTANTS: "constants", Feeds.RASTER: "raster state"}
 
 
 def _default(value: int, kind: Kind) -> str:
@@ -33,11 +35,15 @@ def coverage_markdown() -> str:
         "(`d3d9emu.EmulatorWarning`). `D3DRS_ZENABLE`'s default is TRUE only with an automatic depth "
         "stencil.",
         "",
+        "A state feeds the shader key (it changes the generated code), the constants (uniforms) or the",
+        "raster state; a draw recomputes only what the states changed since the last draw feed.",
+        "",
         "| number | state | default | decoded as | rendering |",
         "| ---: | --- | --- | --- | --- |",
     ]
     for info in rows:
-        status = "emulated" if info.emulated else "stored only"
+        fed = [name for feed, name in FEED_NAMES.items() if feed in info.feeds]
+        status = "emulated: " + ", ".join(fed) if info.emulated else "stored only"
         lines.append(
             f"| {info.number} | `{info.name}` | {_default(info.default, info.kind)} | {info.kind.value} "
             f"| {status} |"
