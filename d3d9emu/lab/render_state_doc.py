@@ -9,7 +9,11 @@ import sys
 
 from ..state import RENDER_STATES, Feeds, Kind, dword_to_float
 
-FEED_NAMES = {Feeds.KEY: "shader key", Feeds.RENDER_STATE_CONSTANTS: "constants", Feeds.RASTER: "raster state"}
+FEED_NAMES = {
+    Feeds.KEY: "shader key",
+    Feeds.RENDER_STATE_CONSTANTS: "constants",
+    Feeds.RASTER: "raster state",
+}
 
 
 def _default(value: int, kind: Kind) -> str:
