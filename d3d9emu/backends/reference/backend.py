@@ -24,8 +24,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...color import d3dcolor_to_floats
 from ...ffp.drawcall import DrawCall
-from .output import ReferenceTarget, merge, quantize_depth
+from .output import ReferenceTarget, merge, quantize_depth, to_unorm8
 from .pixel import alpha_passes, shade, used_columns, viewport_depth
 from .primitives import assemble
 from .raster import Scissor
@@ -72,10 +73,7 @@ class ReferenceBackend:
         color: int | None,
         z: float | None,
     ) -> None:
-        rgba = None
-        if color is not None:
-            c = color & 0xFFFFFFFF
-            rgba = np.array([(c >> 16) & 255, (c >> 8) & 255, c & 255, (c >> 24) & 255], dtype=np.uint8)
+        rgba = None if color is None else to_unorm8(d3dcolor_to_floats(color))
         for x1, y1, x2, y2 in rects:
             x1, y1 = max(x1, 0), max(y1, 0)
             x2, y2 = min(x2, target.width), min(y2, target.height)

@@ -7,18 +7,35 @@ gives exactly the result of processing the fragments one by one.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
+from ...color import d3dcolor_to_floats
+from ...constants import (
+    D3DBLEND_BLENDFACTOR,
+    D3DBLEND_BOTHINVSRCALPHA,
+    D3DBLEND_BOTHSRCALPHA,
+    D3DBLEND_DESTALPHA,
+    D3DBLEND_DESTCOLOR,
+    D3DBLEND_INVBLENDFACTOR,
+    D3DBLEND_INVDESTALPHA,
+    D3DBLEND_INVDESTCOLOR,
+    D3DBLEND_INVSRCALPHA,
+    D3DBLEND_INVSRCCOLOR,
+    D3DBLEND_ONE,
+    D3DBLEND_SRCALPHA,
+    D3DBLEND_SRCALPHASAT,
+    D3DBLEND_SRCCOLOR,
+    D3DBLEND_ZERO,
+    D3DBLENDOP_MAX,
+    D3DBLENDOP_MIN,
+    D3DBLENDOP_REVSUBTRACT,
+    D3DBLENDOP_SUBTRACT,
+)
 from ...ffp.drawcall import RasterState
 from .raster import compare
-
-BLEND_ZERO, BLEND_ONE, BLEND_SRCCOLOR, BLEND_INVSRCCOLOR = 1, 2, 3, 4
-BLEND_SRCALPHA, BLEND_INVSRCALPHA, BLEND_DESTALPHA, BLEND_INVDESTALPHA = 5, 6, 7, 8
-BLEND_DESTCOLOR, BLEND_INVDESTCOLOR, BLEND_SRCALPHASAT = 9, 10, 11
-BLEND_BOTHSRCALPHA, BLEND_BOTHINVSRCALPHA, BLEND_BLENDFACTOR, BLEND_INVBLENDFACTOR = 12, 13, 14, 15
-OP_ADD, OP_SUBTRACT, OP_REVSUBTRACT, OP_MIN, OP_MAX = 1, 2, 3, 4, 5
 
 
 @dataclass
@@ -57,48 +74,42 @@ def to_unorm8(values: np.ndarray) -> np.ndarray:
     return np.floor(np.clip(values, 0.0, 1.0) * 255.0 + 0.5).astype(np.uint8)
 
 
-def _argb(color: int) -> np.ndarray:
-    c = color & 0xFFFFFFFF
-    return np.array([(c >> 16) & 255, (c >> 8) & 255, c & 255, (c >> 24) & 255], dtype=np.float64) / 255.0
+def _source_alpha_saturated(src: np.ndarray, dst: np.ndarray, constant: np.ndarray) -> np.ndarray:
+    f = np.minimum(src[:, 3:4], 1.0 - dst[:, 3:4])
+    return np.concatenate([np.broadcast_to(f, (src.shape[0], 3)), np.ones((src.shape[0], 1))], axis=1)
+
+
+Factor = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]
+# D3DBLEND: the factor (F, 4) of the source colour src, the destination dst and the BLENDFACTOR constant.
+BLEND_FACTORS: dict[int, Factor] = {
+    D3DBLEND_ZERO: lambda src, dst, constant: np.zeros_like(src),
+    D3DBLEND_ONE: lambda src, dst, constant: np.ones_like(src),
+    D3DBLEND_SRCCOLOR: lambda src, dst, constant: src,
+    D3DBLEND_INVSRCCOLOR: lambda src, dst, constant: 1.0 - src,
+    D3DBLEND_SRCALPHA: lambda src, dst, constant: np.broadcast_to(src[:, 3:4], src.shape),
+    D3DBLEND_INVSRCALPHA: lambda src, dst, constant: np.broadcast_to(1.0 - src[:, 3:4], src.shape),
+    D3DBLEND_DESTALPHA: lambda src, dst, constant: np.broadcast_to(dst[:, 3:4], src.shape),
+    D3DBLEND_INVDESTALPHA: lambda src, dst, constant: np.broadcast_to(1.0 - dst[:, 3:4], src.shape),
+    D3DBLEND_DESTCOLOR: lambda src, dst, constant: dst,
+    D3DBLEND_INVDESTCOLOR: lambda src, dst, constant: 1.0 - dst,
+    D3DBLEND_SRCALPHASAT: _source_alpha_saturated,
+    D3DBLEND_BOTHSRCALPHA: lambda src, dst, constant: np.broadcast_to(src[:, 3:4], src.shape),
+    D3DBLEND_BOTHINVSRCALPHA: lambda src, dst, constant: np.broadcast_to(1.0 - src[:, 3:4], src.shape),
+    D3DBLEND_BLENDFACTOR: lambda src, dst, constant: np.broadcast_to(constant, src.shape),
+    D3DBLEND_INVBLENDFACTOR: lambda src, dst, constant: np.broadcast_to(1.0 - constant, src.shape),
+}
 
 
 def _factor(code: int, src: np.ndarray, dst: np.ndarray, constant: np.ndarray) -> np.ndarray:
-    one = np.ones_like(src)
-    sa = src[:, 3:4]
-    da = dst[:, 3:4]
-    if code == BLEND_ZERO:
-        return np.zeros_like(src)
-    if code == BLEND_SRCCOLOR:
-        return src
-    if code == BLEND_INVSRCCOLOR:
-        return one - src
-    if code in (BLEND_SRCALPHA, BLEND_BOTHSRCALPHA):
-        return np.broadcast_to(sa, src.shape)
-    if code in (BLEND_INVSRCALPHA, BLEND_BOTHINVSRCALPHA):
-        return np.broadcast_to(1.0 - sa, src.shape)
-    if code == BLEND_DESTALPHA:
-        return np.broadcast_to(da, src.shape)
-    if code == BLEND_INVDESTALPHA:
-        return np.broadcast_to(1.0 - da, src.shape)
-    if code == BLEND_DESTCOLOR:
-        return dst
-    if code == BLEND_INVDESTCOLOR:
-        return one - dst
-    if code == BLEND_SRCALPHASAT:
-        f = np.minimum(sa, 1.0 - da)
-        return np.concatenate([np.broadcast_to(f, (src.shape[0], 3)), one[:, 3:4]], axis=1)
-    if code == BLEND_BLENDFACTOR:
-        return np.broadcast_to(constant, src.shape)
-    if code == BLEND_INVBLENDFACTOR:
-        return np.broadcast_to(1.0 - constant, src.shape)
-    return one
+    """The blend factor ``code``; ONE for a code without a factor here (the dual-source ones)."""
+    return BLEND_FACTORS.get(code, BLEND_FACTORS[D3DBLEND_ONE])(src, dst, constant)
 
 
 def blend(raster: RasterState, src: np.ndarray, dst: np.ndarray) -> np.ndarray:
     """D3D9 alpha blending of (F, 4) source and destination colours in [0, 1]."""
     # D3D9: result = src * SRCBLEND op dest * DESTBLEND per channel, alpha by the *ALPHA states when
     # SEPARATEALPHABLENDENABLE (D3DBLEND, D3DBLENDOP reference pages); BLENDFACTOR is a D3DCOLOR.
-    constant = _argb(raster.blend_factor)
+    constant = d3dcolor_to_floats(raster.blend_factor)
     result = np.empty_like(src)
     for channels, s_code, d_code, op in (
         (slice(0, 3), raster.src_blend, raster.dest_blend, raster.blend_op),
@@ -106,24 +117,39 @@ def blend(raster: RasterState, src: np.ndarray, dst: np.ndarray) -> np.ndarray:
     ):
         # D3D9: BOTHSRCALPHA and BOTHINVSRCALPHA as SRCBLEND also set the destination factor to the
         # inverse (D3DBLEND reference page), whatever DESTBLEND says.
-        if s_code == BLEND_BOTHSRCALPHA:
-            d_code = BLEND_INVSRCALPHA
-        elif s_code == BLEND_BOTHINVSRCALPHA:
-            d_code = BLEND_SRCALPHA
+        if s_code == D3DBLEND_BOTHSRCALPHA:
+            d_code = D3DBLEND_INVSRCALPHA
+        elif s_code == D3DBLEND_BOTHINVSRCALPHA:
+            d_code = D3DBLEND_SRCALPHA
         s = src * _factor(s_code, src, dst, constant)
         d = dst * _factor(d_code, src, dst, constant)
-        if op == OP_SUBTRACT:
+        if op == D3DBLENDOP_SUBTRACT:
             value = s - d
-        elif op == OP_REVSUBTRACT:
+        elif op == D3DBLENDOP_REVSUBTRACT:
             value = d - s
-        elif op == OP_MIN:
+        elif op == D3DBLENDOP_MIN:
             value = np.minimum(src, dst)  # D3D9: MIN and MAX ignore the blend factors
-        elif op == OP_MAX:
+        elif op == D3DBLENDOP_MAX:
             value = np.maximum(src, dst)
         else:
             value = s + d
         result[:, channels] = value[:, channels]
     return np.clip(result, 0.0, 1.0)
+
+
+def _layers(pixel: np.ndarray) -> list[np.ndarray]:
+    """Indices of the fragments at flat pixel indices ``pixel`` (in draw order), by layer: layer k holds
+    every pixel's k-th fragment, so a layer touches a pixel at most once."""
+    order = np.argsort(pixel, kind="stable")
+    sorted_pixel = pixel[order]
+    first = np.empty(pixel.size, dtype=bool)
+    first[0] = True
+    first[1:] = sorted_pixel[1:] != sorted_pixel[:-1]
+    starts = np.nonzero(first)[0]
+    rank = np.arange(pixel.size) - starts[np.cumsum(first) - 1]
+    by_rank = np.argsort(rank, kind="stable")
+    bounds = np.searchsorted(rank[by_rank], np.arange(int(rank.max()) + 2))
+    return [order[by_rank[bounds[k] : bounds[k + 1]]] for k in range(bounds.size - 1)]
 
 
 def merge(
@@ -137,41 +163,40 @@ def merge(
     """Writes fragments (flat pixel index, depth, RGBA in [0, 1], primitive id) given in draw order."""
     if pixel.size == 0:
         return
-    order = np.argsort(pixel, kind="stable")
-    pixel, depth, color, primitive = pixel[order], depth[order], color[order], primitive[order]
-    first = np.empty(pixel.size, dtype=bool)
-    first[0] = True
-    first[1:] = pixel[1:] != pixel[:-1]
-    starts = np.nonzero(first)[0]
-    rank = np.arange(pixel.size) - starts[np.cumsum(first) - 1]
-    by_rank = np.argsort(rank, kind="stable")
-    bounds = np.searchsorted(rank[by_rank], np.arange(int(rank.max()) + 2))
+    for layer in _layers(pixel):
+        _merge_layer(target, raster, pixel[layer], depth[layer], color[layer], primitive[layer])
 
+
+def _merge_layer(
+    target: ReferenceTarget,
+    raster: RasterState,
+    pixel: np.ndarray,
+    depth: np.ndarray,
+    color: np.ndarray,
+    primitive: np.ndarray,
+) -> None:
+    """Writes fragments of which no two share a pixel."""
     z_buffer = target.depth.reshape(-1)
+    # D3D9: the depth test runs after the alpha test and before blending; with ZENABLE FALSE there
+    # is neither test nor write, whatever ZWRITEENABLE says (D3DRS_ZENABLE, D3DRS_ZWRITEENABLE).
+    if raster.z_enable:
+        passed = compare(raster.z_func, depth, z_buffer[pixel])
+        pixel, depth, color, primitive = pixel[passed], depth[passed], color[passed], primitive[passed]
+        if raster.z_write:
+            z_buffer[pixel] = depth
+    if pixel.size == 0:
+        return
     rgba = target.color.reshape(-1, 4)
-    ids = target.primitive.reshape(-1)
+    src = np.clip(color, 0.0, 1.0)
+    if raster.blend:
+        src = blend(raster, src, rgba[pixel].astype(np.float64) / 255.0)
+    written = to_unorm8(src)
+    # D3D9: COLORWRITEENABLE bits 0..3 enable red, green, blue and alpha (D3DCOLORWRITEENABLE).
     mask = np.array([bool(raster.color_write & (1 << c)) for c in range(4)])
-    for k in range(bounds.size - 1):
-        layer = by_rank[bounds[k] : bounds[k + 1]]
-        p = pixel[layer]
-        # D3D9: the depth test runs after the alpha test and before blending; with ZENABLE FALSE there
-        # is neither test nor write, whatever ZWRITEENABLE says (D3DRS_ZENABLE, D3DRS_ZWRITEENABLE).
-        if raster.z_enable:
-            passed = compare(raster.z_func, depth[layer], z_buffer[p])
-            layer, p = layer[passed], p[passed]
-            if raster.z_write:
-                z_buffer[p] = depth[layer]
-        if layer.size == 0:
-            continue
-        src = np.clip(color[layer], 0.0, 1.0)
-        if raster.blend:
-            src = blend(raster, src, rgba[p].astype(np.float64) / 255.0)
-        written = to_unorm8(src)
-        # D3D9: COLORWRITEENABLE bits 0..3 enable red, green, blue and alpha (D3DCOLORWRITEENABLE).
-        if mask.all():
-            rgba[p] = written
-        elif mask.any():
-            current = rgba[p]
-            current[:, mask] = written[:, mask]
-            rgba[p] = current
-        ids[p] = primitive[layer]
+    if mask.all():
+        rgba[pixel] = written
+    elif mask.any():
+        current = rgba[pixel]
+        current[:, mask] = written[:, mask]
+        rgba[pixel] = current
+    target.primitive.reshape(-1)[pixel] = primitive

@@ -8,17 +8,25 @@ miss a pixel. Coverage is generated for many triangles at once from their boundi
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
 import numpy as np
 
+from ...constants import (
+    D3DCMP_EQUAL,
+    D3DCMP_GREATER,
+    D3DCMP_GREATEREQUAL,
+    D3DCMP_LESS,
+    D3DCMP_LESSEQUAL,
+    D3DCMP_NEVER,
+    D3DCMP_NOTEQUAL,
+    D3DCULL_CCW,
+    D3DCULL_CW,
+)
+
 SUBPIXEL = 256  # D3D10-class hardware and llvmpipe snap to 8 fractional bits
 CHUNK = 1 << 18  # candidate pixels per batch
-
-CULL_NONE, CULL_CW, CULL_CCW = 1, 2, 3
-CMP_NEVER, CMP_LESS, CMP_EQUAL, CMP_LESSEQUAL = 1, 2, 3, 4
-CMP_GREATER, CMP_NOTEQUAL, CMP_GREATEREQUAL, CMP_ALWAYS = 5, 6, 7, 8
 
 
 def to_screen(clip: np.ndarray, viewport: tuple[int, int, int, int]) -> tuple[np.ndarray, ...]:
@@ -46,9 +54,9 @@ def front_kept(area: np.ndarray, cull: int) -> np.ndarray:
     """Which triangles survive CULLMODE (degenerate ones never do)."""
     # D3D9: D3DCULL_CCW (the default) culls triangles whose vertices run counter-clockwise on screen,
     # D3DCULL_CW the clockwise ones (D3DCULL reference page; oracle culling scenes).
-    if cull == CULL_CCW:
+    if cull == D3DCULL_CCW:
         return area > 0
-    if cull == CULL_CW:
+    if cull == D3DCULL_CW:
         return area < 0
     return area != 0
 
@@ -207,20 +215,19 @@ def point_pixels(sx: np.ndarray, sy: np.ndarray, scissor: Scissor) -> tuple[np.n
     return index, px[index], py[index]
 
 
+COMPARISONS: dict[int, Callable[[np.ndarray, np.ndarray | float], np.ndarray]] = {
+    D3DCMP_LESS: np.less,
+    D3DCMP_EQUAL: np.equal,
+    D3DCMP_LESSEQUAL: np.less_equal,
+    D3DCMP_GREATER: np.greater,
+    D3DCMP_NOTEQUAL: np.not_equal,
+    D3DCMP_GREATEREQUAL: np.greater_equal,
+}
+
+
 def compare(func: int, value: np.ndarray, reference: np.ndarray | float) -> np.ndarray:
-    """D3DCMPFUNC ``value func reference``."""
-    if func == CMP_NEVER:
+    """D3DCMPFUNC ``value func reference``: NEVER passes nothing, ALWAYS (or an unknown func) all."""
+    if func == D3DCMP_NEVER:
         return np.zeros(np.shape(value), dtype=bool)
-    if func == CMP_LESS:
-        return value < reference
-    if func == CMP_EQUAL:
-        return value == reference
-    if func == CMP_LESSEQUAL:
-        return value <= reference
-    if func == CMP_GREATER:
-        return value > reference
-    if func == CMP_NOTEQUAL:
-        return value != reference
-    if func == CMP_GREATEREQUAL:
-        return value >= reference
-    return np.ones(np.shape(value), dtype=bool)
+    test = COMPARISONS.get(func)
+    return np.ones(np.shape(value), dtype=bool) if test is None else test(value, reference)

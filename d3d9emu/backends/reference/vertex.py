@@ -6,12 +6,14 @@ multiplied on the right by D3D's matrices (v * World * View * Projection).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from ...constants import D3DLIGHT_DIRECTIONAL, D3DLIGHT_SPOT
 from ...ffp.constants import FLT_MAX, FFConstants, LightConstants
-from ...ffp.key import Fog, FogSource, LightingTerm, ShaderKey, Source
+from ...ffp.key import LIGHT_GROUPS, Fog, FogSource, LightingTerm, ShaderKey, Source
 from ...fvf import PositionKind, VertexLayout
 
 
@@ -61,6 +63,16 @@ class LightShare:
 
 
 @dataclass
+class MaterialColors:
+    """The (N, 4) material colours of N points: the material's or a vertex colour (D3DMATERIALCOLORSOURCE)."""
+
+    emissive: np.ndarray
+    ambient: np.ndarray
+    diffuse: np.ndarray
+    specular: np.ndarray
+
+
+@dataclass
 class LightingBreakdown:
     """Filled by ``light_vertices`` when given one: colour0's rgb is the clamped sum of ``emissive``,
     ``global_ambient`` and every light's ``ambient`` and ``diffuse``; colour1's that of the ``specular``
@@ -70,26 +82,20 @@ class LightingBreakdown:
     emissive: np.ndarray | None = None  # (N, 3)
     global_ambient: np.ndarray | None = None  # (N, 3) ambient colour * Ga
 
-    def _finish(
-        self,
-        terms: LightingTerm,
-        global_ambient: np.ndarray,
-        colors: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None],
-    ) -> None:
-        """Applies the material colours (emissive, ambient, diffuse, specular or None) to the shares."""
-        emissive, ambient, diffuse, specular = colors
-        zero = np.zeros((emissive.shape[0], 3))
-        self.emissive = emissive[:, :3] if LightingTerm.EMISSIVE in terms else zero
+    def _finish(self, terms: LightingTerm, global_ambient: np.ndarray, colors: MaterialColors) -> None:
+        """Applies the material colours to the shares (already in ``lights``)."""
+        zero = np.zeros((colors.emissive.shape[0], 3))
+        self.emissive = colors.emissive[:, :3] if LightingTerm.EMISSIVE in terms else zero
         ambient_on = LightingTerm.AMBIENT in terms
-        self.global_ambient = ambient[:, :3] * global_ambient[None, :3] if ambient_on else zero
+        self.global_ambient = colors.ambient[:, :3] * global_ambient[None, :3] if ambient_on else zero
         for share in self.lights:
-            share.ambient = ambient[:, :3] * share.ambient_light if ambient_on else zero
+            share.ambient = colors.ambient[:, :3] * share.ambient_light if ambient_on else zero
             share.diffuse = zero
             if share.diffuse_light is not None and LightingTerm.DIFFUSE in terms:
-                share.diffuse = diffuse[:, :3] * share.diffuse_light
+                share.diffuse = colors.diffuse[:, :3] * share.diffuse_light
             share.specular = zero
-            if specular is not None and share.specular_light is not None and LightingTerm.SPECULAR in terms:
-                share.specular = specular[:, :3] * share.specular_light
+            if share.specular_light is not None and LightingTerm.SPECULAR in terms:
+                share.specular = colors.specular[:, :3] * share.specular_light
 
 
 def _floats(rows: np.ndarray, offset: int, count: int) -> np.ndarray:
@@ -144,6 +150,9 @@ def _unclamped(values: np.ndarray) -> np.ndarray:
     return values
 
 
+Clamp = Callable[[np.ndarray], np.ndarray]
+
+
 def finite32(values: np.ndarray) -> np.ndarray:
     """Values kept within the float32 range, as the GLSL's finite() keeps each light term."""
     return np.clip(values, -FLT_MAX, FLT_MAX)
@@ -188,6 +197,43 @@ def _material_color(
     return np.broadcast_to(material, diffuse.shape)
 
 
+def material_colors(
+    key: ShaderKey, constants: FFConstants, diffuse: np.ndarray, specular: np.ndarray
+) -> MaterialColors:
+    """The material colours of points with the (N, 4) vertex colours ``diffuse`` and ``specular``."""
+    return MaterialColors(
+        emissive=_material_color(key.emissive_source, constants.material_emissive, diffuse, specular),
+        ambient=_material_color(key.ambient_source, constants.material_ambient, diffuse, specular),
+        diffuse=_material_color(key.diffuse_source, constants.material_diffuse, diffuse, specular),
+        specular=_material_color(key.specular_source, constants.material_specular, diffuse, specular),
+    )
+
+
+def lights_in_order(constants: FFConstants) -> list[LightConstants]:
+    """The draw's lights by group in the order of ffp.key.LIGHT_GROUPS; a light's slot is its place here."""
+    return [light for group, _ in LIGHT_GROUPS for light in getattr(constants, group)]
+
+
+def eye_directions(key: ShaderKey, view_positions: np.ndarray) -> np.ndarray:
+    """(N, 3) unit vectors from the points towards the eye, for the specular half vector."""
+    if key.local_viewer:
+        return -safe_normalize_rows(view_positions)
+    # D3D9: without LOCALVIEWER the eye direction is (0, 0, -1) in view space (Wine's Windows-verified
+    # test_specular_lighting; the MS page's (0, 0, 1) is a sign typo).
+    return np.broadcast_to(np.array([0.0, 0.0, -1.0]), view_positions.shape)
+
+
+def light_directions(
+    light: LightConstants, view_positions: np.ndarray
+) -> tuple[np.ndarray, np.ndarray | None]:
+    """(N, 3) unit vectors from the points towards ``light``, and their (N,) distances (None when
+    the light is directional)."""
+    if light.type == D3DLIGHT_DIRECTIONAL:
+        return np.broadcast_to(light.direction_to_light, view_positions.shape), None
+    vector = light.position[None, :] - view_positions
+    return safe_normalize_rows(vector), np.sqrt(np.einsum("ij,ij->i", vector, vector))
+
+
 def _pow(base: np.ndarray, exponent: float) -> np.ndarray:
     """base ** exponent, NaN for a NaN exponent even where the base is 1 (GLSL's pow is exp2(y log2 x))."""
     return np.power(base, exponent) if not np.isnan(exponent) else np.full_like(base, np.nan)
@@ -217,6 +263,100 @@ def _spot_factor(light: LightConstants, to_light: np.ndarray) -> np.ndarray:
     return np.where(rho > inner, 1.0, np.where(rho <= outer, 0.0, powered))
 
 
+@dataclass
+class _Surface:
+    """What every light's terms need of the N points lit."""
+
+    positions: np.ndarray  # (N, 3) view space
+    normals: np.ndarray  # (N, 3) view space, normalised when the key says
+    to_eye: np.ndarray  # (N, 3)
+    has_normal: bool
+    lit_specular: bool  # SPECULARENABLE with a normal
+
+
+def _specular_light(
+    light: LightConstants, power: float, n_dot_l: np.ndarray, n_dot_h: np.ndarray, att: np.ndarray
+) -> np.ndarray:
+    """(N, 3) Ls * (N.H)^Power * attenuation * spot where the highlight is lit, else 0."""
+    # D3D9: specular only where N.L > 0 and N.H > 0, N.H unclamped above; Power 0 gives 1 inside
+    # that gate (Wine's test_specular_lighting point_side case and Power 0 table).
+    gate = (n_dot_l > 0.0) & (n_dot_h > 0.0)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        powered = _pow(np.where(gate, n_dot_h, 1.0), power)
+    # the GL path keeps the power finite in float32 (N.H > 1 with unnormalised normals); so here
+    powered = np.minimum(powered, FLT_MAX)
+    highlight = np.minimum(np.where(gate, powered * att, 0.0), FLT_MAX)
+    return finite32(light.specular[None, :3] * highlight[:, None])
+
+
+def _light_share(constants: FFConstants, light: LightConstants, slot: int, surface: _Surface) -> LightShare:
+    """One light's terms at the points: ambient always, diffuse with a normal, specular when lit."""
+    to_light, distance = light_directions(light, surface.positions)
+    attenuation = np.ones(to_light.shape[0]) if distance is None else _attenuation(light, distance)
+    spot = _spot_factor(light, to_light) if light.type == D3DLIGHT_SPOT else None
+    att = attenuation if spot is None else np.minimum(attenuation * spot, FLT_MAX)
+    # D3D9: the light's ambient is attenuated and cut by the cone like its other colours
+    # (D3D9 "Ambient Lighting": Ca*[Ga + sum(Atten_i*Spot_i*La_i)]).
+    ambient_light = finite32(light.ambient[None, :3] * att[:, None])
+    share = LightShare(slot, light.type, distance, attenuation, spot, ambient_light)
+    if not surface.has_normal:
+        return share  # D3D9: without a normal N.L is 0 in every lighting term
+    share.n_dot_l = np.einsum("ij,ij->i", surface.normals, to_light)
+    share.diffuse_light = finite32(
+        light.diffuse[None, :3] * (np.clip(share.n_dot_l, 0.0, 1.0) * att)[:, None]
+    )
+    if surface.lit_specular:
+        share.half = safe_normalize_rows(to_light + surface.to_eye)
+        share.n_dot_h = np.einsum("ij,ij->i", surface.normals, share.half)
+        share.specular_light = _specular_light(
+            light, constants.material_power, share.n_dot_l, share.n_dot_h, att
+        )
+    return share
+
+
+def _summed(terms: list[np.ndarray | None], n_points: int) -> np.ndarray:
+    """(N, 3): the lights' terms added in slot order; a light without the term adds nothing."""
+    total = np.zeros((n_points, 3))
+    for term in terms:
+        if term is not None:
+            total += term
+    return total
+
+
+def _color0(
+    key: ShaderKey, constants: FFConstants, colors: MaterialColors, shares: list[LightShare], clamp: Clamp
+) -> np.ndarray:
+    """Emissive + ambient * (Ga + the lights' ambient) + diffuse * the lights' diffuse, then clamped."""
+    n_points = colors.diffuse.shape[0]
+    ambient_sum = _summed([share.ambient_light for share in shares], n_points)
+    diffuse_sum = _summed([share.diffuse_light for share in shares], n_points)
+    terms = key.lighting_terms
+    lit = np.zeros((n_points, 3))
+    if LightingTerm.EMISSIVE in terms:
+        lit += colors.emissive[:, :3]
+    if LightingTerm.AMBIENT in terms:
+        lit += finite32(colors.ambient[:, :3] * (constants.global_ambient[None, :3] + finite32(ambient_sum)))
+    if LightingTerm.DIFFUSE in terms:
+        lit += finite32(colors.diffuse[:, :3] * finite32(diffuse_sum))
+    # D3D9: colours are clamped once, after all lights are summed (negative lights subtract); the alpha
+    # is the diffuse colour's (D3D9 "Diffuse Lighting", "Light Properties").
+    return clamp(np.concatenate([lit, colors.diffuse[:, 3:4]], axis=1))
+
+
+def _color1(
+    key: ShaderKey, colors: MaterialColors, shares: list[LightShare], lit_specular: bool, clamp: Clamp
+) -> np.ndarray:
+    """Specular * the lights' specular, then clamped; zero without specular lighting."""
+    n_points = colors.specular.shape[0]
+    if not lit_specular:
+        # D3D9: lit vertices without specular lighting (SPECULARENABLE FALSE, or no normal or light) add
+        # no specular colour (oracle scene no_normal, dump no_lights_specular).
+        return np.zeros((n_points, 4))
+    specular_sum = _summed([share.specular_light for share in shares], n_points)
+    scale = specular_sum if LightingTerm.SPECULAR in key.lighting_terms else np.zeros_like(specular_sum)
+    return clamp(np.concatenate([colors.specular[:, :3] * finite32(scale), colors.specular[:, 3:4]], axis=1))
+
+
 def light_vertices(
     key: ShaderKey,
     constants: FFConstants,
@@ -236,90 +376,21 @@ def light_vertices(
     light's share (d3d9emu.lab.explain shows it). ``saturate_outputs=False`` (for tools) skips the clamp.
     """
     clamp = saturate if saturate_outputs else _unclamped
-    n_points = view_positions.shape[0]
-    ambient_sum = np.zeros((n_points, 3))
-    diffuse_sum = np.zeros((n_points, 3))
-    specular_sum = np.zeros((n_points, 3))
-    lit_specular = key.specular and key.has_normal
-    normal = safe_normalize_rows(normals) if key.normalize_normals else normals
-    if key.local_viewer:
-        to_eye = -safe_normalize_rows(view_positions)
-    else:
-        # D3D9: without LOCALVIEWER the eye direction is (0, 0, -1) in view space (Wine's Windows-verified
-        # test_specular_lighting; the MS page's (0, 0, 1) is a sign typo).
-        to_eye = np.broadcast_to(np.array([0.0, 0.0, -1.0]), view_positions.shape)
-    lights = [*constants.directional, *constants.point, *constants.spot]
-    for slot, light in enumerate(lights):
-        distance: np.ndarray | None = None
-        spot: np.ndarray | None = None
-        if light.type == 3:
-            to_light = np.broadcast_to(light.direction_to_light, view_positions.shape)
-            attenuation = np.ones(n_points)
-        else:
-            vector = light.position[None, :] - view_positions
-            distance = np.sqrt(np.einsum("ij,ij->i", vector, vector))
-            to_light = safe_normalize_rows(vector)
-            attenuation = _attenuation(light, distance)
-            if light.type == 2:
-                spot = _spot_factor(light, to_light)
-        att = attenuation if spot is None else np.minimum(attenuation * spot, FLT_MAX)
-        # D3D9: the light's ambient is attenuated and cut by the cone like its other colours
-        # (D3D9 "Ambient Lighting": Ca*[Ga + sum(Atten_i*Spot_i*La_i)]).
-        ambient_term = finite32(light.ambient[None, :3] * att[:, None])
-        ambient_sum += ambient_term
-        share = None
-        if breakdown is not None:
-            share = LightShare(slot, light.type, distance, attenuation, spot, ambient_term)
-            breakdown.lights.append(share)
-        if not key.has_normal:
-            continue  # D3D9: without a normal N.L is 0 in every lighting term
-        n_dot_l = np.einsum("ij,ij->i", normal, to_light)
-        diffuse_term = finite32(light.diffuse[None, :3] * (np.clip(n_dot_l, 0.0, 1.0) * att)[:, None])
-        diffuse_sum += diffuse_term
-        if share is not None:
-            share.n_dot_l, share.diffuse_light = n_dot_l, diffuse_term
-        if lit_specular:
-            half = safe_normalize_rows(to_light + to_eye)
-            n_dot_h = np.einsum("ij,ij->i", normal, half)
-            # D3D9: specular only where N.L > 0 and N.H > 0, N.H unclamped above; Power 0 gives 1 inside
-            # that gate (Wine's test_specular_lighting point_side case and Power 0 table).
-            gate = (n_dot_l > 0.0) & (n_dot_h > 0.0)
-            with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-                powered = _pow(np.where(gate, n_dot_h, 1.0), constants.material_power)
-            # the GL path keeps the power finite in float32 (N.H > 1 with unnormalised normals); so here
-            powered = np.minimum(powered, FLT_MAX)
-            highlight = np.minimum(np.where(gate, powered * att, 0.0), FLT_MAX)
-            specular_term = finite32(light.specular[None, :3] * highlight[:, None])
-            specular_sum += specular_term
-            if share is not None:
-                share.half, share.n_dot_h, share.specular_light = half, n_dot_h, specular_term
-
-    diffuse_color = _material_color(key.diffuse_source, constants.material_diffuse, diffuse, specular)
-    ambient_color = _material_color(key.ambient_source, constants.material_ambient, diffuse, specular)
-    emissive_color = _material_color(key.emissive_source, constants.material_emissive, diffuse, specular)
-    terms = key.lighting_terms
-    lit = np.zeros((n_points, 3))
-    if LightingTerm.EMISSIVE in terms:
-        lit += emissive_color[:, :3]
-    if LightingTerm.AMBIENT in terms:
-        lit += finite32(ambient_color[:, :3] * (constants.global_ambient[None, :3] + finite32(ambient_sum)))
-    if LightingTerm.DIFFUSE in terms:
-        lit += finite32(diffuse_color[:, :3] * finite32(diffuse_sum))
-    # D3D9: colours are clamped once, after all lights are summed (negative lights subtract); the alpha
-    # is the diffuse colour's (D3D9 "Diffuse Lighting", "Light Properties").
-    color0 = clamp(np.concatenate([lit, diffuse_color[:, 3:4]], axis=1))
-    if lit_specular:
-        specular_color = _material_color(key.specular_source, constants.material_specular, diffuse, specular)
-        scale = specular_sum if LightingTerm.SPECULAR in terms else np.zeros_like(specular_sum)
-        color1 = np.concatenate([specular_color[:, :3] * finite32(scale), specular_color[:, 3:4]], axis=1)
-        color1 = clamp(color1)
-    else:
-        # D3D9: lit vertices without specular lighting (SPECULARENABLE FALSE, or no normal or light) add
-        # no specular colour (oracle scene no_normal, dump no_lights_specular).
-        color1 = np.zeros((n_points, 4))
+    surface = _Surface(
+        positions=view_positions,
+        normals=safe_normalize_rows(normals) if key.normalize_normals else normals,
+        to_eye=eye_directions(key, view_positions),
+        has_normal=key.has_normal,
+        lit_specular=key.specular and key.has_normal,
+    )
+    lights = lights_in_order(constants)
+    shares = [_light_share(constants, light, slot, surface) for slot, light in enumerate(lights)]
+    colors = material_colors(key, constants, diffuse, specular)
+    color0 = _color0(key, constants, colors, shares, clamp)
+    color1 = _color1(key, colors, shares, surface.lit_specular, clamp)
     if breakdown is not None:
-        lit_colors = (emissive_color, ambient_color, diffuse_color, specular_color if lit_specular else None)
-        breakdown._finish(terms, constants.global_ambient, lit_colors)
+        breakdown.lights.extend(shares)
+        breakdown._finish(key.lighting_terms, constants.global_ambient, colors)
     return color0, color1
 
 
@@ -329,6 +400,7 @@ def fog_from_distance(
     """The fog factor (1 unfogged, 0 fogged) of ``key.fog_mode`` at ``distance``, clamped to [0, 1]."""
     if key.fog_mode is Fog.LINEAR:
         span = constants.fog_end - constants.fog_start
+        # The FOGSTART == FOGEND rule below is the reference's own copy, independent of the GLSL on purpose.
         if span != 0.0:
             factor = (constants.fog_end - distance) / span
         elif key.fog_source in (FogSource.VERTEX_DEPTH, FogSource.VERTEX_RANGE):
