@@ -13,7 +13,15 @@ from enum import Enum, IntFlag
 
 import numpy as np
 
-from .constants import D3DLIGHT_DIRECTIONAL, D3DTS_PROJECTION, D3DTS_VIEW, D3DTS_WORLD, F2DW
+from .constants import (
+    D3DLIGHT_DIRECTIONAL,
+    D3DLIGHT_POINT,
+    D3DLIGHT_SPOT,
+    D3DTS_PROJECTION,
+    D3DTS_VIEW,
+    D3DTS_WORLD,
+    F2DW,
+)
 from .structs import D3DLIGHT9, D3DMATERIAL9, D3DVIEWPORT9
 
 
@@ -194,6 +202,7 @@ def default_light() -> D3DLIGHT9:
 
 
 MAX_ACTIVE_LIGHTS = 8
+D3D9_LIGHT_TYPES = (D3DLIGHT_POINT, D3DLIGHT_SPOT, D3DLIGHT_DIRECTIONAL)
 IDENTITY = np.eye(4, dtype=np.float64)
 # What the device state other than render states feeds. World and view make the transforms; the view
 # also moves the lights into view space; the projection decides z or w table fog (the key).
@@ -271,7 +280,7 @@ class DeviceState:
         return [
             (i, self.lights[i])
             for i in self.light_slots
-            if i is not None and self.lights[i].Type in (1, 2, 3)
+            if i is not None and self.lights[i].Type in D3D9_LIGHT_TYPES
         ]
 
     def snapshot(self) -> DeviceState:

@@ -9,11 +9,10 @@ from __future__ import annotations
 import os
 import warnings
 
+from ..constants import D3DERR_NOTAVAILABLE
 from ..errors import D3DError
 from ..ffp.drawcall import Backend
 from .reference import ReferenceBackend
-
-D3DERR_NOTAVAILABLE = 0x8876086A
 
 
 def create_backend(name: str | None = None) -> Backend:

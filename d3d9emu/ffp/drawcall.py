@@ -12,21 +12,33 @@ from typing import Protocol
 
 import numpy as np
 
+from ..constants import (
+    D3DPT_LINELIST,
+    D3DPT_LINESTRIP,
+    D3DPT_POINTLIST,
+    D3DPT_TRIANGLEFAN,
+    D3DPT_TRIANGLELIST,
+    D3DPT_TRIANGLESTRIP,
+    D3DRS_ALPHABLENDENABLE,
+    D3DRS_BLENDFACTOR,
+    D3DRS_BLENDOP,
+    D3DRS_BLENDOPALPHA,
+    D3DRS_COLORWRITEENABLE,
+    D3DRS_CULLMODE,
+    D3DRS_DESTBLEND,
+    D3DRS_DESTBLENDALPHA,
+    D3DRS_FILLMODE,
+    D3DRS_SEPARATEALPHABLENDENABLE,
+    D3DRS_SRCBLEND,
+    D3DRS_SRCBLENDALPHA,
+    D3DRS_ZENABLE,
+    D3DRS_ZFUNC,
+    D3DRS_ZWRITEENABLE,
+)
 from ..fvf import VertexLayout
 from ..state import DeviceState
 from .constants import FFConstants
 from .key import ShaderKey
-
-D3DERR_NOTAVAILABLE = 0x8876086A
-RS_ZENABLE, RS_FILLMODE, RS_ZWRITEENABLE, RS_CULLMODE, RS_ZFUNC = 7, 8, 14, 22, 23
-RS_SRCBLEND, RS_DESTBLEND, RS_ALPHABLENDENABLE, RS_COLORWRITEENABLE, RS_BLENDOP = 19, 20, 27, 168, 171
-RS_BLENDFACTOR, RS_SEPARATEALPHABLENDENABLE, RS_SRCBLENDALPHA, RS_DESTBLENDALPHA, RS_BLENDOPALPHA = (
-    193,
-    206,
-    207,
-    208,
-    209,
-)
 
 
 @dataclass(frozen=True)
@@ -54,22 +66,22 @@ class RasterState:
     def from_state(state: DeviceState) -> RasterState:
         rs = state.render_states
         vp = state.viewport
-        separate = bool(rs[RS_SEPARATEALPHABLENDENABLE])
+        separate = bool(rs[D3DRS_SEPARATEALPHABLENDENABLE])
         return RasterState(
-            cull=rs[RS_CULLMODE],
-            fill=rs[RS_FILLMODE],
-            z_enable=rs[RS_ZENABLE] != 0,
-            z_write=bool(rs[RS_ZWRITEENABLE]),
-            z_func=rs[RS_ZFUNC],
-            color_write=rs[RS_COLORWRITEENABLE] & 0xF,
-            blend=bool(rs[RS_ALPHABLENDENABLE]),
-            src_blend=rs[RS_SRCBLEND],
-            dest_blend=rs[RS_DESTBLEND],
-            blend_op=rs[RS_BLENDOP],
-            src_blend_alpha=rs[RS_SRCBLENDALPHA] if separate else rs[RS_SRCBLEND],
-            dest_blend_alpha=rs[RS_DESTBLENDALPHA] if separate else rs[RS_DESTBLEND],
-            blend_op_alpha=rs[RS_BLENDOPALPHA] if separate else rs[RS_BLENDOP],
-            blend_factor=rs[RS_BLENDFACTOR],
+            cull=rs[D3DRS_CULLMODE],
+            fill=rs[D3DRS_FILLMODE],
+            z_enable=rs[D3DRS_ZENABLE] != 0,
+            z_write=bool(rs[D3DRS_ZWRITEENABLE]),
+            z_func=rs[D3DRS_ZFUNC],
+            color_write=rs[D3DRS_COLORWRITEENABLE] & 0xF,
+            blend=bool(rs[D3DRS_ALPHABLENDENABLE]),
+            src_blend=rs[D3DRS_SRCBLEND],
+            dest_blend=rs[D3DRS_DESTBLEND],
+            blend_op=rs[D3DRS_BLENDOP],
+            src_blend_alpha=rs[D3DRS_SRCBLENDALPHA] if separate else rs[D3DRS_SRCBLEND],
+            dest_blend_alpha=rs[D3DRS_DESTBLENDALPHA] if separate else rs[D3DRS_DESTBLEND],
+            blend_op_alpha=rs[D3DRS_BLENDOPALPHA] if separate else rs[D3DRS_BLENDOP],
+            blend_factor=rs[D3DRS_BLENDFACTOR],
             viewport=(vp.X, vp.Y, vp.Width, vp.Height),
             depth_range=(vp.MinZ, vp.MaxZ),
         )
@@ -129,16 +141,16 @@ class Backend(Protocol):
 
 def vertex_indices(primitive_type: int, primitive_count: int) -> tuple[int, str]:
     """(vertices needed, topology) for a D3DPRIMITIVETYPE and a primitive count."""
-    if primitive_type == 1:
+    if primitive_type == D3DPT_POINTLIST:
         return primitive_count, "points"
-    if primitive_type == 2:
+    if primitive_type == D3DPT_LINELIST:
         return 2 * primitive_count, "lines"
-    if primitive_type == 3:
+    if primitive_type == D3DPT_LINESTRIP:
         return primitive_count + 1, "line_strip"
-    if primitive_type == 4:
+    if primitive_type == D3DPT_TRIANGLELIST:
         return 3 * primitive_count, "triangles"
-    if primitive_type == 5:
+    if primitive_type == D3DPT_TRIANGLESTRIP:
         return primitive_count + 2, "triangle_strip"
-    if primitive_type == 6:
+    if primitive_type == D3DPT_TRIANGLEFAN:
         return primitive_count + 2, "triangle_fan"
     raise ValueError(f"unknown D3DPRIMITIVETYPE {primitive_type}")
