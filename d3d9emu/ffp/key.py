@@ -8,18 +8,42 @@ from enum import IntEnum, IntFlag
 
 import numpy as np
 
-from ..constants import D3DLIGHT_DIRECTIONAL, D3DLIGHT_POINT, D3DLIGHT_SPOT
+from ..constants import (
+    D3DCMP_ALWAYS,
+    D3DFOG_EXP,
+    D3DFOG_EXP2,
+    D3DFOG_LINEAR,
+    D3DFOG_NONE,
+    D3DLIGHT_DIRECTIONAL,
+    D3DLIGHT_POINT,
+    D3DLIGHT_SPOT,
+    D3DMCS_COLOR1,
+    D3DMCS_COLOR2,
+    D3DMCS_MATERIAL,
+    D3DRS_ALPHAFUNC,
+    D3DRS_ALPHATESTENABLE,
+    D3DRS_AMBIENTMATERIALSOURCE,
+    D3DRS_COLORVERTEX,
+    D3DRS_DIFFUSEMATERIALSOURCE,
+    D3DRS_EMISSIVEMATERIALSOURCE,
+    D3DRS_FOGENABLE,
+    D3DRS_FOGTABLEMODE,
+    D3DRS_FOGVERTEXMODE,
+    D3DRS_LIGHTING,
+    D3DRS_LOCALVIEWER,
+    D3DRS_NORMALIZENORMALS,
+    D3DRS_RANGEFOGENABLE,
+    D3DRS_SHADEMODE,
+    D3DRS_SPECULARENABLE,
+    D3DRS_SPECULARMATERIALSOURCE,
+    D3DSHADE_FLAT,
+    D3DTS_PROJECTION,
+)
 from ..fvf import PositionKind, VertexLayout
 from ..state import DeviceState
 
-RS_SHADEMODE, RS_ALPHATESTENABLE, RS_ALPHAFUNC = 9, 15, 25
-RS_FOGENABLE, RS_SPECULARENABLE, RS_FOGTABLEMODE, RS_RANGEFOGENABLE = 28, 29, 35, 48
-RS_LIGHTING, RS_FOGVERTEXMODE, RS_COLORVERTEX, RS_LOCALVIEWER, RS_NORMALIZENORMALS = 137, 140, 141, 142, 143
-RS_DIFFUSEMATERIALSOURCE, RS_SPECULARMATERIALSOURCE = 145, 146
-RS_AMBIENTMATERIALSOURCE, RS_EMISSIVEMATERIALSOURCE = 147, 148
-LIGHT_POINT, LIGHT_SPOT, LIGHT_DIRECTIONAL = 1, 2, 3
-SHADE_FLAT = 1
-CMP_ALWAYS = 8
+# ffp.constants still imports these three names
+LIGHT_POINT, LIGHT_SPOT, LIGHT_DIRECTIONAL = D3DLIGHT_POINT, D3DLIGHT_SPOT, D3DLIGHT_DIRECTIONAL
 
 
 LIGHT_GROUPS: tuple[tuple[str, int], ...] = (
@@ -32,20 +56,20 @@ the shaders loop over them in this order (the order of enabling within a group i
 
 
 class Source(IntEnum):
-    """Where a material colour comes from (D3DMATERIALCOLORSOURCE)."""
+    """Where a material colour comes from: D3DMATERIALCOLORSOURCE without its D3DMCS_ prefix."""
 
-    MATERIAL = 0
-    COLOR1 = 1
-    COLOR2 = 2
+    MATERIAL = D3DMCS_MATERIAL
+    COLOR1 = D3DMCS_COLOR1
+    COLOR2 = D3DMCS_COLOR2
 
 
 class Fog(IntEnum):
-    """D3DFOGMODE."""
+    """D3DFOGMODE without its D3DFOG_ prefix (short names for the key's description)."""
 
-    NONE = 0
-    EXP = 1
-    EXP2 = 2
-    LINEAR = 3
+    NONE = D3DFOG_NONE
+    EXP = D3DFOG_EXP
+    EXP2 = D3DFOG_EXP2
+    LINEAR = D3DFOG_LINEAR
 
 
 class FogSource(IntEnum):
@@ -124,6 +148,14 @@ class ShaderKey:
     def light_count(self) -> int:
         return self.directional_lights + self.point_lights + self.spot_lights
 
+    def lights_in(self, group: str) -> int:
+        """How many lights of ``group`` (a name of LIGHT_GROUPS) are enabled."""
+        return int(getattr(self, f"{group}_lights"))
+
+    def light_groups(self) -> list[tuple[str, int]]:
+        """(group, light count) of the groups with lights, in LIGHT_GROUPS order."""
+        return [(group, self.lights_in(group)) for group, _ in LIGHT_GROUPS if self.lights_in(group)]
+
     def describe(self) -> str:
         """The fields that differ from the default key, for the GLSL header comment."""
         default = ShaderKey()
@@ -156,6 +188,48 @@ def _source(value: int, layout: VertexLayout) -> Source:
     return Source.MATERIAL
 
 
+_FOG_MODES = (Fog.EXP, Fog.EXP2, Fog.LINEAR)
+_MATERIAL_SOURCE_STATES = (
+    D3DRS_DIFFUSEMATERIALSOURCE,
+    D3DRS_AMBIENTMATERIALSOURCE,
+    D3DRS_SPECULARMATERIALSOURCE,
+    D3DRS_EMISSIVEMATERIALSOURCE,
+)
+
+
+def _fog(state: DeviceState, transformed: bool) -> tuple[FogSource, Fog]:
+    """Where the fog factor comes from, and its equation."""
+    rs = state.render_states
+    if not rs[D3DRS_FOGENABLE]:
+        return FogSource.NONE, Fog.NONE
+    table, vertex = rs[D3DRS_FOGTABLEMODE], rs[D3DRS_FOGVERTEXMODE]
+    if table in _FOG_MODES:
+        # D3D9: pretransformed vertices and perspective projections take w; an affine projection z
+        # (D3D9 "Pixel Fog" page, "Eye-relative vs. Z-based depth").
+        affine = is_affine_projection(state.transform(D3DTS_PROJECTION))
+        return (FogSource.TABLE_Z if affine and not transformed else FogSource.TABLE_W), Fog(table)
+    if vertex in _FOG_MODES and not transformed:
+        return (FogSource.VERTEX_RANGE if rs[D3DRS_RANGEFOGENABLE] else FogSource.VERTEX_DEPTH), Fog(vertex)
+    return FogSource.SPECULAR_ALPHA, Fog.NONE
+
+
+def _light_counts(state: DeviceState) -> dict[str, int]:
+    """The enabled lights of each group of LIGHT_GROUPS."""
+    group_of_type = {light_type: group for group, light_type in LIGHT_GROUPS}
+    counts = {group: 0 for group, _ in LIGHT_GROUPS}
+    for _, light in state.active_lights():
+        counts[group_of_type[light.Type]] += 1
+    return counts
+
+
+def _material_sources(state: DeviceState, layout: VertexLayout) -> list[Source]:
+    """The diffuse, ambient, specular and emissive colour sources."""
+    rs = state.render_states
+    if not rs[D3DRS_COLORVERTEX]:
+        return [Source.MATERIAL] * 4
+    return [_source(rs[render_state], layout) for render_state in _MATERIAL_SOURCE_STATES]
+
+
 def shader_key(
     state: DeviceState,
     layout: VertexLayout,
@@ -165,27 +239,11 @@ def shader_key(
     """The canonical key of the state a draw with ``layout`` would see."""
     rs = state.render_states
     transformed = layout.position_kind is PositionKind.XYZRHW
-    lighting = bool(rs[RS_LIGHTING]) and not transformed
-    specular = bool(rs[RS_SPECULARENABLE])
-    flat = rs[RS_SHADEMODE] == SHADE_FLAT
-    alpha_test = bool(rs[RS_ALPHATESTENABLE]) and rs[RS_ALPHAFUNC] != CMP_ALWAYS
-
-    fog_source, fog_mode = FogSource.NONE, Fog.NONE
-    if rs[RS_FOGENABLE]:
-        table = rs[RS_FOGTABLEMODE]
-        vertex = rs[RS_FOGVERTEXMODE]
-        if table in (Fog.EXP, Fog.EXP2, Fog.LINEAR):
-            fog_mode = Fog(table)
-            # D3D9: pretransformed vertices and perspective projections take w; an affine projection z
-            # (D3D9 "Pixel Fog" page, "Eye-relative vs. Z-based depth").
-            affine = is_affine_projection(state.transform(3))
-            fog_source = FogSource.TABLE_Z if affine and not transformed else FogSource.TABLE_W
-        elif vertex in (Fog.EXP, Fog.EXP2, Fog.LINEAR) and not transformed:
-            fog_mode = Fog(vertex)
-            fog_source = FogSource.VERTEX_RANGE if rs[RS_RANGEFOGENABLE] else FogSource.VERTEX_DEPTH
-        else:
-            fog_source = FogSource.SPECULAR_ALPHA
-
+    lighting = bool(rs[D3DRS_LIGHTING]) and not transformed
+    specular = bool(rs[D3DRS_SPECULARENABLE])
+    flat = rs[D3DRS_SHADEMODE] == D3DSHADE_FLAT
+    alpha_test = bool(rs[D3DRS_ALPHATESTENABLE]) and rs[D3DRS_ALPHAFUNC] != D3DCMP_ALWAYS
+    fog_source, fog_mode = _fog(state, transformed)
     if not lighting:
         uses_specular_colour = specular or fog_source is FogSource.SPECULAR_ALPHA
         return ShaderKey(
@@ -199,17 +257,8 @@ def shader_key(
             alpha_test=alpha_test,
         )
 
-    counts = {LIGHT_DIRECTIONAL: 0, LIGHT_POINT: 0, LIGHT_SPOT: 0}
-    for _, light in state.active_lights():
-        counts[light.Type] += 1
-    sources = [Source.MATERIAL] * 4
-    if rs[RS_COLORVERTEX]:
-        sources = [
-            _source(rs[RS_DIFFUSEMATERIALSOURCE], layout),
-            _source(rs[RS_AMBIENTMATERIALSOURCE], layout),
-            _source(rs[RS_SPECULARMATERIALSOURCE], layout),
-            _source(rs[RS_EMISSIVEMATERIALSOURCE], layout),
-        ]
+    counts = _light_counts(state)
+    sources = _material_sources(state, layout)
     has_lights = sum(counts.values()) > 0
     has_normal = layout.has_normal and has_lights
     lit_specular = specular and has_normal
@@ -222,12 +271,12 @@ def shader_key(
         has_normal=has_normal,
         has_diffuse=Source.COLOR1 in sources,
         has_specular=Source.COLOR2 in sources or fog_specular,
-        directional_lights=counts[LIGHT_DIRECTIONAL],
-        point_lights=counts[LIGHT_POINT],
-        spot_lights=counts[LIGHT_SPOT],
+        directional_lights=counts["directional"],
+        point_lights=counts["point"],
+        spot_lights=counts["spot"],
         specular=specular,
-        local_viewer=bool(rs[RS_LOCALVIEWER]) and lit_specular,
-        normalize_normals=bool(rs[RS_NORMALIZENORMALS]) and has_normal,
+        local_viewer=bool(rs[D3DRS_LOCALVIEWER]) and lit_specular,
+        normalize_normals=bool(rs[D3DRS_NORMALIZENORMALS]) and has_normal,
         diffuse_source=sources[0],
         ambient_source=sources[1],
         specular_source=sources[2],
