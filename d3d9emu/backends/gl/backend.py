@@ -2,24 +2,26 @@
 
 from __future__ import annotations
 
-import struct
 from dataclasses import dataclass, field
 from typing import Any
 
 import moderngl
 import numpy as np
 
+from ... import constants as d3d
 from ...errors import ShaderCompileError
-from ...ffp.constants import PART_OF_FIELD, PARTS, FFConstants
+from ...ffp.constants import PARTS, FFConstants
 from ...ffp.drawcall import DrawCall, RasterState, vertex_indices
-from ...ffp.glsl import fragment_shader, uniform_declarations, vertex_shader
+from ...ffp.glsl import COMPARISON_OPERATORS, fragment_stage, program_uniforms, vertex_stage
 from ...ffp.key import ShaderKey
+from ...ffp.uniforms import UNIFORM_BY_NAME, Uniform
 from ...fvf import PositionKind
 from .context import GLContext, GLFunctions, get_context
 
 GL_FRONT_AND_BACK, GL_POINT, GL_LINE, GL_FILL = 0x0408, 0x1B00, 0x1B01, 0x1B02
 GL_PACK_ALIGNMENT, GL_BGRA, GL_UNSIGNED_BYTE = 0x0D05, 0x80E1, 0x1401
 GL_UPPER_LEFT, GL_LOWER_LEFT, GL_ZERO_TO_ONE = 0x8CA2, 0x8CA1, 0x935F
+GL_SRC_ALPHA_SATURATE, GL_CONSTANT_COLOR, GL_ONE_MINUS_CONSTANT_COLOR = 0x0308, 0x8001, 0x8002
 _MODES = {
     "points": moderngl.POINTS,
     "lines": moderngl.LINES,
@@ -28,29 +30,36 @@ _MODES = {
     "triangle_strip": moderngl.TRIANGLE_STRIP,
     "triangle_fan": moderngl.TRIANGLE_FAN,
 }
-_DEPTH_FUNCS = {1: "0", 2: "<", 3: "==", 4: "<=", 5: ">", 6: "!=", 7: ">=", 8: "1"}
+_DEPTH_FUNCS = {d3d.D3DCMP_NEVER: "0", **COMPARISON_OPERATORS, d3d.D3DCMP_ALWAYS: "1"}
 _BLEND = {
-    1: moderngl.ZERO,
-    2: moderngl.ONE,
-    3: moderngl.SRC_COLOR,
-    4: moderngl.ONE_MINUS_SRC_COLOR,
-    5: moderngl.SRC_ALPHA,
-    6: moderngl.ONE_MINUS_SRC_ALPHA,
-    7: moderngl.DST_ALPHA,
-    8: moderngl.ONE_MINUS_DST_ALPHA,
-    9: moderngl.DST_COLOR,
-    10: moderngl.ONE_MINUS_DST_COLOR,
-    11: 0x0308,  # SRCALPHASAT
-    14: 0x8001,
-    15: 0x8002,  # BLENDFACTOR, INVBLENDFACTOR (constant colour)
+    d3d.D3DBLEND_ZERO: moderngl.ZERO,
+    d3d.D3DBLEND_ONE: moderngl.ONE,
+    d3d.D3DBLEND_SRCCOLOR: moderngl.SRC_COLOR,
+    d3d.D3DBLEND_INVSRCCOLOR: moderngl.ONE_MINUS_SRC_COLOR,
+    d3d.D3DBLEND_SRCALPHA: moderngl.SRC_ALPHA,
+    d3d.D3DBLEND_INVSRCALPHA: moderngl.ONE_MINUS_SRC_ALPHA,
+    d3d.D3DBLEND_DESTALPHA: moderngl.DST_ALPHA,
+    d3d.D3DBLEND_INVDESTALPHA: moderngl.ONE_MINUS_DST_ALPHA,
+    d3d.D3DBLEND_DESTCOLOR: moderngl.DST_COLOR,
+    d3d.D3DBLEND_INVDESTCOLOR: moderngl.ONE_MINUS_DST_COLOR,
+    d3d.D3DBLEND_SRCALPHASAT: GL_SRC_ALPHA_SATURATE,
+    d3d.D3DBLEND_BLENDFACTOR: GL_CONSTANT_COLOR,
+    d3d.D3DBLEND_INVBLENDFACTOR: GL_ONE_MINUS_CONSTANT_COLOR,
 }
 _BLEND_OPS = {
-    1: moderngl.FUNC_ADD,
-    2: moderngl.FUNC_SUBTRACT,
-    3: moderngl.FUNC_REVERSE_SUBTRACT,
-    4: moderngl.MIN,
-    5: moderngl.MAX,
+    d3d.D3DBLENDOP_ADD: moderngl.FUNC_ADD,
+    d3d.D3DBLENDOP_SUBTRACT: moderngl.FUNC_SUBTRACT,
+    d3d.D3DBLENDOP_REVSUBTRACT: moderngl.FUNC_REVERSE_SUBTRACT,
+    d3d.D3DBLENDOP_MIN: moderngl.MIN,
+    d3d.D3DBLENDOP_MAX: moderngl.MAX,
 }
+_POLYGON_MODES = {d3d.D3DFILL_POINT: GL_POINT, d3d.D3DFILL_WIREFRAME: GL_LINE}  # any other: GL_FILL
+_COLOR_WRITE_BITS = (
+    d3d.D3DCOLORWRITEENABLE_RED,
+    d3d.D3DCOLORWRITEENABLE_GREEN,
+    d3d.D3DCOLORWRITEENABLE_BLUE,
+    d3d.D3DCOLORWRITEENABLE_ALPHA,
+)
 
 
 _PARKING: dict[int, moderngl.Framebuffer] = {}  # per context: bound when a device's target goes
@@ -70,49 +79,19 @@ class CachedProgram:
     fragment_source: str
     uploaded: dict[str, bytes] = field(default_factory=dict)
     attributes: dict[str, int] = field(default_factory=dict)
-    # (name, GLSL type, array length, FFConstants field, moderngl uniform) of the active uniforms
-    uniforms: list[tuple[str, str, int, str, Any]] = field(default_factory=list)
+    # the active uniforms, each with its moderngl uniform
+    uniforms: list[tuple[Uniform, Any]] = field(default_factory=list)
     # the FFConstants value each uniform was last packed from: unchanged objects are not re-packed
     sources: dict[str, object] = field(default_factory=dict)
     # the active uniforms per constants part, and the part objects last uploaded
-    by_part: list[list[tuple[str, str, int, str, Any]]] = field(default_factory=list)
+    by_part: list[list[tuple[Uniform, Any]]] = field(default_factory=list)
     part_tokens: list[object | None] = field(default_factory=list)
 
 
-def _matrix_bytes(m: np.ndarray) -> bytes:
-    # GLSL matrices are column-major; uploading D3D's matrix column by column makes the GLSL matrix
-    # equal to the D3D one, so `position * world_view` in GLSL is D3D's row-vector product.
-    return np.asarray(m, dtype=np.float64).T.astype(np.float32).tobytes()
-
-
-def _light_attribute(light: Any, attribute: str) -> np.ndarray:
-    if attribute == "direction":
-        return light.spot_direction
-    value = np.asarray(getattr(light, attribute), dtype=np.float64)
-    return value[:3] if attribute in ("diffuse", "ambient", "specular") else value
-
-
 def uniform_bytes(name: str, glsl_type: str, count: int, constants: FFConstants) -> bytes:
-    """The bytes of uniform ``name`` for ``constants`` (float32, matrices column-major)."""
-    if count:
-        prefix, attribute = name.split("_", 1)
-        lights = getattr(constants, prefix)
-        values = np.array([_light_attribute(light, attribute) for light in lights], dtype=np.float64)
-        return np.ascontiguousarray(values, dtype=np.float32).tobytes()
-    value = getattr(constants, name)
-    if glsl_type in ("mat4", "mat3"):
-        return _matrix_bytes(value)
-    if glsl_type == "int":
-        return _int32.pack(int(value))
-    if glsl_type == "float":
-        return _float32.pack(float(value))
-    array = np.asarray(value, dtype=np.float64)
-    if glsl_type == "vec3":
-        array = array[:3]
-    return array.astype(np.float32).tobytes()
-
-
-_int32, _float32 = struct.Struct("<i"), struct.Struct("<f")
+    """The bytes of uniform ``name`` for ``constants``, for callers that walk ``uniform_declarations``
+    (the name alone says type and length: ``ffp.uniforms.uniform_bytes(name, constants)``)."""
+    return UNIFORM_BY_NAME[name].data(constants)
 
 
 class GLBackend:
@@ -144,7 +123,7 @@ class GLBackend:
             self.hits += 1
             return cached
         self.misses += 1
-        vs, fs = vertex_shader(key), fragment_shader(key)
+        vs, fs = vertex_stage(key).text, fragment_stage(key).text
         try:
             program = self.ctx.program(vertex_shader=vs, fragment_shader=fs)
         except moderngl.Error as error:
@@ -155,13 +134,13 @@ class GLBackend:
             if name in program:
                 attributes[name] = program[name].location  # type: ignore[union-attr]
         uniforms = [
-            (name, glsl_type, count, name.split("_", 1)[0] if count else name, program[name])
-            for name, glsl_type, count in uniform_declarations(key)
-            if name in program  # declared but optimised away by the GLSL compiler otherwise
+            (uniform, program[uniform.name])
+            for uniform in program_uniforms(key)
+            if uniform.name in program  # optimised away by the GLSL compiler otherwise
         ]
-        by_part: list[list[tuple[str, str, int, str, Any]]] = [[] for _ in PARTS]
-        for uniform in uniforms:
-            by_part[PART_OF_FIELD[uniform[3]]].append(uniform)
+        by_part: list[list[tuple[Uniform, Any]]] = [[] for _ in PARTS]
+        for uniform, location in uniforms:
+            by_part[uniform.part].append((uniform, location))
         cached = CachedProgram(program, vs, fs, attributes=attributes, uniforms=uniforms, by_part=by_part,
                                part_tokens=[None] * len(PARTS))
         self.programs[key] = cached
@@ -185,16 +164,17 @@ class GLBackend:
             self._upload_uniforms(cached, cached.uniforms, constants)
 
     @staticmethod
-    def _upload_uniforms(cached: CachedProgram, uniforms: list[tuple[str, str, int, str, Any]],
+    def _upload_uniforms(cached: CachedProgram, uniforms: list[tuple[Uniform, Any]],
                          constants: FFConstants) -> None:
-        for name, glsl_type, count, source_field, uniform in uniforms:
-            source = getattr(constants, source_field)
+        for uniform, location in uniforms:
+            name = uniform.name
+            source = getattr(constants, uniform.constants_field)
             if cached.sources.get(name) is source:
                 continue
             cached.sources[name] = source
-            data = uniform_bytes(name, glsl_type, count, constants)
+            data = uniform.data(constants)
             if cached.uploaded.get(name) != data:
-                uniform.write(data)
+                location.write(data)
                 cached.uploaded[name] = data
 
     # --- targets --------------------------------------------------------------------------------
@@ -259,39 +239,13 @@ class GLBackend:
     def _apply_raster(self, raster: RasterState) -> None:
         if raster == self._raster:
             return
-        ctx, fbo = self.ctx, self._target.fbo  # type: ignore[union-attr]
-        # D3D9 front faces are clockwise on screen; with y flipped into GL they are GL's CCW ones.
-        if raster.cull == 2:  # D3DCULL_CW
-            ctx.enable(moderngl.CULL_FACE)
-            ctx.front_face, ctx.cull_face = "ccw", "front"
-        elif raster.cull == 3:  # D3DCULL_CCW
-            ctx.enable(moderngl.CULL_FACE)
-            ctx.front_face, ctx.cull_face = "ccw", "back"
-        else:
-            ctx.disable(moderngl.CULL_FACE)
-        self.functions.polygon_mode(GL_FRONT_AND_BACK, {1: GL_POINT, 2: GL_LINE}.get(raster.fill, GL_FILL))
-        if raster.z_enable:
-            ctx.enable(moderngl.DEPTH_TEST)
-            ctx.depth_func = _DEPTH_FUNCS.get(raster.z_func, "<=")
-        else:
-            ctx.disable(moderngl.DEPTH_TEST)
+        fbo = self._target.fbo  # type: ignore[union-attr]
+        self._apply_cull(raster.cull)
+        self.functions.polygon_mode(GL_FRONT_AND_BACK, _POLYGON_MODES.get(raster.fill, GL_FILL))
+        self._apply_depth_test(raster)
         fbo.depth_mask = raster.z_write
-        mask = raster.color_write
-        fbo.color_mask = (bool(mask & 1), bool(mask & 2), bool(mask & 4), bool(mask & 8))
-        if raster.blend:
-            ctx.enable(moderngl.BLEND)
-            ctx.blend_func = (
-                _BLEND.get(raster.src_blend, moderngl.ONE),
-                _BLEND.get(raster.dest_blend, moderngl.ZERO),
-                _BLEND.get(raster.src_blend_alpha, moderngl.ONE),
-                _BLEND.get(raster.dest_blend_alpha, moderngl.ZERO),
-            )
-            ctx.blend_equation = (
-                _BLEND_OPS.get(raster.blend_op, moderngl.FUNC_ADD),
-                _BLEND_OPS.get(raster.blend_op_alpha, moderngl.FUNC_ADD),
-            )
-        else:
-            ctx.disable(moderngl.BLEND)
+        fbo.color_mask = tuple(bool(raster.color_write & bit) for bit in _COLOR_WRITE_BITS)
+        self._apply_blend(raster)
         x, y, w, h = raster.viewport
         fbo.viewport = (x, y, w, h)
         fbo.scissor = (x, y, w, h)
@@ -300,6 +254,38 @@ class GLBackend:
         fbo.use()
         self.functions.depth_range(*raster.depth_range)
         self._raster = raster
+
+    def _apply_cull(self, cull: int) -> None:
+        # D3D9 front faces are clockwise on screen; with y flipped into GL they are GL's CCW ones.
+        culled = {d3d.D3DCULL_CW: "front", d3d.D3DCULL_CCW: "back"}.get(cull)
+        if culled is None:
+            self.ctx.disable(moderngl.CULL_FACE)
+            return
+        self.ctx.enable(moderngl.CULL_FACE)
+        self.ctx.front_face, self.ctx.cull_face = "ccw", culled
+
+    def _apply_depth_test(self, raster: RasterState) -> None:
+        if raster.z_enable:
+            self.ctx.enable(moderngl.DEPTH_TEST)
+            self.ctx.depth_func = _DEPTH_FUNCS.get(raster.z_func, _DEPTH_FUNCS[d3d.D3DCMP_LESSEQUAL])
+        else:
+            self.ctx.disable(moderngl.DEPTH_TEST)
+
+    def _apply_blend(self, raster: RasterState) -> None:
+        if not raster.blend:
+            self.ctx.disable(moderngl.BLEND)
+            return
+        self.ctx.enable(moderngl.BLEND)
+        self.ctx.blend_func = (
+            _BLEND.get(raster.src_blend, moderngl.ONE),
+            _BLEND.get(raster.dest_blend, moderngl.ZERO),
+            _BLEND.get(raster.src_blend_alpha, moderngl.ONE),
+            _BLEND.get(raster.dest_blend_alpha, moderngl.ZERO),
+        )
+        self.ctx.blend_equation = (
+            _BLEND_OPS.get(raster.blend_op, moderngl.FUNC_ADD),
+            _BLEND_OPS.get(raster.blend_op_alpha, moderngl.FUNC_ADD),
+        )
 
     def _vertex_buffer(self, call: DrawCall, size: int) -> tuple[moderngl.Buffer, int]:
         if call.source is None:
@@ -349,16 +335,7 @@ class GLBackend:
             )
         else:
             vao = self.ctx.vertex_array(cached.program, [])
-        for name, location in cached.attributes.items():
-            if name == "in_position":
-                floats = 4 if layout.position_kind is PositionKind.XYZRHW else 3
-                vao.bind(location, "f", buffer, f"{floats}f", offset=offset, stride=call.stride)
-            elif name == "in_normal":
-                vao.bind(location, "f", buffer, "3f", offset=offset + layout.normal, stride=call.stride)
-            elif name == "in_diffuse":
-                vao.bind(location, "f", buffer, "4f1", offset=offset + layout.diffuse, stride=call.stride)
-            elif name == "in_specular":
-                vao.bind(location, "f", buffer, "4f1", offset=offset + layout.specular, stride=call.stride)
+        bind_vertex_attributes(vao, cached.attributes, layout, buffer, offset, call.stride)
         self._vaos[vao_key] = vao
         return vao
 
@@ -406,3 +383,24 @@ class GLBackend:
                 parking = _PARKING[id(self.ctx)] = self.ctx.framebuffer([self.ctx.renderbuffer((1, 1))])
             parking.use()
         target.fbo.release()
+
+
+def bind_vertex_attributes(
+    vao: moderngl.VertexArray,
+    attributes: dict[str, int],
+    layout: Any,
+    buffer: moderngl.Buffer,
+    offset: int,
+    stride: int,
+) -> None:
+    """Binds a program's vertex inputs (name -> location) to the FVF vertices in ``buffer`` at ``offset``."""
+    for name, location in attributes.items():
+        if name == "in_position":
+            floats = 4 if layout.position_kind is PositionKind.XYZRHW else 3
+            vao.bind(location, "f", buffer, f"{floats}f", offset=offset, stride=stride)
+        elif name == "in_normal":
+            vao.bind(location, "f", buffer, "3f", offset=offset + layout.normal, stride=stride)
+        elif name == "in_diffuse":
+            vao.bind(location, "f", buffer, "4f1", offset=offset + layout.diffuse, stride=stride)
+        elif name == "in_specular":
+            vao.bind(location, "f", buffer, "4f1", offset=offset + layout.specular, stride=stride)
