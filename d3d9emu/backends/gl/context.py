@@ -11,9 +11,10 @@ from typing import Any
 
 import moderngl
 
+from ...constants import D3DERR_NOTAVAILABLE
 from ...errors import D3DError
 
-D3DERR_NOTAVAILABLE = 0x8876086A
+GL_UNSIGNED_BYTE = 0x1401
 PACKAGES_HINT = (
     "install Mesa's EGL (Debian: apt-get install libegl1 libgl1-mesa-dri) "
     "or OSMesa (Debian: apt-get install libosmesa6)"
@@ -74,7 +75,7 @@ class _OSMesaLoader:
         if not handle:
             raise OSError("OSMesaCreateContextAttribs failed")
         self.buffer = (ctypes.c_ubyte * (4 * 4))()
-        if not lib.OSMesaMakeCurrent(handle, self.buffer, 0x1401, 1, 1):
+        if not lib.OSMesaMakeCurrent(handle, self.buffer, GL_UNSIGNED_BYTE, 1, 1):
             raise OSError("OSMesaMakeCurrent failed")
         self.lib = lib
         self.handle = handle
