@@ -311,8 +311,7 @@ class IDirect3DDevice9(D3DObject):
     @d3d_method
     def SetMaterial(self, pMaterial: D3DMATERIAL9) -> HRESULT:
         """HRESULT SetMaterial(const D3DMATERIAL9 *pMaterial)"""
-        if not isinstance(pMaterial, D3DMATERIAL9):
-            raise fail(f"pMaterial must be a D3DMATERIAL9, got {type(pMaterial).__name__}")
+        of_type("pMaterial", pMaterial, D3DMATERIAL9)
         self._state.material = material_copy(pMaterial)
         self._state.changed(MATERIAL_FEEDS)
         return D3D_OK
@@ -326,8 +325,7 @@ class IDirect3DDevice9(D3DObject):
     def SetLight(self, Index: int, pLight: D3DLIGHT9) -> HRESULT:
         """HRESULT SetLight(DWORD Index, const D3DLIGHT9 *pLight)"""
         index = dword("Index", Index)
-        if not isinstance(pLight, D3DLIGHT9):
-            raise fail(f"pLight must be a D3DLIGHT9, got {type(pLight).__name__}")
+        of_type("pLight", pLight, D3DLIGHT9)
         # D3D9: Type 0 and types above 5 are rejected, and negative attenuation on types 1, 2 and 5;
         # types 4 and 5 are accepted (and light nothing here); Range, Theta, Phi, Falloff and the
         # direction are not checked (oracle scene validation).
@@ -383,8 +381,7 @@ class IDirect3DDevice9(D3DObject):
     @d3d_method
     def SetViewport(self, pViewport: D3DVIEWPORT9) -> HRESULT:
         """HRESULT SetViewport(const D3DVIEWPORT9 *pViewport)"""
-        if not isinstance(pViewport, D3DVIEWPORT9):
-            raise fail(f"pViewport must be a D3DVIEWPORT9, got {type(pViewport).__name__}")
+        of_type("pViewport", pViewport, D3DVIEWPORT9)
         vp = pViewport
         width, height = self._state.width, self._state.height
         if (

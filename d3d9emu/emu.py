@@ -75,11 +75,8 @@ class EmuExtras:
         prepare: Callable[[], Prepared],
         snapshot: Callable[[], tuple[Any, ...]],
     ) -> None:
-        self._state = state
-        self._backend = backend
-        self._target = target
-        self._prepare = prepare
-        self._snapshot = snapshot
+        self._state, self._backend, self._target = state, backend, target
+        self._prepare, self._snapshot = prepare, snapshot
         self.has_depth_buffer = has_depth_buffer
         self.terms: LightingTerm = ALL_TERMS
         self.per_pixel_lighting = False

@@ -83,6 +83,10 @@ class Buffer(Resource):
         self.version = 0
         self._locks = 0
 
+    def _desc(self, resource_type: int) -> dict[str, int]:
+        """The fields the buffer descriptions share."""
+        return {"Type": resource_type, "Usage": self.usage, "Pool": self.pool, "Size": self.data.nbytes}
+
     @property
     def lock_count(self) -> int:
         """Beyond D3D9: how many Locks are not yet matched by an Unlock."""
@@ -145,12 +149,7 @@ class IDirect3DVertexBuffer9(Buffer):
     def GetDesc(self) -> D3DVERTEXBUFFER_DESC:
         """HRESULT GetDesc(D3DVERTEXBUFFER_DESC *pDesc)"""
         return D3DVERTEXBUFFER_DESC(
-            Format=D3DFMT_VERTEXDATA,
-            Type=D3DRTYPE_VERTEXBUFFER,
-            Usage=self.usage,
-            Pool=self.pool,
-            Size=self.data.nbytes,
-            FVF=self.fvf,
+            Format=D3DFMT_VERTEXDATA, FVF=self.fvf, **self._desc(D3DRTYPE_VERTEXBUFFER)
         )
 
 
@@ -190,13 +189,7 @@ class IDirect3DIndexBuffer9(Buffer):
     @d3d_method
     def GetDesc(self) -> D3DINDEXBUFFER_DESC:
         """HRESULT GetDesc(D3DINDEXBUFFER_DESC *pDesc)"""
-        return D3DINDEXBUFFER_DESC(
-            Format=self.format,
-            Type=D3DRTYPE_INDEXBUFFER,
-            Usage=self.usage,
-            Pool=self.pool,
-            Size=self.data.nbytes,
-        )
+        return D3DINDEXBUFFER_DESC(Format=self.format, **self._desc(D3DRTYPE_INDEXBUFFER))
 
 
 class IDirect3DSurface9(Resource):

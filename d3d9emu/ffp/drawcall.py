@@ -13,12 +13,7 @@ from typing import Protocol
 import numpy as np
 
 from ..constants import (
-    D3DPT_LINELIST,
-    D3DPT_LINESTRIP,
-    D3DPT_POINTLIST,
-    D3DPT_TRIANGLEFAN,
-    D3DPT_TRIANGLELIST,
-    D3DPT_TRIANGLESTRIP,
+    D3DPRIMITIVETYPE,
     D3DRS_ALPHABLENDENABLE,
     D3DRS_BLENDFACTOR,
     D3DRS_BLENDOP,
@@ -139,18 +134,21 @@ class Backend(Protocol):
     def cache_info(self) -> dict[str, int]: ...
 
 
+_TOPOLOGIES = {
+    D3DPRIMITIVETYPE.D3DPT_POINTLIST: (1, 0, "points"),
+    D3DPRIMITIVETYPE.D3DPT_LINELIST: (2, 0, "lines"),
+    D3DPRIMITIVETYPE.D3DPT_LINESTRIP: (1, 1, "line_strip"),
+    D3DPRIMITIVETYPE.D3DPT_TRIANGLELIST: (3, 0, "triangles"),
+    D3DPRIMITIVETYPE.D3DPT_TRIANGLESTRIP: (1, 2, "triangle_strip"),
+    D3DPRIMITIVETYPE.D3DPT_TRIANGLEFAN: (1, 2, "triangle_fan"),
+}
+"""D3DPRIMITIVETYPE -> (vertices per primitive, extra vertices, topology)."""
+
+
 def vertex_indices(primitive_type: int, primitive_count: int) -> tuple[int, str]:
     """(vertices needed, topology) for a D3DPRIMITIVETYPE and a primitive count."""
-    if primitive_type == D3DPT_POINTLIST:
-        return primitive_count, "points"
-    if primitive_type == D3DPT_LINELIST:
-        return 2 * primitive_count, "lines"
-    if primitive_type == D3DPT_LINESTRIP:
-        return primitive_count + 1, "line_strip"
-    if primitive_type == D3DPT_TRIANGLELIST:
-        return 3 * primitive_count, "triangles"
-    if primitive_type == D3DPT_TRIANGLESTRIP:
-        return primitive_count + 2, "triangle_strip"
-    if primitive_type == D3DPT_TRIANGLEFAN:
-        return primitive_count + 2, "triangle_fan"
+    topology = _TOPOLOGIES.get(primitive_type)
+    if topology is not None:
+        per_primitive, extra, name = topology
+        return per_primitive * primitive_count + extra, name
     raise ValueError(f"unknown D3DPRIMITIVETYPE {primitive_type}")
