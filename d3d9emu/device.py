@@ -379,6 +379,11 @@ class IDirect3DDevice9(D3DObject):
 
     # --- viewport, FVF, streams -----------------------------------------------------------------
     @d3d_method
+    def GetViewport(self) -> D3DVIEWPORT9:
+        """HRESULT GetViewport(D3DVIEWPORT9 *pViewport)"""
+        return copy.deepcopy(self._state.viewport)
+
+    @d3d_method
     def SetViewport(self, pViewport: D3DVIEWPORT9) -> HRESULT:
         """HRESULT SetViewport(const D3DVIEWPORT9 *pViewport)"""
         of_type("pViewport", pViewport, D3DVIEWPORT9)
@@ -399,11 +404,6 @@ class IDirect3DDevice9(D3DObject):
         self._state.viewport = rounded_copy(vp)
         self._state.changed(VIEWPORT_FEEDS)
         return D3D_OK
-
-    @d3d_method
-    def GetViewport(self) -> D3DVIEWPORT9:
-        """HRESULT GetViewport(D3DVIEWPORT9 *pViewport)"""
-        return copy.deepcopy(self._state.viewport)
 
     @d3d_method
     def SetFVF(self, FVF: int) -> HRESULT:
