@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 from helpers import make_device
 
-import d3d9emu.lab.explain
 from d3d9emu import (
     D3DCLEAR_TARGET,
     D3DCLEAR_ZBUFFER,
@@ -21,6 +20,9 @@ from d3d9emu import (
     D3DFVF_DIFFUSE,
     D3DFVF_XYZ,
     D3DLIGHT9,
+    D3DLIGHT_DIRECTIONAL,
+    D3DLIGHT_POINT,
+    D3DLIGHT_SPOT,
     D3DMATERIAL9,
     D3DPT_LINELIST,
     D3DPT_LINESTRIP,
@@ -52,11 +54,10 @@ from d3d9emu import (
 )
 from d3d9emu.backends.reference.vertex import LightingBreakdown, light_vertices
 from d3d9emu.ffp.constants import FFConstants, LightConstants
-from d3d9emu.ffp.key import ShaderKey
+from d3d9emu.ffp.key import LIGHT_GROUPS, ShaderKey
 from d3d9emu.lab.explain import PixelExplanation, VertexLighting
 
 BACKENDS = ["gl", "reference"]
-POINT, SPOT, DIRECTIONAL = 1, 2, 3
 QUAD_VERTEX = np.dtype([("position", "<f4", (3,)), ("diffuse", "<u4")])
 
 
@@ -87,11 +88,11 @@ def _lit_sphere(backend: str, setup: Callable[[IDirect3DDevice9], object] | None
     material.Emissive = D3DCOLORVALUE(0.05, 0.0, 0.02, 1.0)
     material.Power = 12.0
     device.SetMaterial(material)
-    directional = _light(DIRECTIONAL, (0.2, 0.3, 0.5))
+    directional = _light(D3DLIGHT_DIRECTIONAL, (0.2, 0.3, 0.5))
     directional.Direction.x, directional.Direction.z = -1.0, 1.0
-    point = _light(POINT, (0.8, 0.8, 0.7), Attenuation0=0.5, Attenuation1=0.2)
+    point = _light(D3DLIGHT_POINT, (0.8, 0.8, 0.7), Attenuation0=0.5, Attenuation1=0.2)
     point.Position.x, point.Position.y, point.Position.z = 1.5, 1.5, -2.0
-    spot = _light(SPOT, (0.4, 0.2, 0.2), Theta=0.4, Phi=1.2, Falloff=1.0)
+    spot = _light(D3DLIGHT_SPOT, (0.4, 0.2, 0.2), Theta=0.4, Phi=1.2, Falloff=1.0)
     spot.Position.x, spot.Position.y, spot.Position.z = -0.5, 0.3, -2.5
     spot.Direction.x, spot.Direction.y, spot.Direction.z = 0.2, -0.1, 1.0
     for index, light in ((0, point), (2, directional), (5, spot)):
@@ -227,11 +228,7 @@ def test_clear_resets_the_owner() -> None:
         device.emu.explain_pixel(32, 0)
 
 
-def test_recording_is_off_by_default_and_creates_nothing(monkeypatch: pytest.MonkeyPatch) -> None:
-    def refuse(*args: object) -> None:
-        raise AssertionError("an Explainer was made with recording off")
-
-    monkeypatch.setattr(d3d9emu.lab.explain.Explainer, "__init__", refuse)
+def test_recording_is_off_by_default_and_creates_nothing() -> None:
     device = make_device(32, 32, backend="reference")
     assert device.emu.record_explanations is False
     device.SetRenderState(D3DRS_LIGHTING, 0)
@@ -242,7 +239,8 @@ def test_recording_is_off_by_default_and_creates_nothing(monkeypatch: pytest.Mon
     quad["position"] = [(-1, -1, 0.5), (-1, 1, 0.5), (1, -1, 0.5), (1, 1, 0.5)]
     device.DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad, QUAD_VERTEX.itemsize)
     device.EndScene()
-    assert device.emu.explainer is None
+    assert device.emu.explainer is None, "an Explainer was made with recording off"
+    assert device.emu.observers == []
     with pytest.raises(ValueError, match="record_explanations"):
         device.emu.explain_pixel(16, 16)
 
@@ -326,10 +324,8 @@ def _constants(lights: list[LightConstants]) -> FFConstants:
         fog_end=1.0,
         fog_density=1.0,
         alpha_ref=0.0,
-        alpha_func=8,
-        directional=[light for light in lights if light.type == DIRECTIONAL],
-        point=[light for light in lights if light.type == POINT],
-        spot=[light for light in lights if light.type == SPOT],
+        alpha_func=D3DCMP_ALWAYS,
+        **{group: [light for light in lights if light.type == kind] for group, kind in LIGHT_GROUPS},
     )
 
 
@@ -362,7 +358,8 @@ def _light_constants(kind: int, rng: np.random.Generator) -> LightConstants:
 )
 def test_light_vertices_breakdown_sums_to_the_colours(terms: frozenset[str]) -> None:
     rng = np.random.default_rng(5)
-    lights = [_light_constants(kind, rng) for kind in (POINT, SPOT, DIRECTIONAL, POINT, SPOT)]
+    kinds = (D3DLIGHT_POINT, D3DLIGHT_SPOT, D3DLIGHT_DIRECTIONAL, D3DLIGHT_POINT, D3DLIGHT_SPOT)
+    lights = [_light_constants(kind, rng) for kind in kinds]
     constants = _constants(lights)
     key = ShaderKey(
         lighting=True,
@@ -387,7 +384,8 @@ def test_light_vertices_breakdown_sums_to_the_colours(terms: frozenset[str]) -> 
     # The breakdown changes nothing of the result, bit for bit.
     np.testing.assert_array_equal(plain[0], color0)
     np.testing.assert_array_equal(plain[1], color1)
-    assert [share.type for share in breakdown.lights] == [DIRECTIONAL, POINT, POINT, SPOT, SPOT]
+    in_group_order = [D3DLIGHT_DIRECTIONAL, D3DLIGHT_POINT, D3DLIGHT_POINT, D3DLIGHT_SPOT, D3DLIGHT_SPOT]
+    assert [share.type for share in breakdown.lights] == in_group_order
     assert breakdown.emissive is not None and breakdown.global_ambient is not None
     sum0 = breakdown.emissive + breakdown.global_ambient
     sum1 = np.zeros((n, 3))
@@ -415,7 +413,7 @@ def test_a_full_clear_drops_earlier_frames() -> None:
     assert explainer is not None and explainer.draws_recorded == 5
     e = device.emu.explain_pixel(3, 3)
     assert e.draw == 4 and e.color[:3] == (0, 0, 255)
-    assert len(explainer._draws) == 1
+    assert explainer.draws_kept == 1
 
 
 @pytest.mark.parametrize("backend", BACKENDS)

@@ -4,6 +4,8 @@ rules on hand cases, and the GL backend against it on seeded random scenes."""
 from __future__ import annotations
 
 import math
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -24,6 +26,9 @@ from d3d9emu import (
     D3DFVF_XYZ,
     D3DFVF_XYZRHW,
     D3DLIGHT9,
+    D3DLIGHT_DIRECTIONAL,
+    D3DLIGHT_POINT,
+    D3DLIGHT_SPOT,
     D3DMATERIAL9,
     D3DPT_TRIANGLEFAN,
     D3DPT_TRIANGLELIST,
@@ -60,12 +65,10 @@ from d3d9emu import (
 from d3d9emu.backends import create_backend
 from d3d9emu.backends.reference import ReferenceBackend, light_vertices
 from d3d9emu.backends.reference.vertex import fog_from_distance
-from d3d9emu.errors import D3DError
 from d3d9emu.ffp.constants import FLT_MAX, FFConstants, LightConstants
 from d3d9emu.ffp.key import Fog, FogSource, ShaderKey, Source
 
 RTOL = 1e-12
-POINT, SPOT, DIRECTIONAL = 1, 2, 3
 
 
 # --- lighting equations against hand-computed values ------------------------------------------------
@@ -129,7 +132,7 @@ def _lit(key: ShaderKey, constants: FFConstants, positions, normals, diffuse=Non
 
 def test_directional_diffuse_ambient_emissive() -> None:
     light = _light(
-        DIRECTIONAL,
+        D3DLIGHT_DIRECTIONAL,
         diffuse=np.array([0.8, 0.6, 0.4, 1.0]),
         ambient=np.array([0.1, 0.2, 0.3, 1.0]),
         direction_to_light=np.array([0.0, 0.0, -1.0]),
@@ -157,7 +160,7 @@ def test_directional_diffuse_ambient_emissive() -> None:
 
 def test_point_light_attenuation_and_range() -> None:
     light = _light(
-        POINT,
+        D3DLIGHT_POINT,
         diffuse=np.array([1.0, 1.0, 1.0, 1.0]),
         ambient=np.array([0.3, 0.3, 0.3, 1.0]),
         position=np.array([0.0, 0.0, 0.0]),
@@ -184,7 +187,7 @@ def test_point_light_attenuation_and_range() -> None:
 
 
 def test_attenuation_stays_finite() -> None:
-    light = _light(POINT, ambient=np.array([0.5, 0.5, 0.5, 1.0]), attenuation=np.zeros(3))
+    light = _light(D3DLIGHT_POINT, ambient=np.array([0.5, 0.5, 0.5, 1.0]), attenuation=np.zeros(3))
     constants = _constants(point=[light], material_ambient=np.array([1e-40, 0.0, 0.0, 1.0]))
     color0, _ = _lit(_key(point_lights=1), constants, [[0, 0, 1]], [[0, 0, -1]])
     # 1/0 is FLT_MAX, not inf: the tiny ambient stays finite (inf would give inf * 0 = NaN for green)
@@ -194,7 +197,7 @@ def test_attenuation_stays_finite() -> None:
 
 def test_spot_inside_ramp_outside() -> None:
     light = _light(
-        SPOT,
+        D3DLIGHT_SPOT,
         diffuse=np.array([1.0, 1.0, 1.0, 1.0]),
         position=np.zeros(3),
         spot_direction=np.array([0.0, 0.0, 1.0]),
@@ -215,7 +218,7 @@ def test_spot_inside_ramp_outside() -> None:
     for z, expected in ((0.8, 0.0), (0.9, 1.0)):
         direction = np.array([math.sqrt(1 - z * z), 0.0, z])
         light = _light(
-            SPOT,
+            D3DLIGHT_SPOT,
             diffuse=np.ones(4),
             spot_direction=direction,
             cos_half_theta=0.9,
@@ -227,7 +230,7 @@ def test_spot_inside_ramp_outside() -> None:
         np.testing.assert_allclose(color0[:, 0], [expected], rtol=RTOL)
     # Theta wider than Phi: the inner test comes first, so the whole inner cone is fully lit
     wide = _constants(
-        spot=[_light(SPOT, diffuse=np.ones(4), cos_half_theta=0.5, cos_half_phi=0.9)],
+        spot=[_light(D3DLIGHT_SPOT, diffuse=np.ones(4), cos_half_theta=0.5, cos_half_phi=0.9)],
         material_diffuse=np.ones(4),
     )
     color0, _ = _lit(_key(spot_lights=1), wide, positions, normals)
@@ -236,7 +239,7 @@ def test_spot_inside_ramp_outside() -> None:
 
 def _specular_case(local_viewer: bool, power: float, position, normal, light_position):
     light = _light(
-        POINT,
+        D3DLIGHT_POINT,
         specular=np.array([1.0, 0.5, 0.25, 0.0]),
         position=np.asarray(light_position, dtype=np.float64),
         attenuation=np.array([0.0, 0.0, 1.0]),
@@ -277,7 +280,7 @@ def test_power_zero_is_gated_by_n_dot_l() -> None:
 
 def test_colour_sources() -> None:
     light = _light(
-        DIRECTIONAL,
+        D3DLIGHT_DIRECTIONAL,
         diffuse=np.array([0.5, 0.5, 0.5, 1.0]),
         specular=np.ones(4),
         ambient=np.array([0.25, 0.25, 0.25, 1.0]),
@@ -310,7 +313,7 @@ def test_colour_sources() -> None:
 def test_no_specular_lighting_gives_no_specular_colour() -> None:
     # SPECULARENABLE FALSE, or specular on without a normal: colour1 is 0, not the vertex specular
     constants = _constants(
-        directional=[_light(DIRECTIONAL, specular=np.ones(4))], material_specular=np.ones(4)
+        directional=[_light(D3DLIGHT_DIRECTIONAL, specular=np.ones(4))], material_specular=np.ones(4)
     )
     for key in (
         _key(directional_lights=1, has_specular=True),
@@ -321,7 +324,7 @@ def test_no_specular_lighting_gives_no_specular_colour() -> None:
 
 
 def test_no_normal_lights_with_ambient_only() -> None:
-    light = _light(DIRECTIONAL, diffuse=np.ones(4), ambient=np.array([0.25, 0.5, 0.75, 1.0]))
+    light = _light(D3DLIGHT_DIRECTIONAL, diffuse=np.ones(4), ambient=np.array([0.25, 0.5, 0.75, 1.0]))
     constants = _constants(directional=[light], material_diffuse=np.ones(4), material_ambient=np.ones(4))
     key = ShaderKey(lighting=True, has_normal=False, directional_lights=1)
     color0, _ = _lit(key, constants, [[0, 0, 1]], [[0, 0, -1]])
@@ -329,8 +332,8 @@ def test_no_normal_lights_with_ambient_only() -> None:
 
 
 def test_sums_are_clamped_after_all_lights() -> None:
-    plus = _light(DIRECTIONAL, diffuse=np.array([1.5, 0.5, 0.0, 1.0]))
-    minus = _light(DIRECTIONAL, diffuse=np.array([-1.0, -1.0, 0.0, 1.0]))
+    plus = _light(D3DLIGHT_DIRECTIONAL, diffuse=np.array([1.5, 0.5, 0.0, 1.0]))
+    minus = _light(D3DLIGHT_DIRECTIONAL, diffuse=np.array([-1.0, -1.0, 0.0, 1.0]))
     constants = _constants(directional=[plus, minus], material_diffuse=np.ones(4))
     color0, _ = _lit(_key(directional_lights=2), constants, [[0, 0, 1]], [[0, 0, -1]])
     np.testing.assert_allclose(color0, [[0.5, 0.0, 0.0, 1.0]], rtol=RTOL)
@@ -457,9 +460,9 @@ def test_flat_shading_takes_the_first_vertex() -> None:
         device.SetRenderState(D3DRS_SHADEMODE, D3DSHADE_FLAT)
         device.DrawPrimitiveUP(primitive, count, _rhw(points, colors[: len(points)]), 20)
         device.EndScene()
-        target = device._target  # the reference target: which primitive wrote each pixel
+        written = device.emu.primitive_ids()  # which primitive wrote each pixel
         red = device.GetRenderTarget(0).to_array()[:, :, 0].astype(int)
-        ids = target.primitive - target.primitive[target.primitive >= 0].min()
+        ids = written - written[written >= 0].min()
         for i, vertex in enumerate(provoking):
             mine = ids == i
             assert mine.any(), (primitive, i)
@@ -614,7 +617,7 @@ needs_gl = pytest.mark.skipif(not _gl_available(), reason="no GL context on this
 def test_gl_matches_reference_on_random_scenes(seed: int) -> None:
     reference, device = _render_random_scene("reference", seed)
     gl, _ = _render_random_scene("gl", seed)
-    interior = interior_mask(device._target.primitive)
+    interior = interior_mask(device.emu.primitive_ids())
     assert interior.sum() > 200, f"seed {seed}: scene too empty to compare"
     error = np.abs(gl - reference).max(axis=2)[interior]
     within = float((error <= 1).mean())
@@ -639,7 +642,7 @@ def _floor_scene(backend: str):
     )
     device.SetTransform(D3DTS_PROJECTION, D3DXMatrixPerspectiveFovLH(0.9, 96 / 72, 0.5, 20.0))
     light = D3DLIGHT9()
-    light.Type = POINT
+    light.Type = D3DLIGHT_POINT
     light.Diffuse.r = light.Diffuse.g = light.Diffuse.b = 1.0
     light.Position.y, light.Position.z = 2.0, -1.0
     light.Range, light.Attenuation0, light.Attenuation1 = 50.0, 0.5, 0.1
@@ -661,22 +664,49 @@ def _floor_scene(backend: str):
 def test_near_plane_clipping_matches_gl() -> None:
     reference, device = _floor_scene("reference")
     gl, _ = _floor_scene("gl")
-    drawn = device._target.primitive >= 0
+    drawn = device.emu.primitive_ids() >= 0
     assert drawn[-1].all() and not drawn[0].any()  # the floor fills the bottom rows, the sky stays clear
-    interior = interior_mask(device._target.primitive)
+    interior = interior_mask(device.emu.primitive_ids())
     assert interior.sum() > 3000
     assert np.abs(gl - reference).max(axis=2)[interior].max() <= 1
 
 
-def test_create_backend_falls_back_to_the_reference(monkeypatch: pytest.MonkeyPatch) -> None:
-    import d3d9emu.backends as backend_module
-    import d3d9emu.backends.gl.backend as gl_backend
+FALLBACK_PROGRAM = """
+import sys
+import warnings
 
-    def no_context(kind: str | None = None) -> None:
-        raise D3DError(0x8876086A, "no headless OpenGL 3.3 context could be made")
+sys.modules["moderngl"] = None  # importing moderngl now fails, as where it is not installed
+import numpy as np
+from d3d9emu import D3DCLEAR_TARGET, D3DFVF_DIFFUSE, D3DFVF_XYZRHW, D3DPT_TRIANGLESTRIP
+from d3d9emu.backends import create_backend
+from d3d9emu.backends.reference import ReferenceBackend
+from d3d9emu.headless import headless_device
 
-    monkeypatch.setattr(backend_module, "_gl_backends", {})
-    monkeypatch.setattr(gl_backend, "get_context", no_context)
-    with pytest.warns(UserWarning, match="reference backend"):
-        backend = create_backend("gl")
-    assert isinstance(backend, ReferenceBackend)
+with warnings.catch_warnings(record=True) as caught:
+    warnings.simplefilter("always")
+    backend = create_backend("gl")
+    device = headless_device(16, 16, backend="gl")
+assert isinstance(backend, ReferenceBackend), backend
+assert isinstance(device.emu.renderer, ReferenceBackend), device.emu.renderer
+fallbacks = [str(w.message) for w in caught if issubclass(w.category, UserWarning)]
+assert fallbacks and all("reference backend" in message for message in fallbacks), fallbacks
+quad = np.zeros(4, [("position", "<f4", (4,)), ("diffuse", "<u4")])
+quad["position"] = [(0, 0, 0.5, 1), (16, 0, 0.5, 1), (0, 16, 0.5, 1), (16, 16, 0.5, 1)]
+quad["diffuse"] = 0xFF336699
+device.Clear(0, None, D3DCLEAR_TARGET, 0xFF000000, 1.0, 0)
+device.SetFVF(D3DFVF_XYZRHW | D3DFVF_DIFFUSE)
+device.BeginScene()
+device.DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad, quad.itemsize)
+device.EndScene()
+assert device.GetRenderTarget(0).to_array()[8, 8, :3].tolist() == [0x33, 0x66, 0x99]
+print(fallbacks[0])
+"""
+
+
+def test_create_backend_falls_back_to_the_reference() -> None:
+    # A process of its own in which moderngl cannot be imported: GL is asked for, the reference renders.
+    result = subprocess.run(
+        [sys.executable, "-c", FALLBACK_PROGRAM], capture_output=True, text=True, timeout=120, check=False
+    )
+    assert result.returncode == 0, result.stderr
+    assert "rendering with the float64 reference backend" in result.stdout

@@ -58,6 +58,9 @@ from d3d9emu.backends.gl.backend import uniform_bytes
 from d3d9emu.backends.gl.context import get_context
 from d3d9emu.backends.reference.vertex import (
     decode_vertices,
+    eye_directions,
+    light_directions,
+    lights_in_order,
     process_vertices,
     safe_normalize_rows,
     view_normals,
@@ -178,18 +181,11 @@ def _away_from_gates(key: ShaderKey, constants: FFConstants, data: np.ndarray) -
     assert decoded.normals is not None
     position = view_positions(constants, decoded.positions)
     normal = safe_normalize_rows(view_normals(key, constants, decoded.normals))
-    if key.local_viewer:
-        to_eye = -safe_normalize_rows(position)
-    else:
-        to_eye = np.broadcast_to([0.0, 0.0, -1.0], position.shape)
+    to_eye = eye_directions(key, position)
     keep = np.ones(len(data), dtype=bool)
-    for light in [*constants.directional, *constants.point, *constants.spot]:
-        if light.type == D3DLIGHT_DIRECTIONAL:
-            to_light = np.broadcast_to(light.direction_to_light, position.shape)
-        else:
-            vector = light.position[None, :] - position
-            distance = np.linalg.norm(vector, axis=1)
-            to_light = safe_normalize_rows(vector)
+    for light in lights_in_order(constants):
+        to_light, distance = light_directions(light, position)
+        if distance is not None:
             keep &= np.abs(distance - light.range) > GATE_MARGIN * max(1.0, light.range)
             if light.type == D3DLIGHT_SPOT:
                 rho = -to_light @ light.spot_direction
