@@ -2,12 +2,17 @@
 
 from __future__ import annotations
 
+import dataclasses
+import re
+
 import numpy as np
 from helpers import make_device
 
 from d3d9emu import (
+    D3DCMP_GREATER,
     D3DCOLORVALUE,
     D3DFOG_LINEAR,
+    D3DFOGMODE,
     D3DFVF_DIFFUSE,
     D3DFVF_NORMAL,
     D3DFVF_XYZ,
@@ -17,13 +22,17 @@ from d3d9emu import (
     D3DLIGHT_POINT,
     D3DLIGHT_SPOT,
     D3DMATERIAL9,
+    D3DMATERIALCOLORSOURCE,
     D3DMCS_COLOR1,
     D3DMCS_COLOR2,
     D3DPT_TRIANGLELIST,
+    D3DRS_ALPHAFUNC,
+    D3DRS_ALPHATESTENABLE,
     D3DRS_AMBIENT,
     D3DRS_COLORVERTEX,
     D3DRS_DIFFUSEMATERIALSOURCE,
     D3DRS_FOGENABLE,
+    D3DRS_FOGTABLEMODE,
     D3DRS_FOGVERTEXMODE,
     D3DRS_LIGHTING,
     D3DRS_LOCALVIEWER,
@@ -31,8 +40,10 @@ from d3d9emu import (
     D3DRS_SPECULARENABLE,
     D3DVECTOR,
 )
-from d3d9emu.ffp.glsl import fragment_shader, vertex_shader
-from d3d9emu.ffp.key import FogSource, Source
+from d3d9emu.ffp.constants import PART_OF_FIELD, FFConstants, LightConstants
+from d3d9emu.ffp.glsl import fragment_shader, fragment_stage, stage_uniforms, vertex_shader, vertex_stage
+from d3d9emu.ffp.key import LIGHT_GROUPS, Fog, FogSource, ShaderKey, Source
+from d3d9emu.ffp.uniforms import UNIFORM_BY_NAME, UNIFORMS
 
 
 def _lit_device(fvf: int = D3DFVF_XYZ | D3DFVF_NORMAL):
@@ -171,3 +182,67 @@ def test_redrawing_an_earlier_state_compiles_nothing() -> None:
     assert after["compilations"] == before["compilations"]
     assert after["hits"] == before["hits"] + 6
     device.EndScene()
+
+
+def test_fog_and_source_are_the_d3d9_enums_without_their_prefix() -> None:
+    assert [(f"D3DFOG_{m.name}", m.value) for m in Fog] == [(m.name, m.value) for m in D3DFOGMODE]
+    assert [(f"D3DMCS_{m.name}", m.value) for m in Source] == [
+        (m.name, m.value) for m in D3DMATERIALCOLORSOURCE
+    ]
+    assert ShaderKey(fog_mode=Fog.LINEAR, diffuse_source=Source.COLOR1).describe() == (
+        "ShaderKey(diffuse_source=COLOR1, fog_mode=LINEAR)"
+    )
+
+
+def test_every_uniform_reads_a_constant_of_its_own_part() -> None:
+    constants_fields = {f.name for f in dataclasses.fields(FFConstants)}
+    light_fields = {f.name for f in dataclasses.fields(LightConstants)}
+    groups = {group for group, _ in LIGHT_GROUPS}
+    assert len(UNIFORM_BY_NAME) == len(UNIFORMS)
+    for uniform in UNIFORMS:
+        if uniform.group is None:
+            assert uniform.source in constants_fields, uniform
+        else:
+            assert uniform.group in groups and uniform.source in light_fields, uniform
+        assert uniform.part == PART_OF_FIELD[uniform.constants_field]
+
+
+def _spotlit_fogged_device():
+    device = _lit_device()
+    device.SetLight(
+        1,
+        D3DLIGHT9(Type=D3DLIGHT_SPOT, Diffuse=D3DCOLORVALUE(1, 0.5, 0.25, 1), Range=9, Attenuation0=1,
+                  Direction=D3DVECTOR(0, 0.6, 0.8), Theta=0.2, Phi=0.4, Falloff=1),
+    )
+    device.SetLight(2, _point())
+    for index in range(3):
+        device.LightEnable(index, 1)
+    device.SetRenderState(D3DRS_SPECULARENABLE, 1)
+    device.SetRenderState(D3DRS_FOGENABLE, 1)
+    device.SetRenderState(D3DRS_FOGTABLEMODE, D3DFOG_LINEAR)
+    device.SetRenderState(D3DRS_ALPHATESTENABLE, 1)
+    device.SetRenderState(D3DRS_ALPHAFUNC, D3DCMP_GREATER)
+    return device
+
+
+def test_each_stage_declares_exactly_the_uniforms_its_code_reads() -> None:
+    key = _spotlit_fogged_device().emu.current_key()
+    for stage in (vertex_stage(key), fragment_stage(key)):
+        declared = re.findall(r"^uniform \w+ (\w+)", stage.text, re.MULTILINE)
+        code_lines = [line for line in stage.text.splitlines() if not line.startswith("uniform ")]
+        code = "\n".join(line.split("//")[0] for line in code_lines)
+        read = {name for name in re.findall(r"\w+", code) if name in UNIFORM_BY_NAME}
+        assert sorted(declared) == sorted(read) == sorted(u.name for u in stage.uniforms)
+    assert {"world_view_projection", "spot_cos_half_phi", "material_power"} <= stage_uniforms(key, "vertex")
+    assert {"fog_color", "fog_start", "fog_end", "alpha_ref", "alpha_func"} == stage_uniforms(key, "fragment")
+    assert "uniform vec3 point_position[1];" in vertex_shader(key)
+
+
+def test_per_light_uniforms_pack_the_lights_of_their_group() -> None:
+    prepared = _spotlit_fogged_device().emu.prepared()
+    (spot,) = prepared.constants.spot
+    direction = np.frombuffer(UNIFORM_BY_NAME["spot_direction"].data(prepared.constants), np.float32)
+    assert np.array_equal(direction, spot.spot_direction.astype(np.float32))
+    diffuse = np.frombuffer(UNIFORM_BY_NAME["spot_diffuse"].data(prepared.constants), np.float32)
+    assert np.array_equal(diffuse, np.float32([1, 0.5, 0.25]))
+    assert UNIFORM_BY_NAME["spot_diffuse"].count(prepared.key) == 1
