@@ -26,13 +26,11 @@ import numpy as np
 
 from ...color import d3dcolor_to_floats
 from ...ffp.drawcall import DrawCall
-from .output import ReferenceTarget, merge, quantize_depth, to_unorm8
+from .output import Batch, ReferenceTarget, merge, quantize_depth, to_unorm8
 from .pixel import alpha_passes, shade, used_columns, viewport_depth
 from .primitives import assemble
 from .raster import Scissor
 from .rasterise import Fragments, rasterise
-
-Batch = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
 
 
 def shaded(call: DrawCall, fragments: Fragments, first_id: int, width: int) -> Batch | None:

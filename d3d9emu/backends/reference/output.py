@@ -59,6 +59,9 @@ class ReferenceTarget:
         )
 
 
+Batch = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
+"""Fragments for the merger: (flat pixel index, depth, RGBA in [0, 1], primitive id)."""
+
 DEPTH_STEPS = float((1 << 24) - 1)
 
 
@@ -164,18 +167,12 @@ def merge(
     if pixel.size == 0:
         return
     for layer in _layers(pixel):
-        _merge_layer(target, raster, pixel[layer], depth[layer], color[layer], primitive[layer])
+        _merge_layer(target, raster, (pixel[layer], depth[layer], color[layer], primitive[layer]))
 
 
-def _merge_layer(
-    target: ReferenceTarget,
-    raster: RasterState,
-    pixel: np.ndarray,
-    depth: np.ndarray,
-    color: np.ndarray,
-    primitive: np.ndarray,
-) -> None:
+def _merge_layer(target: ReferenceTarget, raster: RasterState, fragments: Batch) -> None:
     """Writes fragments of which no two share a pixel."""
+    pixel, depth, color, primitive = fragments
     z_buffer = target.depth.reshape(-1)
     # D3D9: the depth test runs after the alpha test and before blending; with ZENABLE FALSE there
     # is neither test nor write, whatever ZWRITEENABLE says (D3DRS_ZENABLE, D3DRS_ZWRITEENABLE).
