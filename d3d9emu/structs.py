@@ -6,6 +6,9 @@ Float fields store ``float(value)`` exactly as given (no float32 rounding), inte
 fields store ``operator.index(value)``, and nested struct fields hold a private copy
 of whatever is assigned to them, which mirrors C's by-value struct assignment.
 Assigning to a name that is not a field raises ``AttributeError`` so typos surface.
+
+``from d3d9emu.structs import *`` brings the d3d9types.h / d3d9caps.h names; the helpers
+(``Struct``, ``d3dstruct``, ``to_matrix_array``, ``emulator_caps``, ...) are imported by name.
 """
 
 import copy
@@ -17,6 +20,37 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, ClassVar, TypeVar
 
 import numpy as np
+
+from .constants import (
+    D3DDEVCAPS_DRAWPRIMTLVERTEX,
+    D3DDEVCAPS_HWRASTERIZATION,
+    D3DDEVCAPS_HWTRANSFORMANDLIGHT,
+    D3DDEVTYPE_HAL,
+    D3DPCMPCAPS_ALWAYS,
+    D3DPCMPCAPS_EQUAL,
+    D3DPCMPCAPS_GREATER,
+    D3DPCMPCAPS_GREATEREQUAL,
+    D3DPCMPCAPS_LESS,
+    D3DPCMPCAPS_LESSEQUAL,
+    D3DPCMPCAPS_NEVER,
+    D3DPCMPCAPS_NOTEQUAL,
+    D3DPMISCCAPS_CULLCCW,
+    D3DPMISCCAPS_CULLCW,
+    D3DPMISCCAPS_CULLNONE,
+    D3DPRASTERCAPS_FOGRANGE,
+    D3DPRASTERCAPS_FOGTABLE,
+    D3DPRASTERCAPS_FOGVERTEX,
+    D3DPRASTERCAPS_WFOG,
+    D3DPRASTERCAPS_ZFOG,
+    D3DPRASTERCAPS_ZTEST,
+    D3DPSHADECAPS_COLORGOURAUDRGB,
+    D3DPSHADECAPS_FOGGOURAUD,
+    D3DPSHADECAPS_SPECULARGOURAUDRGB,
+    D3DVTXPCAPS_DIRECTIONALLIGHTS,
+    D3DVTXPCAPS_LOCALVIEWER,
+    D3DVTXPCAPS_MATERIALSOURCE7,
+    D3DVTXPCAPS_POSITIONALLIGHTS,
+)
 
 if TYPE_CHECKING:
     from d3d9emu.d3dx.math import D3DXMATRIX
@@ -37,13 +71,7 @@ __all__ = [
     "D3DVERTEXBUFFER_DESC",
     "D3DVIEWPORT9",
     "D3DVSHADERCAPS2_0",
-    "MATRIX_FIELDS",
     "RECT",
-    "color_value_to_tuple",
-    "d3dstruct",
-    "emulator_caps",
-    "matrix_from_array",
-    "to_matrix_array",
 ]
 
 _T = TypeVar("_T")
@@ -68,55 +96,64 @@ def _as_int(owner: str, name: str, value: Any) -> int:
     raise TypeError(f"{owner}.{name} expects an integer, got {value!r}")
 
 
-class _Struct:
-    """Shared behaviour of the struct dataclasses (see the module docstring)."""
+class Struct:
+    """Shared behaviour of the struct dataclasses (see the module docstring).
 
-    _float_fields: ClassVar[frozenset[str]] = frozenset()
-    _int_fields: ClassVar[frozenset[str]] = frozenset()
-    _struct_fields: ClassVar[dict[str, type]] = {}
-    _field_names: ClassVar[tuple[str, ...]] = ()
+    ``d3dstruct`` fills the field tables below; code that copies or converts structs reads them.
+    """
+
+    field_names: ClassVar[tuple[str, ...]] = ()
+    float_fields: ClassVar[frozenset[str]] = frozenset()
+    int_fields: ClassVar[frozenset[str]] = frozenset()
+    struct_fields: ClassVar[dict[str, type]] = {}
 
     def __setattr__(self, name: str, value: Any) -> None:
         cls = type(self)
-        if name in cls._float_fields:
+        if name in cls.float_fields:
             value = _as_float(cls.__name__, name, value)
-        elif name in cls._int_fields:
+        elif name in cls.int_fields:
             value = _as_int(cls.__name__, name, value)
-        elif name in cls._struct_fields:
-            value = _as_struct(cls.__name__, name, cls._struct_fields[name], value)
-        elif name not in cls._field_names and not isinstance(getattr(cls, name, None), property):
+        elif name in cls.struct_fields:
+            value = _as_struct(cls.__name__, name, cls.struct_fields[name], value)
+        elif name not in cls.field_names and not isinstance(getattr(cls, name, None), property):
             raise AttributeError(f"{cls.__name__} has no field {name!r}")
         object.__setattr__(self, name, value)
 
     def __eq__(self, other: object) -> bool:
-        if not isinstance(other, _Struct):
+        if not isinstance(other, Struct):
             return NotImplemented
         if not (isinstance(other, type(self)) or isinstance(self, type(other))):
             return NotImplemented
-        return all(getattr(self, n) == getattr(other, n) for n in self._field_names)
+        return all(getattr(self, n) == getattr(other, n) for n in self.field_names)
 
     __hash__ = None  # type: ignore[assignment]
 
     def __copy__(self: _T) -> _T:
         new = type(self).__new__(type(self))
         for key, value in self.__dict__.items():
-            object.__setattr__(new, key, copy.copy(value) if isinstance(value, _Struct) else value)
+            object.__setattr__(new, key, copy.copy(value) if isinstance(value, Struct) else value)
         return new
 
 
-def _as_struct(owner: str, name: str, ftype: type, value: Any) -> Any:
+def _as_struct(owner: str, name: str, ftype: type[Struct], value: Any) -> Any:
     if isinstance(value, ftype):
         return copy.copy(value)
     if isinstance(value, Sequence) and not isinstance(value, (str, bytes)):
-        n = len(ftype._field_names)  # type: ignore[attr-defined]
-        if len(value) == n:
+        if len(value) == len(ftype.field_names):
             return ftype(*value)
     raise TypeError(f"{owner}.{name} expects a {ftype.__name__}, got {value!r}")
 
 
+def _inherits(cls: type, method: str) -> bool:
+    return getattr(cls, method) is not getattr(object, method)
+
+
 def d3dstruct(cls: type[_T]) -> type[_T]:
-    """Turn a ``_Struct`` subclass into a dataclass with typed, checked fields."""
-    dc = dataclass(eq=False)(cls)
+    """Turn a ``Struct`` subclass into a dataclass with typed, checked fields.
+
+    An ``__init__`` or ``__repr__`` the class inherits from a base (D3DX's types have their own) is kept.
+    """
+    dc = dataclass(eq=False, init=not _inherits(cls, "__init__"), repr=not _inherits(cls, "__repr__"))(cls)
     floats, ints, structs, names = set(), set(), {}, []
     for f in dataclasses.fields(dc):  # type: ignore[arg-type]
         names.append(f.name)
@@ -124,12 +161,16 @@ def d3dstruct(cls: type[_T]) -> type[_T]:
             floats.add(f.name)
         elif f.type in (int, "int"):
             ints.add(f.name)
-        elif isinstance(f.type, type) and issubclass(f.type, _Struct):
+        elif isinstance(f.type, type) and issubclass(f.type, Struct):
             structs[f.name] = f.type
-    dc._float_fields = frozenset(floats)  # type: ignore[attr-defined]
-    dc._int_fields = frozenset(ints)  # type: ignore[attr-defined]
-    dc._struct_fields = structs  # type: ignore[attr-defined]
-    dc._field_names = tuple(names)  # type: ignore[attr-defined]
+    dc.float_fields = frozenset(floats)  # type: ignore[attr-defined]
+    dc.int_fields = frozenset(ints)  # type: ignore[attr-defined]
+    dc.struct_fields = structs  # type: ignore[attr-defined]
+    dc.field_names = tuple(names)  # type: ignore[attr-defined]
+    # arguments.py still reads these old names; they go once it reads the public ones above.
+    dc._field_names = dc.field_names  # type: ignore[attr-defined]
+    dc._float_fields = dc.float_fields  # type: ignore[attr-defined]
+    dc._struct_fields = dc.struct_fields  # type: ignore[attr-defined]
     return dc
 
 
@@ -138,7 +179,7 @@ def _nested(cls: type[_T]) -> Any:
 
 
 @d3dstruct
-class D3DCOLORVALUE(_Struct):
+class D3DCOLORVALUE(Struct):
     r: float = 0.0
     g: float = 0.0
     b: float = 0.0
@@ -146,14 +187,14 @@ class D3DCOLORVALUE(_Struct):
 
 
 @d3dstruct
-class D3DVECTOR(_Struct):
+class D3DVECTOR(Struct):
     x: float = 0.0
     y: float = 0.0
     z: float = 0.0
 
 
 @d3dstruct
-class D3DRECT(_Struct):
+class D3DRECT(Struct):
     x1: int = 0
     y1: int = 0
     x2: int = 0
@@ -161,7 +202,7 @@ class D3DRECT(_Struct):
 
 
 @d3dstruct
-class RECT(_Struct):
+class RECT(Struct):
     left: int = 0
     top: int = 0
     right: int = 0
@@ -220,7 +261,7 @@ class _MatrixRows:
 
 
 @d3dstruct
-class D3DMATRIX(_Struct):
+class D3DMATRIX(Struct):
     """The 4x4 float matrix; ``mat.m[i][j]`` is the field ``_{i+1}{j+1}``."""
 
     _11: float = 0.0
@@ -252,7 +293,7 @@ class D3DMATRIX(_Struct):
 
 
 @d3dstruct
-class D3DLIGHT9(_Struct):
+class D3DLIGHT9(Struct):
     Type: int = 0
     Diffuse: D3DCOLORVALUE = _nested(D3DCOLORVALUE)
     Specular: D3DCOLORVALUE = _nested(D3DCOLORVALUE)
@@ -269,7 +310,7 @@ class D3DLIGHT9(_Struct):
 
 
 @d3dstruct
-class D3DMATERIAL9(_Struct):
+class D3DMATERIAL9(Struct):
     Diffuse: D3DCOLORVALUE = _nested(D3DCOLORVALUE)
     Ambient: D3DCOLORVALUE = _nested(D3DCOLORVALUE)
     Specular: D3DCOLORVALUE = _nested(D3DCOLORVALUE)
@@ -278,7 +319,7 @@ class D3DMATERIAL9(_Struct):
 
 
 @d3dstruct
-class D3DPRESENT_PARAMETERS(_Struct):
+class D3DPRESENT_PARAMETERS(Struct):
     BackBufferWidth: int = 0
     BackBufferHeight: int = 0
     BackBufferFormat: int = 0
@@ -296,7 +337,7 @@ class D3DPRESENT_PARAMETERS(_Struct):
 
 
 @d3dstruct
-class D3DVIEWPORT9(_Struct):
+class D3DVIEWPORT9(Struct):
     X: int = 0
     Y: int = 0
     Width: int = 0
@@ -306,13 +347,13 @@ class D3DVIEWPORT9(_Struct):
 
 
 @d3dstruct
-class D3DLOCKED_RECT(_Struct):
+class D3DLOCKED_RECT(Struct):
     Pitch: int = 0
     pBits: Any = None
 
 
 @d3dstruct
-class D3DSURFACE_DESC(_Struct):
+class D3DSURFACE_DESC(Struct):
     Format: int = 0
     Type: int = 0
     Usage: int = 0
@@ -324,7 +365,7 @@ class D3DSURFACE_DESC(_Struct):
 
 
 @d3dstruct
-class D3DVERTEXBUFFER_DESC(_Struct):
+class D3DVERTEXBUFFER_DESC(Struct):
     Format: int = 0
     Type: int = 0
     Usage: int = 0
@@ -334,7 +375,7 @@ class D3DVERTEXBUFFER_DESC(_Struct):
 
 
 @d3dstruct
-class D3DINDEXBUFFER_DESC(_Struct):
+class D3DINDEXBUFFER_DESC(Struct):
     Format: int = 0
     Type: int = 0
     Usage: int = 0
@@ -343,7 +384,7 @@ class D3DINDEXBUFFER_DESC(_Struct):
 
 
 @d3dstruct
-class D3DVSHADERCAPS2_0(_Struct):
+class D3DVSHADERCAPS2_0(Struct):
     Caps: int = 0
     DynamicFlowControlDepth: int = 0
     NumTemps: int = 0
@@ -351,7 +392,7 @@ class D3DVSHADERCAPS2_0(_Struct):
 
 
 @d3dstruct
-class D3DPSHADERCAPS2_0(_Struct):
+class D3DPSHADERCAPS2_0(Struct):
     Caps: int = 0
     DynamicFlowControlDepth: int = 0
     NumTemps: int = 0
@@ -360,7 +401,7 @@ class D3DPSHADERCAPS2_0(_Struct):
 
 
 @d3dstruct
-class D3DCAPS9(_Struct):
+class D3DCAPS9(Struct):
     DeviceType: int = 0
     AdapterOrdinal: int = 0
     Caps: int = 0
@@ -434,55 +475,45 @@ class D3DCAPS9(_Struct):
 
 def emulator_caps() -> D3DCAPS9:
     """The capabilities this emulator reports for its HAL fixed-function device."""
-    caps = D3DCAPS9()
-    caps.DeviceType = 1  # D3DDEVTYPE_HAL
-    caps.AdapterOrdinal = 0
-    caps.DevCaps = (
-        0x0010000  # D3DDEVCAPS_HWTRANSFORMANDLIGHT
-        | 0x0000400  # D3DDEVCAPS_DRAWPRIMTLVERTEX
-        | 0x0080000  # D3DDEVCAPS_HWRASTERIZATION
+    return D3DCAPS9(
+        DeviceType=D3DDEVTYPE_HAL,
+        AdapterOrdinal=0,
+        DevCaps=D3DDEVCAPS_HWTRANSFORMANDLIGHT | D3DDEVCAPS_DRAWPRIMTLVERTEX | D3DDEVCAPS_HWRASTERIZATION,
+        PrimitiveMiscCaps=D3DPMISCCAPS_CULLNONE | D3DPMISCCAPS_CULLCW | D3DPMISCCAPS_CULLCCW,
+        RasterCaps=D3DPRASTERCAPS_FOGVERTEX
+        | D3DPRASTERCAPS_FOGTABLE
+        | D3DPRASTERCAPS_FOGRANGE
+        | D3DPRASTERCAPS_ZTEST
+        | D3DPRASTERCAPS_ZFOG
+        | D3DPRASTERCAPS_WFOG,
+        ZCmpCaps=D3DPCMPCAPS_NEVER
+        | D3DPCMPCAPS_LESS
+        | D3DPCMPCAPS_EQUAL
+        | D3DPCMPCAPS_LESSEQUAL
+        | D3DPCMPCAPS_GREATER
+        | D3DPCMPCAPS_NOTEQUAL
+        | D3DPCMPCAPS_GREATEREQUAL
+        | D3DPCMPCAPS_ALWAYS,
+        ShadeCaps=D3DPSHADECAPS_COLORGOURAUDRGB | D3DPSHADECAPS_SPECULARGOURAUDRGB | D3DPSHADECAPS_FOGGOURAUD,
+        MaxTextureWidth=4096,
+        MaxTextureHeight=4096,
+        # the D3DFVFCAPS_TEXCOORDCOUNTMASK field: 8 texture coordinate sets; DONOTSTRIPELEMENTS clear
+        FVFCaps=8,
+        MaxSimultaneousTextures=0,
+        VertexProcessingCaps=D3DVTXPCAPS_DIRECTIONALLIGHTS
+        | D3DVTXPCAPS_POSITIONALLIGHTS
+        | D3DVTXPCAPS_LOCALVIEWER
+        | D3DVTXPCAPS_MATERIALSOURCE7,
+        MaxActiveLights=8,
+        MaxUserClipPlanes=0,
+        MaxVertexBlendMatrices=0,
+        MaxPointSize=1.0,
+        MaxPrimitiveCount=0xFFFFF,
+        MaxVertexIndex=0xFFFFFF,
+        MaxStreams=1,
+        VertexShaderVersion=0,
+        PixelShaderVersion=0,
     )
-    caps.PrimitiveMiscCaps = (
-        0x00000010  # D3DPMISCCAPS_CULLNONE
-        | 0x00000020  # D3DPMISCCAPS_CULLCW
-        | 0x00000040  # D3DPMISCCAPS_CULLCCW
-    )
-    caps.RasterCaps = (
-        0x00000080  # D3DPRASTERCAPS_FOGVERTEX
-        | 0x00000100  # D3DPRASTERCAPS_FOGTABLE
-        | 0x00010000  # D3DPRASTERCAPS_FOGRANGE
-        | 0x00000010  # D3DPRASTERCAPS_ZTEST
-        | 0x00200000  # D3DPRASTERCAPS_ZFOG
-        | 0x00100000  # D3DPRASTERCAPS_WFOG
-    )
-    # D3DPCMPCAPS_NEVER 0x01 | LESS 0x02 | EQUAL 0x04 | LESSEQUAL 0x08 | GREATER 0x10 | NOTEQUAL 0x20
-    # | GREATEREQUAL 0x40 | ALWAYS 0x80
-    caps.ZCmpCaps = 0xFF
-    caps.ShadeCaps = (
-        0x00008  # D3DPSHADECAPS_COLORGOURAUDRGB
-        | 0x00200  # D3DPSHADECAPS_SPECULARGOURAUDRGB
-        | 0x80000  # D3DPSHADECAPS_FOGGOURAUD
-    )
-    caps.MaxTextureWidth = 4096
-    caps.MaxTextureHeight = 4096
-    caps.FVFCaps = 8  # D3DFVFCAPS_TEXCOORDCOUNTMASK field = 8; D3DFVFCAPS_DONOTSTRIPELEMENTS (0x80000) clear
-    caps.MaxSimultaneousTextures = 0
-    caps.VertexProcessingCaps = (
-        0x00000008  # D3DVTXPCAPS_DIRECTIONALLIGHTS
-        | 0x00000010  # D3DVTXPCAPS_POSITIONALLIGHTS
-        | 0x00000020  # D3DVTXPCAPS_LOCALVIEWER
-        | 0x00000002  # D3DVTXPCAPS_MATERIALSOURCE7
-    )
-    caps.MaxActiveLights = 8
-    caps.MaxUserClipPlanes = 0
-    caps.MaxVertexBlendMatrices = 0
-    caps.MaxPointSize = 1.0
-    caps.MaxPrimitiveCount = 0xFFFFF
-    caps.MaxVertexIndex = 0xFFFFFF
-    caps.MaxStreams = 1
-    caps.VertexShaderVersion = 0
-    caps.PixelShaderVersion = 0
-    return caps
 
 
 def to_matrix_array(m: Any) -> np.ndarray:
@@ -505,6 +536,7 @@ def to_matrix_array(m: Any) -> np.ndarray:
 
 def matrix_from_array(a: Any) -> "D3DXMATRIX":
     """A D3DXMATRIX holding the values of a 4x4 (or flat 16) array, stored as given."""
+    # Transitional: its home is d3dx.math; this copy and its import cycle go once device.py imports it there.
     from d3d9emu.d3dx.math import D3DXMATRIX
 
     return D3DXMATRIX(*to_matrix_array(a).ravel().tolist())

@@ -5,6 +5,7 @@ import operator
 import numpy as np
 import pytest
 
+from d3d9emu.d3dx import math as d3dx_math
 from d3d9emu.d3dx.math import (
     D3DX_1BYPI,
     D3DX_PI,
@@ -83,6 +84,21 @@ def all_float32(m: D3DMATRIX) -> bool:
 
 
 # ---------------------------------------------------------------- constants
+
+
+def test_every_function_carries_its_name_and_c_prototype() -> None:
+    for name in d3dx_math.__all__:
+        function = getattr(d3dx_math, name)
+        if callable(function) and not isinstance(function, type):
+            assert function.__name__ == name
+            assert f" {name}(" in function.__doc__ or function.__doc__.startswith(f"{name}(")
+    assert D3DXMatrixPerspectiveFovRH.__doc__ == (
+        "D3DXMATRIX* D3DXMatrixPerspectiveFovRH(D3DXMATRIX *pOut, FLOAT fovy, FLOAT Aspect, FLOAT zn,"
+        " FLOAT zf)"
+    )
+    assert D3DXColorLerp.__doc__ == (
+        "D3DXCOLOR* D3DXColorLerp(D3DXCOLOR *pOut, CONST D3DXCOLOR *pC1, CONST D3DXCOLOR *pC2, FLOAT s)"
+    )
 
 
 def test_constants_and_angle_conversions() -> None:

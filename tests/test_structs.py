@@ -4,6 +4,7 @@ import dataclasses
 import numpy as np
 import pytest
 
+from d3d9emu.d3dx.math import D3DXCOLOR, D3DXMATRIX, matrix_from_array
 from d3d9emu.structs import (
     D3DCAPS9,
     D3DCOLORVALUE,
@@ -23,7 +24,6 @@ from d3d9emu.structs import (
     RECT,
     color_value_to_tuple,
     emulator_caps,
-    matrix_from_array,
     to_matrix_array,
 )
 
@@ -267,8 +267,6 @@ def test_to_matrix_array_rejects_bad_input() -> None:
 
 
 def test_matrix_from_array() -> None:
-    from d3d9emu.d3dx.math import D3DXMATRIX
-
     m = matrix_from_array(np.arange(16).reshape(4, 4) * 0.1)
     assert isinstance(m, D3DXMATRIX)
     assert m._12 == 0.1 and m._44 == pytest.approx(1.5)
@@ -276,8 +274,6 @@ def test_matrix_from_array() -> None:
 
 
 def test_color_value_to_tuple() -> None:
-    from d3d9emu.d3dx.math import D3DXCOLOR
-
     assert color_value_to_tuple(D3DCOLORVALUE(0.1, 0.2, 0.3, 0.4)) == (0.1, 0.2, 0.3, 0.4)
     assert color_value_to_tuple(D3DXCOLOR(1, 0.5, 0, 1)) == (1.0, 0.5, 0.0, 1.0)
     with pytest.raises(TypeError):
@@ -290,3 +286,10 @@ def test_locked_rect_holds_any_buffer() -> None:
     buf = bytearray(16)
     lr = D3DLOCKED_RECT(Pitch=4, pBits=buf)
     assert lr.pBits is buf and lr.Pitch == 4
+
+
+def test_field_tables_are_public() -> None:
+    assert D3DLIGHT9.field_names[:3] == ("Type", "Diffuse", "Specular")
+    assert "Range" in D3DLIGHT9.float_fields and "Type" in D3DLIGHT9.int_fields
+    assert D3DLIGHT9.struct_fields["Position"] is D3DVECTOR
+    assert D3DMATRIX.field_names == tuple(f"_{i}{j}" for i in range(1, 5) for j in range(1, 5))

@@ -9,10 +9,13 @@ is then rounded to float32, so they agree with D3DX's single-precision results t
 float32 precision.  Constructors store the values they are given unchanged.
 """
 
+import itertools
 import math
 import numbers
 import operator
+from array import array
 from collections.abc import Callable, Iterator, Sequence
+from functools import partial
 from typing import Any, ClassVar, TypeVar
 
 import numpy as np
@@ -22,7 +25,7 @@ from d3d9emu.structs import (
     D3DMATRIX,
     D3DVECTOR,
     MATRIX_FIELDS,
-    _Struct,
+    Struct,
     d3dstruct,
     to_matrix_array,
 )
@@ -86,26 +89,34 @@ __all__ = [
 D3DX_PI: float = 3.141592654
 D3DX_1BYPI: float = 0.318309886
 
-_F = TypeVar("_F", bound=Callable[..., Any])
-_S = TypeVar("_S", bound="_Arith")
+_V = TypeVar("_V", bound="_Value")
+_Compute = Callable[..., Any]
 
 
 def _ieee() -> np.errstate:
     return np.errstate(divide="ignore", invalid="ignore", over="ignore")
 
 
-def _f32(x: Any) -> float:
-    with _ieee():
-        return float(np.float32(x))
-
-
 def _f32_list(values: Any) -> list[float]:
-    with _ieee():
-        return np.asarray(values, dtype=np.float64).astype(np.float32).ravel().tolist()
+    """``values`` (a list, or an array of any shape) rounded to float32, D3DX's FLOAT.
+
+    ``array("f")`` rounds to nearest like numpy's float32 cast, and overflows to inf without a warning.
+    """
+    if isinstance(values, np.ndarray):
+        values = values.ravel().tolist()
+    return array("f", values).tolist()
+
+
+def _f32(x: Any) -> float:
+    return array("f", (x,))[0]
 
 
 def _is_scalar(x: Any) -> bool:
     return isinstance(x, numbers.Real)
+
+
+def _scalars(*values: Any) -> list[np.float64]:
+    return [np.float64(v) for v in values]
 
 
 def D3DXToRadian(degree: float) -> float:
@@ -118,163 +129,170 @@ def D3DXToDegree(radian: float) -> float:
     return radian * (180.0 / D3DX_PI)
 
 
-class _Arith:
-    """Component-wise + - and scalar * / shared by the vector and colour types."""
+# --------------------------------------------------------------------------- the types
 
-    __array_ufunc__ = None
-    _compat: ClassVar[type]
-    _field_names: ClassVar[tuple[str, ...]]
 
-    def _components(self) -> list[float]:
-        d = self.__dict__
-        return [d[n] for n in self._field_names]
+def _operator(compute: _Compute, in_place: bool = False) -> Callable[[Any, Any], Any]:
+    """An arithmetic operator from ``compute(self, other)``, the float64 result or None (not supported)."""
 
-    def _fill_from(self, args: tuple[Any, ...], kwargs: dict[str, Any]) -> None:
-        names = self._field_names
-        values = [0.0] * len(names)
+    def method(self: "_Value", other: Any) -> Any:
+        values = compute(self, other)
+        if values is None:
+            return NotImplemented
+        return self._store(self if in_place else None, values)
+
+    return method
+
+
+def _componentwise(combine: Callable[[np.ndarray, np.ndarray], np.ndarray]) -> _Compute:
+    def compute(value: "_Value", other: Any) -> np.ndarray | None:
+        theirs = value._other(other)
+        return None if theirs is None else combine(value._values(), theirs)
+
+    return compute
+
+
+def _scaled(value: "_Value", s: Any) -> np.ndarray | None:
+    return value._values() * float(s) if _is_scalar(s) else None
+
+
+def _divided(value: "_Value", s: Any) -> np.ndarray | None:
+    if not _is_scalar(s):
+        return None
+    with _ieee():
+        return value._values() / np.float64(s)
+
+
+_sum = _componentwise(operator.add)
+_difference = _componentwise(operator.sub)
+_difference_from = _componentwise(lambda mine, theirs: theirs - mine)
+
+
+class _Value:
+    """What the D3DX vector, colour and matrix types share: construction, filling and arithmetic.
+
+    Each type extends a D3D struct (``_stands_in``: D3DVECTOR for D3DXVECTOR3, itself where D3D has none),
+    whose instances it reads as its own and fills as an output.  Arithmetic runs in float64 and every
+    result is rounded to float32, like D3DX's operators on FLOATs.
+    """
+
+    __array_ufunc__ = None  # so that numpy scalars defer to the reflected operators
+    field_names: ClassVar[tuple[str, ...]]
+    _stands_in: ClassVar[type]
+    _all_or_none: ClassVar[bool] = False  # a constructor takes all the numbers or none (D3DXMATRIX)
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        if "_stands_in" not in cls.__dict__:
+            cls._stands_in = cls
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        names, what = self.field_names, f"{type(self).__name__}()"
         if len(args) == 1 and not _is_scalar(args[0]):
-            values = self._read(args[0])
-        elif len(args) > len(names):
-            raise TypeError(f"{type(self).__name__}() takes at most {len(names)} components")
+            self.__dict__.update(zip(names, self._read(args[0], what), strict=True))
         else:
-            values[: len(args)] = args
+            if len(args) > len(names) or (self._all_or_none and 0 < len(args) < len(names)):
+                some = "" if self._all_or_none else "at most "
+                raise TypeError(
+                    f"{what} takes {some}{len(names)} numbers or a {self._kinds()}, got {len(args)}"
+                )
+            for name, value in itertools.zip_longest(names, args, fillvalue=0.0):
+                setattr(self, name, value)
         for key, value in kwargs.items():
             if key not in names:
-                raise TypeError(f"{type(self).__name__}() got an unexpected keyword {key!r}")
-            values[names.index(key)] = value
-        for name, value in zip(names, values, strict=True):
-            setattr(self, name, value)
+                raise TypeError(f"{what} got an unexpected keyword {key!r}")
+            setattr(self, key, value)
 
     @classmethod
-    def _read(cls, src: Any) -> list[float]:
-        if isinstance(src, cls._compat):
-            return (
-                list(src._components())
-                if isinstance(src, _Arith)
-                else [getattr(src, n) for n in cls._field_names]
-            )
-        if isinstance(src, (Sequence, np.ndarray)) and not isinstance(src, (str, bytes)):
-            if len(src) == len(cls._field_names):
-                return [float(v) for v in src]
-        raise TypeError(
-            f"{cls.__name__}() expects {len(cls._field_names)} numbers"
-            f" or a {cls._compat.__name__}, got {src!r}"
-        )
+    def _kinds(cls) -> str:
+        return " or ".join(dict.fromkeys((cls._stands_in.__name__, cls.__name__)))
 
-    def _new(self: _S, values: Any) -> _S:
-        new = type(self).__new__(type(self))
-        new.__dict__.update(zip(self._field_names, _f32_list(values), strict=True))
-        return new
+    @classmethod
+    def _read(cls, value: Any, what: str) -> list[float]:
+        """The components of ``value``: an instance of the struct this type extends, or as many numbers."""
+        names = cls.field_names
+        if isinstance(value, cls._stands_in):
+            fields = value.__dict__
+            return [fields[name] for name in names]
+        if isinstance(value, (Sequence, np.ndarray)) and not isinstance(value, (str, bytes)):
+            if len(value) == len(names):
+                return [float(v) for v in value]
+        raise TypeError(f"{what}: expected a {cls._kinds()} or {len(names)} numbers, got {value!r}")
 
-    def _set(self: _S, values: Any) -> _S:
-        self.__dict__.update(zip(self._field_names, _f32_list(values), strict=True))
-        return self
+    @classmethod
+    def _array(cls, value: Any, what: str = "argument") -> np.ndarray:
+        return np.array(cls._read(value, what), dtype=np.float64)
+
+    @classmethod
+    def _store(cls: type[_V], out: Any, values: Any) -> _V:
+        """Fill ``out`` (None: a new object) with ``values`` rounded to float32, and return it."""
+        if out is None:
+            out = cls.__new__(cls)
+        elif not isinstance(out, cls._stands_in):
+            raise TypeError(f"output must be a {cls._kinds()}, got {type(out).__name__}")
+        out.__dict__.update(zip(cls.field_names, _f32_list(values), strict=True))
+        return out
+
+    def _values(self) -> np.ndarray:
+        return self._array(self)
 
     def _other(self, other: Any) -> np.ndarray | None:
-        if isinstance(other, self._compat):
-            return np.array([getattr(other, n) for n in self._field_names], dtype=np.float64)
-        return None
+        return self._array(other) if isinstance(other, self._stands_in) else None
 
-    def _mine(self) -> np.ndarray:
-        return np.array(self._components(), dtype=np.float64)
+    __add__ = __radd__ = _operator(_sum)
+    __sub__ = _operator(_difference)
+    __rsub__ = _operator(_difference_from)
+    __mul__ = __rmul__ = _operator(_scaled)
+    __truediv__ = _operator(_divided)
+    __iadd__ = _operator(_sum, in_place=True)
+    __isub__ = _operator(_difference, in_place=True)
+    __imul__ = _operator(_scaled, in_place=True)
+    __itruediv__ = _operator(_divided, in_place=True)
 
-    def __add__(self: _S, other: Any) -> _S:
-        o = self._other(other)
-        return NotImplemented if o is None else self._new(self._mine() + o)
+    def __neg__(self: _V) -> _V:
+        return self._store(None, -self._values())
 
-    __radd__ = __add__
-
-    def __sub__(self: _S, other: Any) -> _S:
-        o = self._other(other)
-        return NotImplemented if o is None else self._new(self._mine() - o)
-
-    def __rsub__(self: _S, other: Any) -> _S:
-        o = self._other(other)
-        return NotImplemented if o is None else self._new(o - self._mine())
-
-    def __mul__(self: _S, s: Any) -> _S:
-        return self._new(self._mine() * float(s)) if _is_scalar(s) else NotImplemented
-
-    __rmul__ = __mul__
-
-    def __truediv__(self: _S, s: Any) -> _S:
-        if not _is_scalar(s):
-            return NotImplemented
-        with _ieee():
-            return self._new(self._mine() / np.float64(s))
-
-    def __neg__(self: _S) -> _S:
-        return self._new(-self._mine())
-
-    def __pos__(self: _S) -> _S:
-        return self._new(self._mine())
-
-    def __iadd__(self: _S, other: Any) -> _S:
-        o = self._other(other)
-        return NotImplemented if o is None else self._set(self._mine() + o)
-
-    def __isub__(self: _S, other: Any) -> _S:
-        o = self._other(other)
-        return NotImplemented if o is None else self._set(self._mine() - o)
-
-    def __imul__(self: _S, s: Any) -> _S:
-        return self._set(self._mine() * float(s)) if _is_scalar(s) else NotImplemented
-
-    def __itruediv__(self: _S, s: Any) -> _S:
-        if not _is_scalar(s):
-            return NotImplemented
-        with _ieee():
-            return self._set(self._mine() / np.float64(s))
+    def __pos__(self: _V) -> _V:
+        return self._store(None, self._values())
 
     def __repr__(self) -> str:
-        return f"{type(self).__name__}({', '.join(repr(v) for v in self._components())})"
+        return f"{type(self).__name__}({', '.join(repr(v) for v in self._read(self, ''))})"
 
 
-class _Seq:
+class _Indexable:
     """Iteration and indexing over the components, for unpacking ``x, y, z = v``."""
 
-    _field_names: ClassVar[tuple[str, ...]]
+    field_names: ClassVar[tuple[str, ...]]
 
     def __len__(self) -> int:
-        return len(self._field_names)
+        return len(self.field_names)
 
     def __iter__(self) -> Iterator[float]:
-        return iter([getattr(self, n) for n in self._field_names])
+        return iter([getattr(self, n) for n in self.field_names])
 
     def __getitem__(self, i: int) -> float:
-        return getattr(self, self._field_names[operator.index(i)])
+        return getattr(self, self.field_names[operator.index(i)])
 
     def __setitem__(self, i: int, value: float) -> None:
-        setattr(self, self._field_names[operator.index(i)], value)
+        setattr(self, self.field_names[operator.index(i)], value)
 
 
 @d3dstruct
-class D3DXVECTOR2(_Arith, _Seq, _Struct):
+class D3DXVECTOR2(_Value, _Indexable, Struct):
     """D3DXVECTOR2(x, y): a 2D vector."""
 
     x: float = 0.0
     y: float = 0.0
 
-    def __init__(self, *args: Any, **kwargs: Any) -> None:
-        self._fill_from(args, kwargs)
 
-    __repr__ = _Arith.__repr__
-
-
-D3DXVECTOR2._compat = D3DXVECTOR2
-
-
-class D3DXVECTOR3(_Arith, _Seq, D3DVECTOR):
+class D3DXVECTOR3(_Value, _Indexable, D3DVECTOR):
     """D3DXVECTOR3(x, y, z), D3DXVECTOR3(D3DVECTOR) or D3DXVECTOR3((x, y, z)): a 3D vector."""
 
-    _compat = D3DVECTOR
-
-    def __init__(self, *args: Any, **kwargs: Any) -> None:
-        self._fill_from(args, kwargs)
+    _stands_in = D3DVECTOR
 
 
 @d3dstruct
-class D3DXVECTOR4(_Arith, _Seq, _Struct):
+class D3DXVECTOR4(_Value, _Indexable, Struct):
     """D3DXVECTOR4(x, y, z, w), D3DXVECTOR4(D3DXVECTOR4), D3DXVECTOR4(D3DVECTOR, w)."""
 
     x: float = 0.0
@@ -286,12 +304,8 @@ class D3DXVECTOR4(_Arith, _Seq, _Struct):
         if len(args) == 2 and isinstance(args[0], D3DVECTOR):
             v = args[0]
             args = (v.x, v.y, v.z, args[1])
-        self._fill_from(args, kwargs)
+        super().__init__(*args, **kwargs)
 
-    __repr__ = _Arith.__repr__
-
-
-D3DXVECTOR4._compat = D3DXVECTOR4
 
 _INV255 = np.float32(1.0) / np.float32(255.0)
 _F255 = np.float32(255.0)
@@ -307,13 +321,13 @@ def _channel_to_byte(v: float) -> int:
     return int(f * _F255 + _FHALF)
 
 
-class D3DXCOLOR(_Arith, D3DCOLORVALUE):
+class D3DXCOLOR(_Value, D3DCOLORVALUE):
     """D3DXCOLOR(r, g, b, a), D3DXCOLOR(0xAARRGGBB) or D3DXCOLOR(D3DCOLORVALUE).
 
     ``int(color)`` is the D3DCOLOR DWORD, as D3DX's ``operator DWORD`` computes it.
     """
 
-    _compat = D3DCOLORVALUE
+    _stands_in = D3DCOLORVALUE
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         if len(args) == 1 and not kwargs and not isinstance(args[0], (D3DCOLORVALUE, Sequence, np.ndarray)):
@@ -324,7 +338,7 @@ class D3DXCOLOR(_Arith, D3DCOLORVALUE):
             for name, shift in (("r", 16), ("g", 8), ("b", 0), ("a", 24)):
                 object.__setattr__(self, name, float(_INV255 * np.float32((dw >> shift) & 0xFF)))
             return
-        self._fill_from(args, kwargs)
+        super().__init__(*args, **kwargs)
 
     def __int__(self) -> int:
         return (
@@ -337,113 +351,46 @@ class D3DXCOLOR(_Arith, D3DCOLORVALUE):
     __index__ = __int__
 
 
-class D3DXMATRIX(D3DMATRIX):
+def _matrix_product(value: _Value, other: Any) -> np.ndarray | None:
+    return value._values() @ to_matrix_array(other) if isinstance(other, D3DMATRIX) else None
+
+
+def _matrix_product_from(value: _Value, other: Any) -> np.ndarray | None:
+    return to_matrix_array(other) @ value._values() if isinstance(other, D3DMATRIX) else None
+
+
+def _product(value: _Value, other: Any) -> np.ndarray | None:
+    return _scaled(value, other) if _is_scalar(other) else _matrix_product(value, other)
+
+
+def _product_from(value: _Value, other: Any) -> np.ndarray | None:
+    return _scaled(value, other) if _is_scalar(other) else _matrix_product_from(value, other)
+
+
+class D3DXMATRIX(_Value, D3DMATRIX):
     """D3DXMATRIX(), D3DXMATRIX(16 floats), D3DXMATRIX(D3DMATRIX) or D3DXMATRIX(4x4 array).
 
     ``a * b`` is the matrix product (apply ``a`` then ``b`` to row vectors);
     ``mat * s`` scales; ``mat[i, j]`` and ``mat(i, j)`` read an entry.
     """
 
-    __array_ufunc__ = None
+    _stands_in = D3DMATRIX
+    _all_or_none = True
+    __repr__ = D3DMATRIX.__repr__
 
-    def __init__(self, *args: Any, **kwargs: Any) -> None:
-        d = self.__dict__
-        if len(args) == 1 and not _is_scalar(args[0]):
-            d.update(zip(MATRIX_FIELDS, to_matrix_array(args[0]).ravel().tolist(), strict=True))
-        elif args and len(args) != 16:
-            raise TypeError(
-                f"D3DXMATRIX() takes 16 floats, a D3DMATRIX or a 4x4 array, got {len(args)} values"
-            )
-        else:
-            for name, value in zip(MATRIX_FIELDS, args or (0.0,) * 16, strict=True):
-                setattr(self, name, value)
-        for key, value in kwargs.items():
-            if key not in MATRIX_FIELDS:
-                raise TypeError(f"D3DXMATRIX() got an unexpected keyword {key!r}")
-            setattr(self, key, value)
+    @classmethod
+    def _read(cls, value: Any, what: str) -> list[float]:
+        return to_matrix_array(value).ravel().tolist()
 
-    def _array(self) -> np.ndarray:
-        return to_matrix_array(self)
+    @classmethod
+    def _array(cls, value: Any, what: str = "argument") -> np.ndarray:
+        return to_matrix_array(value)
 
-    def _new(self, arr: np.ndarray) -> "D3DXMATRIX":
-        return _store_matrix(None, arr)
-
-    def __mul__(self, other: Any) -> "D3DXMATRIX":
-        if isinstance(other, D3DMATRIX):
-            return self._new(self._array() @ to_matrix_array(other))
-        if _is_scalar(other):
-            return self._new(self._array() * float(other))
-        return NotImplemented
-
-    def __rmul__(self, other: Any) -> "D3DXMATRIX":
-        if isinstance(other, D3DMATRIX):
-            return self._new(to_matrix_array(other) @ self._array())
-        if _is_scalar(other):
-            return self._new(self._array() * float(other))
-        return NotImplemented
-
-    def __matmul__(self, other: Any) -> "D3DXMATRIX":
-        return self.__mul__(other) if isinstance(other, D3DMATRIX) else NotImplemented
-
-    def __rmatmul__(self, other: Any) -> "D3DXMATRIX":
-        return self.__rmul__(other) if isinstance(other, D3DMATRIX) else NotImplemented
-
-    def __truediv__(self, s: Any) -> "D3DXMATRIX":
-        if not _is_scalar(s):
-            return NotImplemented
-        with _ieee():
-            return self._new(self._array() / np.float64(s))
-
-    def __add__(self, other: Any) -> "D3DXMATRIX":
-        if not isinstance(other, D3DMATRIX):
-            return NotImplemented
-        return self._new(self._array() + to_matrix_array(other))
-
-    __radd__ = __add__
-
-    def __sub__(self, other: Any) -> "D3DXMATRIX":
-        if not isinstance(other, D3DMATRIX):
-            return NotImplemented
-        return self._new(self._array() - to_matrix_array(other))
-
-    def __rsub__(self, other: Any) -> "D3DXMATRIX":
-        if not isinstance(other, D3DMATRIX):
-            return NotImplemented
-        return self._new(to_matrix_array(other) - self._array())
-
-    def __neg__(self) -> "D3DXMATRIX":
-        return self._new(-self._array())
-
-    def __pos__(self) -> "D3DXMATRIX":
-        return self._new(self._array())
-
-    def __imul__(self, other: Any) -> "D3DXMATRIX":
-        result = self.__mul__(other)
-        if result is NotImplemented:
-            return NotImplemented
-        self.__dict__.update(result.__dict__)
-        return self
-
-    def __iadd__(self, other: Any) -> "D3DXMATRIX":
-        result = self.__add__(other)
-        if result is NotImplemented:
-            return NotImplemented
-        self.__dict__.update(result.__dict__)
-        return self
-
-    def __isub__(self, other: Any) -> "D3DXMATRIX":
-        result = self.__sub__(other)
-        if result is NotImplemented:
-            return NotImplemented
-        self.__dict__.update(result.__dict__)
-        return self
-
-    def __itruediv__(self, s: Any) -> "D3DXMATRIX":
-        result = self.__truediv__(s)
-        if result is NotImplemented:
-            return NotImplemented
-        self.__dict__.update(result.__dict__)
-        return self
+    __mul__ = _operator(_product)
+    __rmul__ = _operator(_product_from)
+    __imul__ = _operator(_product, in_place=True)
+    __matmul__ = _operator(_matrix_product)
+    __rmatmul__ = _operator(_matrix_product_from)
 
     @staticmethod
     def _name(index: Any) -> str:
@@ -464,7 +411,12 @@ class D3DXMATRIX(D3DMATRIX):
         return self[row, col]
 
 
-# --------------------------------------------------------------------------- helpers
+def matrix_from_array(a: Any) -> D3DXMATRIX:
+    """A D3DXMATRIX holding the values of a 4x4 (or flat 16) array, stored as given."""
+    return D3DXMATRIX(to_matrix_array(a))
+
+
+# --------------------------------------------------------------------------- how the functions are made
 
 
 def _split(name: str, args: tuple[Any, ...], n: int) -> tuple[Any, tuple[Any, ...]]:
@@ -475,82 +427,67 @@ def _split(name: str, args: tuple[Any, ...], n: int) -> tuple[Any, tuple[Any, ..
     raise TypeError(f"{name}() takes {n} arguments, or {n + 1} with the output object first; got {len(args)}")
 
 
-def _vec3(v: Any, name: str = "vector") -> np.ndarray:
-    if isinstance(v, D3DVECTOR):
-        return np.array([v.x, v.y, v.z], dtype=np.float64)
-    if isinstance(v, (Sequence, np.ndarray)) and not isinstance(v, (str, bytes)) and len(v) == 3:
-        return np.array([float(c) for c in v], dtype=np.float64)
-    raise TypeError(f"{name}: expected a D3DVECTOR, D3DXVECTOR3 or 3 numbers, got {v!r}")
+def _d3dx_function(name: str, doc: str | None, result: type[_Value], compute: _Compute, arity: int,
+                   ieee: bool = False) -> Callable[..., Any]:  # fmt: skip
+    """A D3DX function in both forms: C (the output object first, filled and returned) and Python (a new
+    ``result``).  ``compute`` maps the inputs to float64 values; ``ieee``: let them overflow to inf and
+    divide to inf or nan silently, as the C code does."""
 
-
-def _vec4(v: Any, name: str = "vector") -> np.ndarray:
-    if isinstance(v, D3DXVECTOR4):
-        return np.array([v.x, v.y, v.z, v.w], dtype=np.float64)
-    if isinstance(v, (Sequence, np.ndarray)) and not isinstance(v, (str, bytes)) and len(v) == 4:
-        return np.array([float(c) for c in v], dtype=np.float64)
-    raise TypeError(f"{name}: expected a D3DXVECTOR4 or 4 numbers, got {v!r}")
-
-
-def _color(c: Any, name: str = "color") -> np.ndarray:
-    if isinstance(c, D3DCOLORVALUE):
-        return np.array([c.r, c.g, c.b, c.a], dtype=np.float64)
-    if isinstance(c, (Sequence, np.ndarray)) and not isinstance(c, (str, bytes)) and len(c) == 4:
-        return np.array([float(v) for v in c], dtype=np.float64)
-    raise TypeError(f"{name}: expected a D3DCOLORVALUE, D3DXCOLOR or 4 numbers, got {c!r}")
-
-
-def _store_matrix(out: Any, arr: Any) -> D3DXMATRIX:
-    if out is None:
-        out = D3DXMATRIX.__new__(D3DXMATRIX)
-    elif not isinstance(out, D3DMATRIX):
-        raise TypeError(f"output must be a D3DMATRIX or D3DXMATRIX, got {type(out).__name__}")
-    out.__dict__.update(zip(MATRIX_FIELDS, _f32_list(arr), strict=True))
-    return out
-
-
-def _store_vec3(out: Any, values: Any) -> D3DXVECTOR3:
-    if out is None:
-        out = D3DXVECTOR3.__new__(D3DXVECTOR3)
-    elif not isinstance(out, D3DVECTOR):
-        raise TypeError(f"output must be a D3DVECTOR or D3DXVECTOR3, got {type(out).__name__}")
-    out.__dict__.update(zip(("x", "y", "z"), _f32_list(values), strict=True))
-    return out
-
-
-def _store_vec4(out: Any, values: Any) -> D3DXVECTOR4:
-    if out is None:
-        out = D3DXVECTOR4.__new__(D3DXVECTOR4)
-    elif not isinstance(out, D3DXVECTOR4):
-        raise TypeError(f"output must be a D3DXVECTOR4, got {type(out).__name__}")
-    out.__dict__.update(zip(("x", "y", "z", "w"), _f32_list(values), strict=True))
-    return out
-
-
-def _store_color(out: Any, values: Any) -> D3DXCOLOR:
-    if out is None:
-        out = D3DXCOLOR.__new__(D3DXCOLOR)
-    elif not isinstance(out, D3DCOLORVALUE):
-        raise TypeError(f"output must be a D3DCOLORVALUE or D3DXCOLOR, got {type(out).__name__}")
-    out.__dict__.update(zip(("r", "g", "b", "a"), _f32_list(values), strict=True))
-    return out
-
-
-def _ieee_math(func: _F) -> _F:
-    """Let float64 arithmetic follow IEEE rules (inf, nan) like the C code, silently."""
-
-    def wrapper(*args: Any) -> Any:
+    def function(*args: Any) -> Any:
+        out, inputs = _split(name, args, arity)
+        if not ieee:
+            return result._store(out, compute(*inputs))
         with _ieee():
-            return func(*args)
+            return result._store(out, compute(*inputs))
 
-    wrapper.__name__ = func.__name__
-    wrapper.__qualname__ = func.__qualname__
-    wrapper.__doc__ = func.__doc__
-    wrapper.__wrapped__ = func  # type: ignore[attr-defined]
-    return wrapper  # type: ignore[return-value]
+    function.__name__ = function.__qualname__ = name
+    function.__doc__ = doc
+    return function
 
 
-def _scalars(*values: Any) -> list[np.float64]:
-    return [np.float64(v) for v in values]
+def _fills(result: type[_Value], ieee: bool = False) -> Callable[[_Compute], Callable[..., Any]]:
+    """Make ``compute(*inputs) -> values`` the D3DX function of its name, filling a ``result``."""
+
+    def decorate(compute: _Compute) -> Callable[..., Any]:
+        arity = compute.__code__.co_argcount
+        return _d3dx_function(compute.__name__, compute.__doc__, result, compute, arity, ieee)
+
+    return decorate
+
+
+def _vector_and_colour(operation: str, params: str, compute: _Compute) -> tuple[Callable[..., Any], ...]:
+    """D3DXVec3<operation> and D3DXColor<operation>: one component-wise definition for both types.
+
+    ``compute(read, *inputs)`` gets ``read``, which turns an input into its float64 components.
+    """
+    functions = []
+    for result, family, pointer in ((D3DXVECTOR3, "Vec3", "pV"), (D3DXCOLOR, "Color", "pC")):
+        name, c_type = f"D3DX{family}{operation}", result.__name__
+        doc = f"{c_type}* {name}({c_type} *pOut, {params.format(T=c_type, p=pointer)})"
+        arity = compute.__code__.co_argcount - 1
+        functions.append(_d3dx_function(name, doc, result, partial(compute, result._array), arity))
+    return tuple(functions)
+
+
+def _both_handed(kind: str, params: str, build: _Compute) -> tuple[Callable[..., Any], ...]:
+    """D3DXMatrix<kind>LH and D3DXMatrix<kind>RH from one ``build(right_handed, *inputs)``."""
+    functions = []
+    for hand, right_handed in (("LH", False), ("RH", True)):
+        name = f"D3DXMatrix{kind}{hand}"
+        doc = f"D3DXMATRIX* {name}(D3DXMATRIX *pOut, {params})"
+        arity = build.__code__.co_argcount - 1
+        functions.append(
+            _d3dx_function(name, doc, D3DXMATRIX, partial(build, right_handed), arity, ieee=True)
+        )
+    return tuple(functions)
+
+
+def _vec3(v: Any, what: str = "vector") -> np.ndarray:
+    return D3DXVECTOR3._array(v, what)
+
+
+def _vec4(v: Any, what: str = "vector") -> np.ndarray:
+    return D3DXVECTOR4._array(v, what)
 
 
 def _normalized(v: np.ndarray) -> np.ndarray:
@@ -581,129 +518,117 @@ def D3DXVec3Dot(*args: Any) -> float:
     return _f32(float(_vec3(a) @ _vec3(b)))
 
 
-@_ieee_math
-def D3DXVec3Normalize(*args: Any) -> D3DXVECTOR3:
+@_fills(D3DXVECTOR3, ieee=True)
+def D3DXVec3Normalize(v: Any) -> np.ndarray:
     """D3DXVECTOR3* D3DXVec3Normalize(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV)
 
     A zero vector normalises to zero.
     """
-    out, (v,) = _split("D3DXVec3Normalize", args, 1)
-    return _store_vec3(out, _normalized(_vec3(v)))
+    return _normalized(_vec3(v))
 
 
-def D3DXVec3Cross(*args: Any) -> D3DXVECTOR3:
+@_fills(D3DXVECTOR3)
+def D3DXVec3Cross(a: Any, b: Any) -> np.ndarray:
     """D3DXVECTOR3* D3DXVec3Cross(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV1, CONST D3DXVECTOR3 *pV2)"""
-    out, (a, b) = _split("D3DXVec3Cross", args, 2)
-    return _store_vec3(out, np.cross(_vec3(a), _vec3(b)))
+    return np.cross(_vec3(a), _vec3(b))
 
 
-def D3DXVec3Add(*args: Any) -> D3DXVECTOR3:
-    """D3DXVECTOR3* D3DXVec3Add(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV1, CONST D3DXVECTOR3 *pV2)"""
-    out, (a, b) = _split("D3DXVec3Add", args, 2)
-    return _store_vec3(out, _vec3(a) + _vec3(b))
+D3DXVec3Add, D3DXColorAdd = _vector_and_colour(
+    "Add", "CONST {T} *{p}1, CONST {T} *{p}2", lambda read, a, b: read(a) + read(b)
+)
+D3DXVec3Subtract, D3DXColorSubtract = _vector_and_colour(
+    "Subtract", "CONST {T} *{p}1, CONST {T} *{p}2", lambda read, a, b: read(a) - read(b)
+)
+D3DXVec3Scale, D3DXColorScale = _vector_and_colour(
+    "Scale", "CONST {T} *{p}, FLOAT s", lambda read, v, s: read(v) * float(s)
+)
+D3DXVec3Lerp, D3DXColorLerp = _vector_and_colour(
+    "Lerp",
+    "CONST {T} *{p}1, CONST {T} *{p}2, FLOAT s",
+    lambda read, a, b, s: (1.0 - float(s)) * read(a) + float(s) * read(b),
+)
 
 
-def D3DXVec3Subtract(*args: Any) -> D3DXVECTOR3:
-    """D3DXVECTOR3* D3DXVec3Subtract(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV1, CONST D3DXVECTOR3 *pV2)"""
-    out, (a, b) = _split("D3DXVec3Subtract", args, 2)
-    return _store_vec3(out, _vec3(a) - _vec3(b))
-
-
-def D3DXVec3Scale(*args: Any) -> D3DXVECTOR3:
-    """D3DXVECTOR3* D3DXVec3Scale(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV, FLOAT s)"""
-    out, (v, s) = _split("D3DXVec3Scale", args, 2)
-    return _store_vec3(out, _vec3(v) * float(s))
-
-
-def D3DXVec3Lerp(*args: Any) -> D3DXVECTOR3:
-    """D3DXVECTOR3* D3DXVec3Lerp(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV1, CONST D3DXVECTOR3 *pV2,
-    FLOAT s)
-    """
-    out, (a, b, s) = _split("D3DXVec3Lerp", args, 3)
-    s = float(s)
-    return _store_vec3(out, (1.0 - s) * _vec3(a) + s * _vec3(b))
-
-
-@_ieee_math
-def D3DXVec3TransformCoord(*args: Any) -> D3DXVECTOR3:
+@_fills(D3DXVECTOR3, ieee=True)
+def D3DXVec3TransformCoord(v: Any, m: Any) -> np.ndarray:
     """D3DXVECTOR3* D3DXVec3TransformCoord(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV, CONST D3DXMATRIX *pM)
 
     Transforms (x, y, z, 1) and divides the result by its w.
     """
-    out, (v, m) = _split("D3DXVec3TransformCoord", args, 2)
     r = np.append(_vec3(v), 1.0) @ to_matrix_array(m)
-    return _store_vec3(out, r[:3] / r[3])
+    return r[:3] / r[3]
 
 
-def D3DXVec3TransformNormal(*args: Any) -> D3DXVECTOR3:
+@_fills(D3DXVECTOR3)
+def D3DXVec3TransformNormal(v: Any, m: Any) -> np.ndarray:
     """D3DXVECTOR3* D3DXVec3TransformNormal(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV, CONST D3DXMATRIX *pM)
 
     Transforms (x, y, z, 0): the translation row is ignored.
     """
-    out, (v, m) = _split("D3DXVec3TransformNormal", args, 2)
-    return _store_vec3(out, _vec3(v) @ to_matrix_array(m)[:3, :3])
+    return _vec3(v) @ to_matrix_array(m)[:3, :3]
 
 
-def D3DXVec3Transform(*args: Any) -> D3DXVECTOR4:
+@_fills(D3DXVECTOR4)
+def D3DXVec3Transform(v: Any, m: Any) -> np.ndarray:
     """D3DXVECTOR4* D3DXVec3Transform(D3DXVECTOR4 *pOut, CONST D3DXVECTOR3 *pV, CONST D3DXMATRIX *pM)
 
     Transforms (x, y, z, 1) and returns the 4D result without dividing.
     """
-    out, (v, m) = _split("D3DXVec3Transform", args, 2)
-    return _store_vec4(out, np.append(_vec3(v), 1.0) @ to_matrix_array(m))
+    return np.append(_vec3(v), 1.0) @ to_matrix_array(m)
 
 
-def D3DXVec4Transform(*args: Any) -> D3DXVECTOR4:
+@_fills(D3DXVECTOR4)
+def D3DXVec4Transform(v: Any, m: Any) -> np.ndarray:
     """D3DXVECTOR4* D3DXVec4Transform(D3DXVECTOR4 *pOut, CONST D3DXVECTOR4 *pV, CONST D3DXMATRIX *pM)"""
-    out, (v, m) = _split("D3DXVec4Transform", args, 2)
-    return _store_vec4(out, _vec4(v) @ to_matrix_array(m))
+    return _vec4(v) @ to_matrix_array(m)
 
 
 # --------------------------------------------------------------------------- matrices
 
+_IDENTITY = np.eye(4).ravel().tolist()
 
-def D3DXMatrixIdentity(*args: Any) -> D3DXMATRIX:
+
+@_fills(D3DXMATRIX)
+def D3DXMatrixIdentity() -> list[float]:
     """D3DXMATRIX* D3DXMatrixIdentity(D3DXMATRIX *pOut)"""
-    out, () = _split("D3DXMatrixIdentity", args, 0)
-    return _store_matrix(out, np.eye(4))
+    return _IDENTITY
 
 
 def D3DXMatrixIsIdentity(*args: Any) -> bool:
     """BOOL D3DXMatrixIsIdentity(CONST D3DXMATRIX *pM): exact comparison with the identity."""
     (m,) = args
-    return bool(np.array_equal(to_matrix_array(m), np.eye(4)))
+    return to_matrix_array(m).ravel().tolist() == _IDENTITY
 
 
-def D3DXMatrixMultiply(*args: Any) -> D3DXMATRIX:
+@_fills(D3DXMATRIX)
+def D3DXMatrixMultiply(a: Any, b: Any) -> np.ndarray:
     """D3DXMATRIX* D3DXMatrixMultiply(D3DXMATRIX *pOut, CONST D3DXMATRIX *pM1, CONST D3DXMATRIX *pM2)
 
     The product M1 * M2: a row vector is transformed by M1 first, then by M2.
     """
-    out, (a, b) = _split("D3DXMatrixMultiply", args, 2)
-    return _store_matrix(out, to_matrix_array(a) @ to_matrix_array(b))
+    return to_matrix_array(a) @ to_matrix_array(b)
 
 
-def D3DXMatrixTranspose(*args: Any) -> D3DXMATRIX:
+@_fills(D3DXMATRIX)
+def D3DXMatrixTranspose(m: Any) -> np.ndarray:
     """D3DXMATRIX* D3DXMatrixTranspose(D3DXMATRIX *pOut, CONST D3DXMATRIX *pM)"""
-    out, (m,) = _split("D3DXMatrixTranspose", args, 1)
-    return _store_matrix(out, to_matrix_array(m).T)
+    return to_matrix_array(m).T
+
+
+_PAIRS = ((0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3))
+
+
+def _pair_minors(top: list[float], bottom: list[float]) -> list[float]:
+    """The 2x2 determinants of two rows over each pair of columns, in ``_PAIRS`` order."""
+    return [top[i] * bottom[j] - bottom[i] * top[j] for i, j in _PAIRS]
 
 
 def _adjugate_and_det(m: np.ndarray) -> tuple[list[list[float]], float]:
     """Cofactor-based 4x4 inverse pieces, exact for small integer matrices (no LU round-off)."""
-    (a00, a01, a02, a03), (a10, a11, a12, a13), (a20, a21, a22, a23), (a30, a31, a32, a33) = m.tolist()
-    s0 = a00 * a11 - a10 * a01
-    s1 = a00 * a12 - a10 * a02
-    s2 = a00 * a13 - a10 * a03
-    s3 = a01 * a12 - a11 * a02
-    s4 = a01 * a13 - a11 * a03
-    s5 = a02 * a13 - a12 * a03
-    c5 = a22 * a33 - a32 * a23
-    c4 = a21 * a33 - a31 * a23
-    c3 = a21 * a32 - a31 * a22
-    c2 = a20 * a33 - a30 * a23
-    c1 = a20 * a32 - a30 * a22
-    c0 = a20 * a31 - a30 * a21
+    rows = m.tolist()
+    (a00, a01, a02, a03), (a10, a11, a12, a13), (a20, a21, a22, a23), (a30, a31, a32, a33) = rows
+    s0, s1, s2, s3, s4, s5 = _pair_minors(rows[0], rows[1])
+    c0, c1, c2, c3, c4, c5 = _pair_minors(rows[2], rows[3])
     det = s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0
     adj = [
         [a11 * c5 - a12 * c4 + a13 * c3, -a01 * c5 + a02 * c4 - a03 * c3,
@@ -718,14 +643,13 @@ def _adjugate_and_det(m: np.ndarray) -> tuple[list[list[float]], float]:
     return adj, det
 
 
-@_ieee_math
 def D3DXMatrixDeterminant(*args: Any) -> float:
     """FLOAT D3DXMatrixDeterminant(CONST D3DXMATRIX *pM)"""
     (m,) = args
-    return _f32(_adjugate_and_det(to_matrix_array(m))[1])
+    with _ieee():
+        return _f32(_adjugate_and_det(to_matrix_array(m))[1])
 
 
-@_ieee_math
 def D3DXMatrixInverse(*args: Any) -> D3DXMATRIX | None:
     """D3DXMATRIX* D3DXMatrixInverse(D3DXMATRIX *pOut, FLOAT *pDeterminant, CONST D3DXMATRIX *pM)
 
@@ -741,75 +665,59 @@ def D3DXMatrixInverse(*args: Any) -> D3DXMATRIX | None:
         raise TypeError(
             f"D3DXMatrixInverse() takes (pOut, pDeterminant, pM) or (pM); got {len(args)} arguments"
         )
-    adj, det = _adjugate_and_det(to_matrix_array(m))
-    det32 = _f32(det)
-    if det32 == 0.0 or math.isnan(det32):
-        return None
-    if det_out is not None:
-        if isinstance(det_out, list) and not det_out:
-            det_out.append(det32)
-        else:
-            det_out[0] = det32
-    return _store_matrix(out, np.array(adj, dtype=np.float64) / np.float64(det))
+    with _ieee():
+        adj, det = _adjugate_and_det(to_matrix_array(m))
+        det32 = _f32(det)
+        if det32 == 0.0 or math.isnan(det32):
+            return None
+        if det_out is not None:
+            if isinstance(det_out, list) and not det_out:
+                det_out.append(det32)
+            else:
+                det_out[0] = det32
+        return D3DXMATRIX._store(out, np.array(adj, dtype=np.float64) / np.float64(det))
 
 
-def D3DXMatrixTranslation(*args: Any) -> D3DXMATRIX:
+@_fills(D3DXMATRIX)
+def D3DXMatrixTranslation(x: Any, y: Any, z: Any) -> list[float]:
     """D3DXMATRIX* D3DXMatrixTranslation(D3DXMATRIX *pOut, FLOAT x, FLOAT y, FLOAT z)"""
-    out, (x, y, z) = _split("D3DXMatrixTranslation", args, 3)
-    r = np.eye(4)
-    r[3, :3] = (float(x), float(y), float(z))
-    return _store_matrix(out, r)
+    return [*_IDENTITY[:12], float(x), float(y), float(z), 1.0]
 
 
-def D3DXMatrixScaling(*args: Any) -> D3DXMATRIX:
+@_fills(D3DXMATRIX)
+def D3DXMatrixScaling(sx: Any, sy: Any, sz: Any) -> np.ndarray:
     """D3DXMATRIX* D3DXMatrixScaling(D3DXMATRIX *pOut, FLOAT sx, FLOAT sy, FLOAT sz)"""
-    out, (sx, sy, sz) = _split("D3DXMatrixScaling", args, 3)
-    return _store_matrix(out, np.diag([float(sx), float(sy), float(sz), 1.0]))
+    return np.diag([float(sx), float(sy), float(sz), 1.0])
 
 
-def _rot_x(a: float) -> np.ndarray:
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[1, 0, 0, 0], [0, c, s, 0], [0, -s, c, 0], [0, 0, 0, 1]], dtype=np.float64)
+def _rotation(axis: int, angle: Any) -> np.ndarray:
+    """The rotation by ``angle`` about the x (0), y (1) or z (2) axis, clockwise looking down the axis."""
+    c, s = math.cos(float(angle)), math.sin(float(angle))
+    i, j = (axis + 1) % 3, (axis + 2) % 3
+    r = np.eye(4)
+    r[i, i], r[i, j], r[j, i], r[j, j] = c, s, -s, c
+    return r
 
 
-def _rot_y(a: float) -> np.ndarray:
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[c, 0, -s, 0], [0, 1, 0, 0], [s, 0, c, 0], [0, 0, 0, 1]], dtype=np.float64)
+def _rotation_about(axis: int) -> Callable[..., Any]:
+    name = f"D3DXMatrixRotation{'XYZ'[axis]}"
+    doc = f"D3DXMATRIX* {name}(D3DXMATRIX *pOut, FLOAT Angle)"
+    return _d3dx_function(name, doc, D3DXMATRIX, partial(_rotation, axis), 1)
 
 
-def _rot_z(a: float) -> np.ndarray:
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[c, s, 0, 0], [-s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], dtype=np.float64)
+D3DXMatrixRotationX, D3DXMatrixRotationY, D3DXMatrixRotationZ = (_rotation_about(axis) for axis in range(3))
 
 
-def D3DXMatrixRotationX(*args: Any) -> D3DXMATRIX:
-    """D3DXMATRIX* D3DXMatrixRotationX(D3DXMATRIX *pOut, FLOAT Angle)"""
-    out, (angle,) = _split("D3DXMatrixRotationX", args, 1)
-    return _store_matrix(out, _rot_x(float(angle)))
-
-
-def D3DXMatrixRotationY(*args: Any) -> D3DXMATRIX:
-    """D3DXMATRIX* D3DXMatrixRotationY(D3DXMATRIX *pOut, FLOAT Angle)"""
-    out, (angle,) = _split("D3DXMatrixRotationY", args, 1)
-    return _store_matrix(out, _rot_y(float(angle)))
-
-
-def D3DXMatrixRotationZ(*args: Any) -> D3DXMATRIX:
-    """D3DXMATRIX* D3DXMatrixRotationZ(D3DXMATRIX *pOut, FLOAT Angle)"""
-    out, (angle,) = _split("D3DXMatrixRotationZ", args, 1)
-    return _store_matrix(out, _rot_z(float(angle)))
-
-
-def D3DXMatrixRotationAxis(*args: Any) -> D3DXMATRIX:
+@_fills(D3DXMATRIX)
+def D3DXMatrixRotationAxis(axis: Any, angle: Any) -> np.ndarray:
     """D3DXMATRIX* D3DXMatrixRotationAxis(D3DXMATRIX *pOut, CONST D3DXVECTOR3 *pV, FLOAT Angle)
 
     The axis is normalised first.
     """
-    out, (axis, angle) = _split("D3DXMatrixRotationAxis", args, 2)
     x, y, z = _normalized(_vec3(axis, "axis")).tolist()
     c, s = math.cos(float(angle)), math.sin(float(angle))
     t = 1.0 - c
-    r = np.array(
+    return np.array(
         [
             [t * x * x + c, t * x * y + s * z, t * x * z - s * y, 0.0],
             [t * x * y - s * z, t * y * y + c, t * y * z + s * x, 0.0],
@@ -817,19 +725,18 @@ def D3DXMatrixRotationAxis(*args: Any) -> D3DXMATRIX:
             [0.0, 0.0, 0.0, 1.0],
         ]
     )
-    return _store_matrix(out, r)
 
 
-def D3DXMatrixRotationYawPitchRoll(*args: Any) -> D3DXMATRIX:
+@_fills(D3DXMATRIX)
+def D3DXMatrixRotationYawPitchRoll(yaw: Any, pitch: Any, roll: Any) -> np.ndarray:
     """D3DXMATRIX* D3DXMatrixRotationYawPitchRoll(D3DXMATRIX *pOut, FLOAT Yaw, FLOAT Pitch, FLOAT Roll)
 
     Roll about z first, then pitch about x, then yaw about y: Rz * Rx * Ry.
     """
-    out, (yaw, pitch, roll) = _split("D3DXMatrixRotationYawPitchRoll", args, 3)
-    return _store_matrix(out, _rot_z(float(roll)) @ _rot_x(float(pitch)) @ _rot_y(float(yaw)))
+    return _rotation(2, roll) @ _rotation(0, pitch) @ _rotation(1, yaw)
 
 
-def _look_at(eye: Any, at: Any, up: Any, right_handed: bool) -> np.ndarray:
+def _look_at(right_handed: bool, eye: Any, at: Any, up: Any) -> np.ndarray:
     e, a, u = _vec3(eye, "eye"), _vec3(at, "at"), _vec3(up, "up")
     zaxis = _normalized(e - a if right_handed else a - e)
     xaxis = _normalized(np.cross(u, zaxis))
@@ -840,193 +747,106 @@ def _look_at(eye: Any, at: Any, up: Any, right_handed: bool) -> np.ndarray:
     return r
 
 
-@_ieee_math
-def D3DXMatrixLookAtLH(*args: Any) -> D3DXMATRIX:
-    """D3DXMATRIX* D3DXMatrixLookAtLH(D3DXMATRIX *pOut, CONST D3DXVECTOR3 *pEye, CONST D3DXVECTOR3 *pAt,
-    CONST D3DXVECTOR3 *pUp)
-    """
-    out, (eye, at, up) = _split("D3DXMatrixLookAtLH", args, 3)
-    return _store_matrix(out, _look_at(eye, at, up, False))
+def _perspective(scale: tuple[Any, Any], shift: tuple[Any, Any], depth: tuple[Any, Any, Any]) -> np.ndarray:
+    """A perspective projection: x and y ``scale`` and ``shift`` (off-centre), ``depth`` = (z scale,
+    w = +-z, z offset)."""
+    r = np.zeros((4, 4))
+    r[0, 0], r[1, 1] = scale
+    r[2, 0], r[2, 1] = shift
+    r[2, 2], r[2, 3], r[3, 2] = depth
+    return r
 
 
-@_ieee_math
-def D3DXMatrixLookAtRH(*args: Any) -> D3DXMATRIX:
-    """D3DXMATRIX* D3DXMatrixLookAtRH(D3DXMATRIX *pOut, CONST D3DXVECTOR3 *pEye, CONST D3DXVECTOR3 *pAt,
-    CONST D3DXVECTOR3 *pUp)
-    """
-    out, (eye, at, up) = _split("D3DXMatrixLookAtRH", args, 3)
-    return _store_matrix(out, _look_at(eye, at, up, True))
+def _perspective_depth(right_handed: bool, zn: np.float64, zf: np.float64) -> tuple[Any, Any, Any]:
+    if right_handed:
+        return zf / (zn - zf), -1.0, zn * zf / (zn - zf)
+    return zf / (zf - zn), 1.0, zn * zf / (zn - zf)
 
 
-@_ieee_math
-def D3DXMatrixPerspectiveFovLH(*args: Any) -> D3DXMATRIX:
-    """D3DXMATRIX* D3DXMatrixPerspectiveFovLH(D3DXMATRIX *pOut, FLOAT fovy, FLOAT Aspect, FLOAT zn,
-    FLOAT zf)
-    """
-    out, params = _split("D3DXMatrixPerspectiveFovLH", args, 4)
-    fovy, aspect, zn, zf = _scalars(*params)
+def _perspective_fov(right_handed: bool, fovy: Any, aspect: Any, zn: Any, zf: Any) -> np.ndarray:
+    fovy, aspect, zn, zf = _scalars(fovy, aspect, zn, zf)
     ys = 1.0 / np.tan(fovy / 2.0)
-    r = np.zeros((4, 4))
-    r[0, 0], r[1, 1] = ys / aspect, ys
-    r[2, 2], r[2, 3] = zf / (zf - zn), 1.0
-    r[3, 2] = -zn * zf / (zf - zn)
-    return _store_matrix(out, r)
+    depth = _perspective_depth(right_handed, zn, zf)
+    if not right_handed:  # the offset as D3DX documents it for FovLH; it differs only when zn == zf
+        depth = (depth[0], depth[1], -zn * zf / (zf - zn))
+    return _perspective((ys / aspect, ys), (0.0, 0.0), depth)
 
 
-@_ieee_math
-def D3DXMatrixPerspectiveFovRH(*args: Any) -> D3DXMATRIX:
-    """D3DXMATRIX* D3DXMatrixPerspectiveFovRH(D3DXMATRIX *pOut, FLOAT fovy, FLOAT Aspect, FLOAT zn,
-    FLOAT zf)
-    """
-    out, params = _split("D3DXMatrixPerspectiveFovRH", args, 4)
-    fovy, aspect, zn, zf = _scalars(*params)
-    ys = 1.0 / np.tan(fovy / 2.0)
-    r = np.zeros((4, 4))
-    r[0, 0], r[1, 1] = ys / aspect, ys
-    r[2, 2], r[2, 3] = zf / (zn - zf), -1.0
-    r[3, 2] = zn * zf / (zn - zf)
-    return _store_matrix(out, r)
+def _perspective_size(right_handed: bool, w: Any, h: Any, zn: Any, zf: Any) -> np.ndarray:
+    w, h, zn, zf = _scalars(w, h, zn, zf)
+    return _perspective((2.0 * zn / w, 2.0 * zn / h), (0.0, 0.0), _perspective_depth(right_handed, zn, zf))
 
 
-@_ieee_math
-def D3DXMatrixPerspectiveLH(*args: Any) -> D3DXMATRIX:
-    """D3DXMATRIX* D3DXMatrixPerspectiveLH(D3DXMATRIX *pOut, FLOAT w, FLOAT h, FLOAT zn, FLOAT zf)"""
-    out, params = _split("D3DXMatrixPerspectiveLH", args, 4)
-    w, h, zn, zf = _scalars(*params)
-    r = np.zeros((4, 4))
-    r[0, 0], r[1, 1] = 2.0 * zn / w, 2.0 * zn / h
-    r[2, 2], r[2, 3] = zf / (zf - zn), 1.0
-    r[3, 2] = zn * zf / (zn - zf)
-    return _store_matrix(out, r)
+def _perspective_off_center(
+    right_handed: bool, left: Any, right: Any, bottom: Any, top: Any, zn: Any, zf: Any
+) -> np.ndarray:
+    lo, hi, b, t, zn, zf = _scalars(left, right, bottom, top, zn, zf)
+    shift = (
+        ((lo + hi) / (hi - lo), (t + b) / (t - b))
+        if right_handed
+        else ((lo + hi) / (lo - hi), (t + b) / (b - t))
+    )
+    return _perspective(
+        (2.0 * zn / (hi - lo), 2.0 * zn / (t - b)), shift, _perspective_depth(right_handed, zn, zf)
+    )
 
 
-@_ieee_math
-def D3DXMatrixPerspectiveRH(*args: Any) -> D3DXMATRIX:
-    """D3DXMATRIX* D3DXMatrixPerspectiveRH(D3DXMATRIX *pOut, FLOAT w, FLOAT h, FLOAT zn, FLOAT zf)"""
-    out, params = _split("D3DXMatrixPerspectiveRH", args, 4)
-    w, h, zn, zf = _scalars(*params)
-    r = np.zeros((4, 4))
-    r[0, 0], r[1, 1] = 2.0 * zn / w, 2.0 * zn / h
-    r[2, 2], r[2, 3] = zf / (zn - zf), -1.0
-    r[3, 2] = zn * zf / (zn - zf)
-    return _store_matrix(out, r)
-
-
-@_ieee_math
-def D3DXMatrixPerspectiveOffCenterLH(*args: Any) -> D3DXMATRIX:
-    """D3DXMATRIX* D3DXMatrixPerspectiveOffCenterLH(D3DXMATRIX *pOut, FLOAT l, FLOAT r, FLOAT b, FLOAT t,
-    FLOAT zn, FLOAT zf)
-    """
-    out, params = _split("D3DXMatrixPerspectiveOffCenterLH", args, 6)
-    lo, hi, b, t, zn, zf = _scalars(*params)
-    r = np.zeros((4, 4))
-    r[0, 0], r[1, 1] = 2.0 * zn / (hi - lo), 2.0 * zn / (t - b)
-    r[2, 0], r[2, 1] = (lo + hi) / (lo - hi), (t + b) / (b - t)
-    r[2, 2], r[2, 3] = zf / (zf - zn), 1.0
-    r[3, 2] = zn * zf / (zn - zf)
-    return _store_matrix(out, r)
-
-
-@_ieee_math
-def D3DXMatrixPerspectiveOffCenterRH(*args: Any) -> D3DXMATRIX:
-    """D3DXMATRIX* D3DXMatrixPerspectiveOffCenterRH(D3DXMATRIX *pOut, FLOAT l, FLOAT r, FLOAT b, FLOAT t,
-    FLOAT zn, FLOAT zf)
-    """
-    out, params = _split("D3DXMatrixPerspectiveOffCenterRH", args, 6)
-    lo, hi, b, t, zn, zf = _scalars(*params)
-    r = np.zeros((4, 4))
-    r[0, 0], r[1, 1] = 2.0 * zn / (hi - lo), 2.0 * zn / (t - b)
-    r[2, 0], r[2, 1] = (lo + hi) / (hi - lo), (t + b) / (t - b)
-    r[2, 2], r[2, 3] = zf / (zn - zf), -1.0
-    r[3, 2] = zn * zf / (zn - zf)
-    return _store_matrix(out, r)
-
-
-@_ieee_math
-def D3DXMatrixOrthoLH(*args: Any) -> D3DXMATRIX:
-    """D3DXMATRIX* D3DXMatrixOrthoLH(D3DXMATRIX *pOut, FLOAT w, FLOAT h, FLOAT zn, FLOAT zf)"""
-    out, params = _split("D3DXMatrixOrthoLH", args, 4)
-    w, h, zn, zf = _scalars(*params)
+def _orthographic(
+    right_handed: bool, scale: tuple[Any, Any], shift: tuple[Any, Any], zn: Any, zf: Any
+) -> np.ndarray:
     r = np.eye(4)
-    r[0, 0], r[1, 1], r[2, 2] = 2.0 / w, 2.0 / h, 1.0 / (zf - zn)
-    r[3, 2] = zn / (zn - zf)
-    return _store_matrix(out, r)
+    r[0, 0], r[1, 1] = scale
+    r[2, 2] = 1.0 / (zn - zf) if right_handed else 1.0 / (zf - zn)
+    r[3, :3] = (*shift, zn / (zn - zf))
+    return r
 
 
-@_ieee_math
-def D3DXMatrixOrthoRH(*args: Any) -> D3DXMATRIX:
-    """D3DXMATRIX* D3DXMatrixOrthoRH(D3DXMATRIX *pOut, FLOAT w, FLOAT h, FLOAT zn, FLOAT zf)"""
-    out, params = _split("D3DXMatrixOrthoRH", args, 4)
-    w, h, zn, zf = _scalars(*params)
-    r = np.eye(4)
-    r[0, 0], r[1, 1], r[2, 2] = 2.0 / w, 2.0 / h, 1.0 / (zn - zf)
-    r[3, 2] = zn / (zn - zf)
-    return _store_matrix(out, r)
+def _ortho_size(right_handed: bool, w: Any, h: Any, zn: Any, zf: Any) -> np.ndarray:
+    w, h, zn, zf = _scalars(w, h, zn, zf)
+    return _orthographic(right_handed, (2.0 / w, 2.0 / h), (0.0, 0.0), zn, zf)
 
 
-@_ieee_math
-def D3DXMatrixOrthoOffCenterLH(*args: Any) -> D3DXMATRIX:
-    """D3DXMATRIX* D3DXMatrixOrthoOffCenterLH(D3DXMATRIX *pOut, FLOAT l, FLOAT r, FLOAT b, FLOAT t,
-    FLOAT zn, FLOAT zf)
-    """
-    out, params = _split("D3DXMatrixOrthoOffCenterLH", args, 6)
-    lo, hi, b, t, zn, zf = _scalars(*params)
-    r = np.eye(4)
-    r[0, 0], r[1, 1], r[2, 2] = 2.0 / (hi - lo), 2.0 / (t - b), 1.0 / (zf - zn)
-    r[3, :3] = ((lo + hi) / (lo - hi), (t + b) / (b - t), zn / (zn - zf))
-    return _store_matrix(out, r)
+def _ortho_off_center(
+    right_handed: bool, left: Any, right: Any, bottom: Any, top: Any, zn: Any, zf: Any
+) -> np.ndarray:
+    lo, hi, b, t, zn, zf = _scalars(left, right, bottom, top, zn, zf)
+    shift = ((lo + hi) / (lo - hi), (t + b) / (b - t))
+    return _orthographic(right_handed, (2.0 / (hi - lo), 2.0 / (t - b)), shift, zn, zf)
 
 
-@_ieee_math
-def D3DXMatrixOrthoOffCenterRH(*args: Any) -> D3DXMATRIX:
-    """D3DXMATRIX* D3DXMatrixOrthoOffCenterRH(D3DXMATRIX *pOut, FLOAT l, FLOAT r, FLOAT b, FLOAT t,
-    FLOAT zn, FLOAT zf)
-    """
-    out, params = _split("D3DXMatrixOrthoOffCenterRH", args, 6)
-    lo, hi, b, t, zn, zf = _scalars(*params)
-    r = np.eye(4)
-    r[0, 0], r[1, 1], r[2, 2] = 2.0 / (hi - lo), 2.0 / (t - b), 1.0 / (zn - zf)
-    r[3, :3] = ((lo + hi) / (lo - hi), (t + b) / (b - t), zn / (zn - zf))
-    return _store_matrix(out, r)
+_EYE_AT_UP = "CONST D3DXVECTOR3 *pEye, CONST D3DXVECTOR3 *pAt, CONST D3DXVECTOR3 *pUp"
+_SIZE = "FLOAT w, FLOAT h, FLOAT zn, FLOAT zf"
+_BOUNDS = "FLOAT l, FLOAT r, FLOAT b, FLOAT t, FLOAT zn, FLOAT zf"
+D3DXMatrixLookAtLH, D3DXMatrixLookAtRH = _both_handed("LookAt", _EYE_AT_UP, _look_at)
+D3DXMatrixPerspectiveFovLH, D3DXMatrixPerspectiveFovRH = _both_handed(
+    "PerspectiveFov", "FLOAT fovy, FLOAT Aspect, FLOAT zn, FLOAT zf", _perspective_fov
+)
+D3DXMatrixPerspectiveLH, D3DXMatrixPerspectiveRH = _both_handed("Perspective", _SIZE, _perspective_size)
+D3DXMatrixPerspectiveOffCenterLH, D3DXMatrixPerspectiveOffCenterRH = _both_handed(
+    "PerspectiveOffCenter", _BOUNDS, _perspective_off_center
+)
+D3DXMatrixOrthoLH, D3DXMatrixOrthoRH = _both_handed("Ortho", _SIZE, _ortho_size)
+D3DXMatrixOrthoOffCenterLH, D3DXMatrixOrthoOffCenterRH = _both_handed(
+    "OrthoOffCenter", _BOUNDS, _ortho_off_center
+)
 
 
 # --------------------------------------------------------------------------- colours
 
 
-def D3DXColorModulate(*args: Any) -> D3DXCOLOR:
+def _colour(c: Any, what: str = "color") -> np.ndarray:
+    return D3DXCOLOR._array(c, what)
+
+
+@_fills(D3DXCOLOR)
+def D3DXColorModulate(a: Any, b: Any) -> np.ndarray:
     """D3DXCOLOR* D3DXColorModulate(D3DXCOLOR *pOut, CONST D3DXCOLOR *pC1, CONST D3DXCOLOR *pC2)"""
-    out, (a, b) = _split("D3DXColorModulate", args, 2)
-    return _store_color(out, _color(a) * _color(b))
+    return _colour(a) * _colour(b)
 
 
-def D3DXColorLerp(*args: Any) -> D3DXCOLOR:
-    """D3DXCOLOR* D3DXColorLerp(D3DXCOLOR *pOut, CONST D3DXCOLOR *pC1, CONST D3DXCOLOR *pC2, FLOAT s)"""
-    out, (a, b, s) = _split("D3DXColorLerp", args, 3)
-    s = float(s)
-    return _store_color(out, (1.0 - s) * _color(a) + s * _color(b))
-
-
-def D3DXColorScale(*args: Any) -> D3DXCOLOR:
-    """D3DXCOLOR* D3DXColorScale(D3DXCOLOR *pOut, CONST D3DXCOLOR *pC, FLOAT s)"""
-    out, (c, s) = _split("D3DXColorScale", args, 2)
-    return _store_color(out, _color(c) * float(s))
-
-
-def D3DXColorAdd(*args: Any) -> D3DXCOLOR:
-    """D3DXCOLOR* D3DXColorAdd(D3DXCOLOR *pOut, CONST D3DXCOLOR *pC1, CONST D3DXCOLOR *pC2)"""
-    out, (a, b) = _split("D3DXColorAdd", args, 2)
-    return _store_color(out, _color(a) + _color(b))
-
-
-def D3DXColorSubtract(*args: Any) -> D3DXCOLOR:
-    """D3DXCOLOR* D3DXColorSubtract(D3DXCOLOR *pOut, CONST D3DXCOLOR *pC1, CONST D3DXCOLOR *pC2)"""
-    out, (a, b) = _split("D3DXColorSubtract", args, 2)
-    return _store_color(out, _color(a) - _color(b))
-
-
-def D3DXColorNegative(*args: Any) -> D3DXCOLOR:
+@_fills(D3DXCOLOR)
+def D3DXColorNegative(c: Any) -> np.ndarray:
     """D3DXCOLOR* D3DXColorNegative(D3DXCOLOR *pOut, CONST D3DXCOLOR *pC): 1 - r, g, b; alpha kept."""
-    out, (c,) = _split("D3DXColorNegative", args, 1)
-    v = _color(c)
+    v = _colour(c)
     v[:3] = 1.0 - v[:3]
-    return _store_color(out, v)
+    return v
