@@ -74,9 +74,6 @@ class GlslWriter:
         """Marks where ``stage`` declares the uniforms that the lines read."""
         self.uniforms_at = len(self.lines)
 
-    def text(self) -> str:
-        return "\n".join(self.lines) + "\n"
-
     def lines_of(self, text: str) -> None:
         """Writes ``text`` line by line, keeping its own indentation."""
         for line in text.splitlines():
