@@ -18,9 +18,12 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from d3d9emu.backends.gl.probe import GLVertexProbe
 from d3d9emu.backends.reference.clip import clip_lines, clip_points, clip_triangles
-from d3d9emu.backends.reference.vertex import safe_normalize_rows, saturate
+from d3d9emu.backends.reference.vertex import fog_from_distance, safe_normalize_rows, saturate
+from d3d9emu.ffp.key import Fog, FogSource, ShaderKey
 from d3d9emu.lab import stability
+from d3d9emu.lab.common import GENERATED_BEGIN, GENERATED_END
 from d3d9emu.lab.goldens import image_difference
 from d3d9emu.scene import play
 
@@ -31,16 +34,16 @@ GOLDEN = [(scene, case) for scene, cases in stability.golden_cases().items() for
 
 
 @pytest.fixture(scope="module")
-def probe() -> Iterator[stability.GLVertexProbe]:
+def probe() -> Iterator[GLVertexProbe]:
     device = stability.make_device("gl", 8)
     try:
-        yield stability.GLVertexProbe(device.emu.renderer)
+        yield GLVertexProbe(device.emu.renderer)
     finally:
         device.Release()
 
 
 @pytest.mark.parametrize("case", CASES, ids=[case.name for case in CASES])
-def test_catalogue_case(case: stability.Case, probe: stability.GLVertexProbe) -> None:
+def test_catalogue_case(case: stability.Case, probe: GLVertexProbe) -> None:
     row = stability.run_case(case, quick=True, probe=probe, timed=False)
     assert row.passed, f"{case.name}: " + "; ".join(row.problems)
 
@@ -116,9 +119,6 @@ def test_nan_or_inf_positions_leave_later_draws_intact(name: str, backend: str) 
 def test_nan_fog_factor_saturates_to_zero() -> None:
     # D3D9: a NaN fog factor (FOGDENSITY NaN) saturates to 0, all fog (oracle scene stability_nonfinite,
     # dump nan_fog_density).
-    from d3d9emu.backends.reference.vertex import fog_from_distance
-    from d3d9emu.ffp.key import Fog, FogSource, ShaderKey
-
     key = ShaderKey(fog_source=FogSource.VERTEX_DEPTH, fog_mode=Fog.EXP)
     image, calls = stability.render("reference", BY_NAME["nan_fog_density"].draw, math.nan)
     constants = calls[0].constants
@@ -143,7 +143,7 @@ def test_normalizenormals_normalises_tiny_and_huge_normals_on_gl(name: str) -> N
         assert stability.image_diff(image, unit).max() <= 1, backend
 
 
-def test_light_terms_stay_finite_in_float32(probe: stability.GLVertexProbe) -> None:
+def test_light_terms_stay_finite_in_float32(probe: GLVertexProbe) -> None:
     """+-1e35 lights a thousandth from a vertex overflow float32; before saturation nothing is NaN."""
     case = BY_NAME["light_colours_plus_minus_1e35"]
     _, calls = stability.render("gl", case.draw, case.value)
@@ -177,6 +177,16 @@ def test_main_prints_and_writes_the_table(tmp_path: Path, capsys: pytest.Capture
     assert "| specular_power_0 |" in out and "| nan_normal |" in out
     text = target.read_text()
     assert "GL renderer" in text and "## Depth precision" in text
+
+
+def test_main_rewrites_only_the_generated_part(tmp_path: Path) -> None:
+    target = tmp_path / "page.md"
+    target.write_text(f"# By hand\n\nbefore\n\n{GENERATED_BEGIN}\nan old table\n{GENERATED_END}\n\nafter\n")
+    assert stability.main(["--quick", "--markdown", str(target), "specular_power_0"]) == 0
+    text = target.read_text()
+    assert text.startswith(f"# By hand\n\nbefore\n\n{GENERATED_BEGIN}\n")
+    assert text.endswith(f"\n{GENERATED_END}\n\nafter\n")
+    assert "an old table" not in text and "| specular_power_0 |" in text and "GL renderer" in text
 
 
 def test_main_lists_the_cases(capsys: pytest.CaptureFixture[str]) -> None:

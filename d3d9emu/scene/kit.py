@@ -118,13 +118,8 @@ def flat_normals(count: int) -> np.ndarray:
 
 
 # --- vertex data and draws ----------------------------------------------------------------------------
-def pack_vertices(
-    positions: Any,
-    normals: Any = None,
-    diffuse: Any = None,
-    specular: Any = None,
-    rhw: bool = False,
-) -> tuple[np.ndarray, int, int]:
+def pack_vertices(positions: Any, normals: Any = None, diffuse: Any = None, specular: Any = None,
+                  rhw: bool = False) -> tuple[np.ndarray, int, int]:
     """(the vertices as DWORDs, their FVF, the stride in bytes), in FVF order.
 
     Positions are (x, y, z), or with ``rhw`` (x, y, z, rhw) (an RHW of 1 is added to three columns);
@@ -155,14 +150,7 @@ def draw_indexed(device: Any, words: np.ndarray, fvf: int, stride: int, indices:
     )
 
 
-def draw_triangles(
-    device: Any,
-    positions: Any,
-    indices: Any,
-    normals: Any = None,
-    diffuse: Any = None,
-    specular: Any = None,
-    rhw: bool = False,
-) -> None:
+def draw_triangles(device: Any, positions: Any, indices: Any, normals: Any = None, diffuse: Any = None,
+                   specular: Any = None, rhw: bool = False) -> None:
     """An indexed triangle list of the vertices ``pack_vertices`` makes of these columns."""
     draw_indexed(device, *pack_vertices(positions, normals, diffuse, specular, rhw), indices)

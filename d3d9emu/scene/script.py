@@ -10,7 +10,7 @@ from typing import Any
 import numpy as np
 
 from ..constants import D3D_OK, D3DCLEAR_TARGET, D3DCLEAR_ZBUFFER, D3DFMT_INDEX16, F2DW
-from .kit import ZERO4, make_light, make_material
+from .kit import make_light, make_material
 from .ops import OP_BY_METHOD, OP_BY_TOKEN, Op, Target, vertex_words
 
 TARGET_AND_ZBUFFER = D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER
@@ -51,15 +51,9 @@ class SceneScript:
     def rs_float(self, state: int, value: float) -> SceneScript:
         return self.record("rs", state, F2DW(value))
 
-    def mat(
-        self,
-        diffuse: Sequence[float] = ZERO4,
-        ambient: Sequence[float] = ZERO4,
-        specular: Sequence[float] = ZERO4,
-        emissive: Sequence[float] = ZERO4,
-        power: float = 0.0,
-    ) -> SceneScript:
-        return self.record("mat", make_material(diffuse, ambient, specular, emissive, power))
+    def mat(self, *values: Any, **fields: Any) -> SceneScript:
+        """SetMaterial of ``make_material`` (diffuse, ambient, specular, emissive, power)."""
+        return self.record("mat", make_material(*values, **fields))
 
     def light(self, index: int, light_type: int, **fields: Any) -> SceneScript:
         """SetLight of ``make_light(light_type, **fields)``."""
