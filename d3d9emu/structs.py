@@ -15,6 +15,7 @@ import copy
 import dataclasses
 import math
 import operator
+import sys
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, ClassVar, TypeVar
@@ -54,6 +55,14 @@ from .constants import (
 
 if TYPE_CHECKING:
     from d3d9emu.d3dx.math import D3DXMATRIX
+
+if sys.version_info >= (3, 11):
+    from typing import dataclass_transform
+else:  # Python 3.10 lacks it; it only tells type checkers that d3dstruct makes dataclasses
+
+    def dataclass_transform(**_: Any) -> Any:
+        return lambda decorated: decorated
+
 
 __all__ = [
     "D3DCAPS9",
@@ -148,6 +157,7 @@ def _inherits(cls: type, method: str) -> bool:
     return getattr(cls, method) is not getattr(object, method)
 
 
+@dataclass_transform()
 def d3dstruct(cls: type[_T]) -> type[_T]:
     """Turn a ``Struct`` subclass into a dataclass with typed, checked fields.
 

@@ -9,7 +9,6 @@ is then rounded to float32, so they agree with D3DX's single-precision results t
 float32 precision.  Constructors store the values they are given unchanged.
 """
 
-import itertools
 import math
 import numbers
 import operator
@@ -187,20 +186,22 @@ class _Value:
             cls._stands_in = cls
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
-        names, what = self.field_names, f"{type(self).__name__}()"
-        if len(args) == 1 and not _is_scalar(args[0]):
-            self.__dict__.update(zip(names, self._read(args[0], what), strict=True))
+        names = self.field_names
+        if not args:
+            self.__dict__.update(dict.fromkeys(names, 0.0))
+        elif len(args) == 1 and not _is_scalar(args[0]):
+            self.__dict__.update(zip(names, self._read(args[0]), strict=True))
+        elif len(args) > len(names) or (self._all_or_none and len(args) < len(names)):
+            count = f"{len(names)}" if self._all_or_none else f"at most {len(names)}"
+            raise TypeError(
+                f"{type(self).__name__}() takes {count} numbers or a {self._kinds()}, got {len(args)}"
+            )
         else:
-            if len(args) > len(names) or (self._all_or_none and 0 < len(args) < len(names)):
-                some = "" if self._all_or_none else "at most "
-                raise TypeError(
-                    f"{what} takes {some}{len(names)} numbers or a {self._kinds()}, got {len(args)}"
-                )
-            for name, value in itertools.zip_longest(names, args, fillvalue=0.0):
+            for name, value in zip(names, args + (0.0,) * (len(names) - len(args)), strict=True):
                 setattr(self, name, value)
         for key, value in kwargs.items():
             if key not in names:
-                raise TypeError(f"{what} got an unexpected keyword {key!r}")
+                raise TypeError(f"{type(self).__name__}() got an unexpected keyword {key!r}")
             setattr(self, key, value)
 
     @classmethod
@@ -208,8 +209,11 @@ class _Value:
         return " or ".join(dict.fromkeys((cls._stands_in.__name__, cls.__name__)))
 
     @classmethod
-    def _read(cls, value: Any, what: str) -> list[float]:
-        """The components of ``value``: an instance of the struct this type extends, or as many numbers."""
+    def _read(cls, value: Any, what: str = "") -> list[float]:
+        """The components of ``value``: an instance of the struct this type extends, or as many numbers.
+
+        ``what`` names the argument in the error; the constructor's by default.
+        """
         names = cls.field_names
         if isinstance(value, cls._stands_in):
             fields = value.__dict__
@@ -217,6 +221,7 @@ class _Value:
         if isinstance(value, (Sequence, np.ndarray)) and not isinstance(value, (str, bytes)):
             if len(value) == len(names):
                 return [float(v) for v in value]
+        what = what or f"{cls.__name__}()"
         raise TypeError(f"{what}: expected a {cls._kinds()} or {len(names)} numbers, got {value!r}")
 
     @classmethod
@@ -256,7 +261,7 @@ class _Value:
         return self._store(None, self._values())
 
     def __repr__(self) -> str:
-        return f"{type(self).__name__}({', '.join(repr(v) for v in self._read(self, ''))})"
+        return f"{type(self).__name__}({', '.join(repr(v) for v in self._read(self))})"
 
 
 class _Indexable:
@@ -379,7 +384,7 @@ class D3DXMATRIX(_Value, D3DMATRIX):
     __repr__ = D3DMATRIX.__repr__
 
     @classmethod
-    def _read(cls, value: Any, what: str) -> list[float]:
+    def _read(cls, value: Any, what: str = "") -> list[float]:
         return to_matrix_array(value).ravel().tolist()
 
     @classmethod
@@ -766,9 +771,10 @@ def _perspective_depth(right_handed: bool, zn: np.float64, zf: np.float64) -> tu
 def _perspective_fov(right_handed: bool, fovy: Any, aspect: Any, zn: Any, zf: Any) -> np.ndarray:
     fovy, aspect, zn, zf = _scalars(fovy, aspect, zn, zf)
     ys = 1.0 / np.tan(fovy / 2.0)
-    depth = _perspective_depth(right_handed, zn, zf)
-    if not right_handed:  # the offset as D3DX documents it for FovLH; it differs only when zn == zf
-        depth = (depth[0], depth[1], -zn * zf / (zf - zn))
+    if right_handed:
+        depth = _perspective_depth(right_handed, zn, zf)
+    else:  # the offset as D3DX documents it for FovLH: -zn*zf/(zf-zn), another sign of inf when zn == zf
+        depth = (zf / (zf - zn), 1.0, -zn * zf / (zf - zn))
     return _perspective((ys / aspect, ys), (0.0, 0.0), depth)
 
 
