@@ -1,7 +1,7 @@
 """Runs validation_probe.c on a real Direct3D 9 and writes validation_probe.hr: a development tool.
 
 The probe makes the bad-input calls of tests/test_validation.py on a real IDirect3DDevice9 (the oracle:
-Wine's d3d9 under a virtual X server, see make_goldens.py for the environment) and prints one
+Wine's d3d9 under a virtual X server, in the environment of d3d9emu.scene.oracle_env) and prints one
 ``check HRESULT`` line per call. A check that crashes the runtime is recorded as ``check crash`` and the
 probe resumes after it. The tests read the .hr file; they never need Wine.
 
@@ -10,13 +10,12 @@ probe resumes after it. The tests read the .hr file; they never need Wine.
 
 from __future__ import annotations
 
-import os
 import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
-from d3d9emu.scene import DEFAULT_ORACLE_PLAYER
+from d3d9emu.scene import oracle_env, oracle_player, wine_command
 
 HERE = Path(__file__).resolve().parent
 SOURCE = HERE / "validation_probe.c"
@@ -24,16 +23,8 @@ OUTPUT = HERE / "validation_probe.hr"
 CHECK_COUNT = SOURCE.read_text().count('CHECK("')
 
 
-def _env(player_dir: Path) -> dict[str, str]:
-    env = dict(os.environ)
-    env.setdefault("WINEPREFIX", str(player_dir / "prefix"))
-    env.setdefault("DISPLAY", ":77")
-    env.setdefault("WINEDEBUG", "-all")
-    return env
-
-
 def main() -> int:
-    player = Path(os.environ.get("D3D9EMU_ORACLE_PLAYER", DEFAULT_ORACLE_PLAYER))
+    env, wine = oracle_env(oracle_player()), wine_command()
     with tempfile.TemporaryDirectory() as tmp:
         exe = Path(tmp) / "validation_probe.exe"
         subprocess.run(["x86_64-w64-mingw32-gcc", "-O1", str(SOURCE), "-o", str(exe), "-ld3d9"], check=True)
@@ -41,10 +32,10 @@ def main() -> int:
         first = 0
         while first < CHECK_COUNT:
             run = subprocess.run(
-                ["timeout", "60", "wine", str(exe), str(first)],
+                ["timeout", "60", wine, str(exe), str(first)],
                 capture_output=True,
                 text=True,
-                env=_env(player.parent),
+                env=env,
             )
             done = [
                 line for line in run.stdout.splitlines() if line.strip() and not line.startswith("setup ")

@@ -36,7 +36,7 @@ from .harness import frame, image_diff, make_device, render, run_case, sensitivi
 from .report import main, run_catalogue, table, write_markdown
 from .scenes.common import left_half, pixel, right_half
 from .scenes.geometry import DEPTH_FAR, DEPTH_NEAR, depth_at_row
-from .script import scene_script
+from .script import draw_cases, scene_script
 from .vocabulary import EDGES, ROUNDING, SIZE, STEEP, STEP, Case, Row, Tolerance
 
 __all__ = [
@@ -54,6 +54,7 @@ __all__ = [
     "catalogue",
     "constants_finite",
     "depth_at_row",
+    "draw_cases",
     "finite_input_vertices",
     "float32_range_vertices",
     "frame",

@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from ... import constants as d3d9
-from ...scene import SceneScript
+from ...scene import SceneScript, ScriptDevice
 from ...state import MAX_ACTIVE_LIGHTS, RENDER_STATES
 from .harness import CLEAR
 from .vocabulary import SIZE, Case
@@ -43,13 +43,17 @@ def reset(device: Any) -> None:
         device.LightEnable(index, d3d9.FALSE)
 
 
-def scene_script(cases: Sequence[Case], clear: int = CLEAR) -> SceneScript:
-    """One scene script that draws each case at its value and dumps it under the case's name."""
-    script = SceneScript(SIZE, SIZE)
-    device = script.device
+def draw_cases(device: ScriptDevice, cases: Sequence[Case], clear: int = CLEAR) -> None:
+    """Draws each case at its value on a fresh state and dumps it under the case's name."""
     for case in cases:
         reset(device)
         device.Clear(0, None, d3d9.D3DCLEAR_TARGET | d3d9.D3DCLEAR_ZBUFFER, clear, 1.0, 0)
         case.draw(device, case.value)
         device.dump(case.name)
+
+
+def scene_script(cases: Sequence[Case], clear: int = CLEAR) -> SceneScript:
+    """One scene script that draws each case at its value and dumps it under the case's name."""
+    script = SceneScript(SIZE, SIZE)
+    draw_cases(script.device, cases, clear)
     return script
