@@ -6,7 +6,6 @@ must match the captured one within the issue's tolerance. No Wine is needed.
 
 from __future__ import annotations
 
-import importlib
 from pathlib import Path
 
 import pytest
@@ -15,31 +14,13 @@ from d3d9emu.lab.goldens import check_scene
 
 GOLDEN = Path(__file__).parent / "golden"
 SCENE_FILES = sorted((GOLDEN / "scenes").glob("*.txt"))
-
-
-def _has_reference_backend() -> bool:
-    try:
-        return hasattr(importlib.import_module("d3d9emu.backends.reference"), "ReferenceBackend")
-    except ImportError:
-        return False
-
-
-BACKENDS = [
-    pytest.param("gl", id="gl"),
-    pytest.param(
-        "reference",
-        id="reference",
-        marks=pytest.mark.skipif(
-            not _has_reference_backend(), reason="d3d9emu.backends.reference has no ReferenceBackend yet"
-        ),
-    ),
-]
+BACKENDS = ["gl", "reference"]
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
 @pytest.mark.parametrize("scene", SCENE_FILES, ids=[p.stem for p in SCENE_FILES])
 def test_golden(scene: Path, backend: str) -> None:
-    # The tolerance (d3d9emu/goldens.py): HRESULTs exact; at least 99% of pixels within 2/255 on every
+    # The tolerance (d3d9emu/lab/goldens.py): HRESULTs exact; at least 99% of pixels within 2/255 on every
     # channel and at most 0.2% off by more than 24/255 (triangle edges that land a sample differently).
     problems = check_scene(scene.parent, scene.stem, backend)
     assert not problems, f"{scene.stem} differs from real D3D9:\n" + "\n".join(problems)

@@ -44,6 +44,36 @@ def image_difference(actual: np.ndarray, expected: np.ndarray) -> str | None:
     )
 
 
+def call_problems(script: str, calls: list[tuple[str, int]], expected: list[tuple[str, int]]) -> list[str]:
+    """Every command whose HRESULT differs from real D3D9's, and a difference in how many were played."""
+    lines = [line for line in script.splitlines() if line.strip()]
+    problems = [
+        f"line {i + 1} `{lines[i][:60]}`: HRESULT {got[1]:08x}, real D3D9 {want[1]:08x}"
+        for i, (got, want) in enumerate(zip(calls, expected, strict=False))
+        if got != want
+    ]
+    if len(calls) != len(expected):
+        problems.append(f"{len(calls)} calls played, real D3D9 played {len(expected)}")
+    return problems
+
+
+def image_problems(images: Path, name: str, dumped: dict[str, np.ndarray]) -> list[str]:
+    """Every golden image of scene ``name`` the scene did not dump, and every dump unlike its golden image."""
+    problems = []
+    for path in sorted(images.glob(f"{name}__*.png")):
+        if path.stem.split("__", 1)[1] not in dumped:
+            problems.append(f"the scene dumped no image {path.stem.split('__', 1)[1]!r}")
+    for dump, actual in dumped.items():
+        path = images / f"{name}__{dump}.png"
+        if not path.exists():
+            problems.append(f"no golden image {path.name}")
+            continue
+        difference = image_difference(actual, np.asarray(Image.open(path).convert("RGB")))
+        if difference:
+            problems.append(f"{dump}: {difference}")
+    return problems
+
+
 def check_scene(scenes: Path, name: str, backend: str | None = None) -> list[str]:
     """The ways scene ``name`` under ``scenes`` differs from real D3D9 (empty when it matches)."""
     script = (scenes / f"{name}.txt").read_text(encoding="utf-8")
@@ -52,24 +82,9 @@ def check_scene(scenes: Path, name: str, backend: str | None = None) -> list[str
         # the validation scenes set undefined states on purpose; their HRESULTs are what is checked
         warnings.simplefilter("ignore", EmulatorWarning)
         result = play(script, backend=backend)
-    problems = []
-    lines = [line for line in script.splitlines() if line.strip()]
-    for i, (got, want) in enumerate(zip(result.calls, expected_calls, strict=False)):
-        if got != want:
-            problems.append(f"line {i + 1} `{lines[i][:60]}`: HRESULT {got[1]:08x}, real D3D9 {want[1]:08x}")
-    if len(result.calls) != len(expected_calls):
-        problems.append(f"{len(result.calls)} calls played, real D3D9 played {len(expected_calls)}")
-    images = scenes.parent / "images"
-    for path in sorted(images.glob(f"{name}__*.png")):
-        if path.stem.split("__", 1)[1] not in result.images:
-            problems.append(f"the scene dumped no image {path.stem.split('__', 1)[1]!r}")
-    for dump, actual in result.images.items():
-        path = images / f"{name}__{dump}.png"
-        if not path.exists():
-            problems.append(f"no golden image {path.name}")
-            continue
-        difference = image_difference(actual, np.asarray(Image.open(path).convert("RGB")))
-        if difference:
-            problems.append(f"{dump}: {difference}")
-    result.device.Release()
-    return problems
+    try:
+        return call_problems(script, result.calls, expected_calls) + image_problems(
+            scenes.parent / "images", name, result.images
+        )
+    finally:
+        result.device.Release()
