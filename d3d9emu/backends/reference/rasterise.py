@@ -93,7 +93,7 @@ def _triangles(
     sx, sy, _, _ = to_screen(tri, raster.viewport)
     x, y = snap(sx), snap(sy)
     area = signed_area(x, y)
-    kept = front_kept(area, raster.cull)
+    kept = front_kept(area, raster.cull) & on_screen(sx, sy)
     tri, x, y, area = tri[kept], x[kept], y[kept], area[kept]
     primitive = clipped.parent[kept]
     if raster.fill == D3DFILL_POINT:
@@ -148,6 +148,9 @@ def _lines(
     if segments.shape[0] == 0:
         return
     sx, sy, z, inv_w = to_screen(segments, raster.viewport)
+    kept = on_screen(sx, sy)
+    if not kept.all():
+        segments, primitive, sx, sy, z, inv_w = (a[kept] for a in (segments, primitive, sx, sy, z, inv_w))
     frag = line_fragments(sx, sy, scissor)
     s, t = frag.segment, frag.t
     depth = z[s, 0] + t * (z[s, 1] - z[s, 0])
@@ -155,6 +158,14 @@ def _lines(
     values = segments[:, :, CLIP_COLUMNS + columns][s]
     n_attributes = segments.shape[2] - CLIP_COLUMNS
     yield _perspective_correct(primitive[s], frag.x, frag.y, depth, q, values, columns, n_attributes)
+
+
+def on_screen(sx: np.ndarray, sy: np.ndarray) -> np.ndarray:
+    """Which (P, k) primitives have finite screen positions. Clipping keeps w > 0, but a finite position
+    near the float range (a 1e30 matrix entry) can still divide to Inf or NaN: such a primitive is
+    dropped, as one with a NaN or Inf input position is."""
+    with np.errstate(invalid="ignore"):
+        return np.isfinite(sx).all(axis=1) & np.isfinite(sy).all(axis=1)
 
 
 def _points(
