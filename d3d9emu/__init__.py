@@ -12,22 +12,8 @@ from .d3dx import __all__ as _d3dx_all
 from .device import Direct3DCreate9, EmulatorWarning, IDirect3D9, IDirect3DDevice9
 from .errors import D3DError, ShaderCompileError
 from .resources import IDirect3DIndexBuffer9, IDirect3DSurface9, IDirect3DVertexBuffer9
-from .structs import (
-    D3DCAPS9,
-    D3DCOLORVALUE,
-    D3DINDEXBUFFER_DESC,
-    D3DLIGHT9,
-    D3DLOCKED_RECT,
-    D3DMATERIAL9,
-    D3DMATRIX,
-    D3DPRESENT_PARAMETERS,
-    D3DRECT,
-    D3DSURFACE_DESC,
-    D3DVECTOR,
-    D3DVERTEXBUFFER_DESC,
-    D3DVIEWPORT9,
-    RECT,
-)
+from .structs import *  # noqa: F403
+from .structs import __all__ as _structs_all
 
 __version__ = "0.1.0"
 
@@ -44,18 +30,5 @@ __all__ = [
     "D3DError",
     "ShaderCompileError",
     "EmulatorWarning",
-    "D3DCAPS9",
-    "D3DCOLORVALUE",
-    "D3DINDEXBUFFER_DESC",
-    "D3DLIGHT9",
-    "D3DLOCKED_RECT",
-    "D3DMATERIAL9",
-    "D3DMATRIX",
-    "D3DPRESENT_PARAMETERS",
-    "D3DRECT",
-    "D3DSURFACE_DESC",
-    "D3DVECTOR",
-    "D3DVERTEXBUFFER_DESC",
-    "D3DVIEWPORT9",
-    "RECT",
+    *_structs_all,
 ]

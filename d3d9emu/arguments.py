@@ -85,11 +85,11 @@ def _struct_layout(kind: type) -> StructLayout:
     """(the D3D9 struct type, its float fields, its other plain fields, its nested struct fields)."""
     layout = _layouts.get(kind)
     if layout is None:
-        cls = next(c for c in kind.__mro__ if "_field_names" in vars(c) and not c.__name__.startswith("D3DX"))
-        names = cls._field_names
-        floats = tuple(n for n in names if n in cls._float_fields)
-        nested = tuple((n, cls._struct_fields[n]) for n in names if n in cls._struct_fields)
-        plain = tuple(n for n in names if n not in cls._float_fields and n not in cls._struct_fields)
+        cls = next(c for c in kind.__mro__ if "field_names" in vars(c) and not c.__name__.startswith("D3DX"))
+        names = cls.field_names
+        floats = tuple(n for n in names if n in cls.float_fields)
+        nested = tuple((n, cls.struct_fields[n]) for n in names if n in cls.struct_fields)
+        plain = tuple(n for n in names if n not in cls.float_fields and n not in cls.struct_fields)
         layout = _layouts[kind] = (cls, floats, plain, nested)
     return layout
 

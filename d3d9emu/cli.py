@@ -10,6 +10,11 @@ import runpy
 import sys
 from pathlib import Path
 
+from .backends import create_backend
+from .device import devices_created
+from .lab.goldens import check_scene
+from .scene import play
+
 
 def _version(package: str) -> str:
     try:
@@ -20,8 +25,6 @@ def _version(package: str) -> str:
 
 def info(args: argparse.Namespace) -> int:
     """Backend, GL renderer and version, package versions, and whether the oracle goldens pass."""
-    from .backends import create_backend
-
     backend = create_backend(args.backend)
     print(f"backend: {backend.description}")
     gl = getattr(backend, "ctx", None)
@@ -34,8 +37,6 @@ def info(args: argparse.Namespace) -> int:
     if not scenes.is_dir():
         print("goldens: not found (they live in the repository's tests/golden/)")
         return 0
-    from .lab.goldens import check_scene
-
     failures = []
     names = sorted(p.stem for p in scenes.glob("*.txt"))
     for name in names:
@@ -52,23 +53,10 @@ def shader(args: argparse.Namespace) -> int:
     """Prints the GLSL for the state at the end of a scene script, or after running a sample."""
     target = Path(args.source)
     if target.suffix == ".txt":
-        from .scene import play
-
         result = play(target.read_text(encoding="utf-8"), backend=args.backend)
         device = result.device
     else:
-        from . import device as device_module
-
-        created: list[object] = []
-        original = device_module.IDirect3D9.CreateDevice
-
-        def recording(self: object, *a: object, **k: object) -> object:
-            dev = original(self, *a, **k)  # type: ignore[arg-type]
-            created.append(dev)
-            return dev
-
-        device_module.IDirect3D9.CreateDevice = recording  # type: ignore[method-assign]
-        try:
+        with devices_created() as created:
             argv = sys.argv
             sys.argv = (
                 [str(target), "--out", os.devnull]
@@ -81,14 +69,11 @@ def shader(args: argparse.Namespace) -> int:
                 pass
             finally:
                 sys.argv = argv
-        finally:
-            device_module.IDirect3D9.CreateDevice = original  # type: ignore[method-assign]
         if not created:
             print(f"{target} created no device", file=sys.stderr)
             return 1
-        device = created[-1]
-        device._released = False  # type: ignore[attr-defined]  # the sample's Cleanup released it
-    vs, fs = device.emu.shader_source()  # type: ignore[attr-defined]
+        device = created[-1]  # released by the sample's Cleanup: its emulator extras still answer
+    vs, fs = device.emu.shader_source()
     print("// ---- vertex shader ----")
     print(vs)
     print("// ---- fragment shader ----")

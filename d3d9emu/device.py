@@ -10,6 +10,8 @@ from __future__ import annotations
 import copy
 import dataclasses
 import warnings
+from collections.abc import Iterator
+from contextlib import contextmanager
 from typing import Any
 
 import numpy as np
@@ -66,6 +68,7 @@ from .constants import (
     E_INVALIDARG,
     HRESULT,
 )
+from .d3dx.math import matrix_from_array
 from .emu import EmuExtras, Prepared
 from .errors import D3DError
 from .ffp.constants import ConstantsCache
@@ -98,7 +101,6 @@ from .structs import (
     D3DRECT,
     D3DVIEWPORT9,
     emulator_caps,
-    matrix_from_array,
 )
 
 VERTEX_PROCESSING = (
@@ -140,13 +142,18 @@ MAX_TARGET_SIZE = 16384
 MAX_BUFFER_LENGTH = 0x7FFFFFFF
 
 
-def _check_buffer_length(length: int) -> None:
+def _buffer_length_and_pool(Length: Any, Pool: Any) -> tuple[int, int]:
+    """The Length and Pool of CreateVertexBuffer and CreateIndexBuffer, checked."""
+    length, pool = dword("Length", Length), dword("Pool", Pool)
     # D3D9: a Length of 0 gives E_INVALIDARG, a length no memory can hold D3DERR_OUTOFVIDEOMEMORY
     # (scene validation_probe: vb_length_0, ib_length_0, vb_length_huge).
     if length == 0:
         raise fail("Length is 0", E_INVALIDARG)
     if length > MAX_BUFFER_LENGTH:
         raise fail(f"Length {length} exceeds {MAX_BUFFER_LENGTH} bytes", D3DERR_OUTOFVIDEOMEMORY)
+    if pool not in BUFFER_POOLS:
+        raise fail(f"Pool {pool} is not D3DPOOL_DEFAULT, MANAGED or SYSTEMMEM")
+    return length, pool
 
 
 class _BackendSeam:
@@ -432,12 +439,8 @@ class IDirect3DDevice9(D3DObject):
     ) -> IDirect3DVertexBuffer9:
         """HRESULT CreateVertexBuffer(UINT Length, DWORD Usage, DWORD FVF, D3DPOOL Pool,
         IDirect3DVertexBuffer9 **ppVertexBuffer, HANDLE *pSharedHandle)"""
-        length = dword("Length", Length)
         fvf = dword("FVF", FVF)
-        pool = dword("Pool", Pool)
-        _check_buffer_length(length)
-        if pool not in (D3DPOOL_DEFAULT, D3DPOOL_MANAGED, D3DPOOL_SYSTEMMEM):
-            raise fail(f"Pool {pool} is not D3DPOOL_DEFAULT, MANAGED or SYSTEMMEM")
+        length, pool = _buffer_length_and_pool(Length, Pool)
         if fvf and not fvf_is_valid(fvf):
             raise fail(f"FVF 0x{fvf:08X} is not a valid flexible vertex format")
         if fvf and length < decode_fvf(fvf).size:
@@ -452,14 +455,10 @@ class IDirect3DDevice9(D3DObject):
     ) -> IDirect3DIndexBuffer9:
         """HRESULT CreateIndexBuffer(UINT Length, DWORD Usage, D3DFORMAT Format, D3DPOOL Pool,
         IDirect3DIndexBuffer9 **ppIndexBuffer, HANDLE *pSharedHandle)"""
-        length = dword("Length", Length)
         fmt = dword("Format", Format)
-        pool = dword("Pool", Pool)
-        _check_buffer_length(length)
+        length, pool = _buffer_length_and_pool(Length, Pool)
         if fmt not in (D3DFMT_INDEX16, D3DFMT_INDEX32):
             raise fail(f"Format {fmt} is not D3DFMT_INDEX16 (101) or D3DFMT_INDEX32 (102)")
-        if pool not in (D3DPOOL_DEFAULT, D3DPOOL_MANAGED, D3DPOOL_SYSTEMMEM):
-            raise fail(f"Pool {pool} is not D3DPOOL_DEFAULT, MANAGED or SYSTEMMEM")
         return IDirect3DIndexBuffer9(self, self._seam, length, dword("Usage", Usage), fmt, pool)
 
     @d3d_method
@@ -971,7 +970,10 @@ class IDirect3D9(D3DObject):
             pp = self._checked_parameters(
                 Adapter, DeviceType, hFocusWindow, BehaviorFlags, pPresentationParameters
             )
-            return IDirect3DDevice9(self, pp, create_backend(backend), errors)
+            device = IDirect3DDevice9(self, pp, create_backend(backend), errors)
+            for watcher in _creation_watchers:
+                watcher.append(device)
+            return device
         except CallFailure as failure:
             error = name_failure(self, "CreateDevice", failure)
             if errors == "return":
@@ -1047,6 +1049,21 @@ def _back_buffer_size(pp: D3DPRESENT_PARAMETERS, focus_window: Any) -> tuple[int
             f"must not exceed {MAX_TARGET_SIZE} (the GL render-target limit)"
         )
     return width, height
+
+
+_creation_watchers: list[list[IDirect3DDevice9]] = []
+
+
+@contextmanager
+def devices_created() -> Iterator[list[IDirect3DDevice9]]:
+    """Beyond D3D9: ``with devices_created() as devices:`` lists the devices CreateDevice makes inside
+    (``d3d9emu shader`` runs a sample this way and prints the GLSL of its last device)."""
+    created: list[IDirect3DDevice9] = []
+    _creation_watchers.append(created)
+    try:
+        yield created
+    finally:
+        _creation_watchers.remove(created)
 
 
 def Direct3DCreate9(SDKVersion: int) -> IDirect3D9:

@@ -18,7 +18,7 @@ import operator
 import sys
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, ClassVar, TypeVar
+from typing import Any, ClassVar, TypeVar
 
 import numpy as np
 
@@ -52,9 +52,6 @@ from .constants import (
     D3DVTXPCAPS_MATERIALSOURCE7,
     D3DVTXPCAPS_POSITIONALLIGHTS,
 )
-
-if TYPE_CHECKING:
-    from d3d9emu.d3dx.math import D3DXMATRIX
 
 if sys.version_info >= (3, 11):
     from typing import dataclass_transform
@@ -177,10 +174,6 @@ def d3dstruct(cls: type[_T]) -> type[_T]:
     dc.int_fields = frozenset(ints)  # type: ignore[attr-defined]
     dc.struct_fields = structs  # type: ignore[attr-defined]
     dc.field_names = tuple(names)  # type: ignore[attr-defined]
-    # arguments.py still reads these old names; they go once it reads the public ones above.
-    dc._field_names = dc.field_names  # type: ignore[attr-defined]
-    dc._float_fields = dc.float_fields  # type: ignore[attr-defined]
-    dc._struct_fields = dc.struct_fields  # type: ignore[attr-defined]
     return dc
 
 
@@ -542,14 +535,6 @@ def to_matrix_array(m: Any) -> np.ndarray:
     if arr.shape == (16,):
         return arr.reshape(4, 4).copy()
     raise ValueError(f"expected a 4x4 matrix or 16 numbers, got shape {arr.shape}")
-
-
-def matrix_from_array(a: Any) -> "D3DXMATRIX":
-    """A D3DXMATRIX holding the values of a 4x4 (or flat 16) array, stored as given."""
-    # Transitional: its home is d3dx.math; this copy and its import cycle go once device.py imports it there.
-    from d3d9emu.d3dx.math import D3DXMATRIX
-
-    return D3DXMATRIX(*to_matrix_array(a).ravel().tolist())
 
 
 def color_value_to_tuple(c: D3DCOLORVALUE) -> tuple[float, float, float, float]:

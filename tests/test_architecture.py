@@ -25,7 +25,10 @@ PACKAGE = ROOT / "d3d9emu"
 
 # Lower layers never import higher ones. Within a layer, modules may import each other (without cycles).
 LAYERS: list[tuple[str, tuple[str, ...]]] = [
-    ("vocabulary", ("d3d9emu.errors", "d3d9emu.constants", "d3d9emu.structs", "d3d9emu.fvf", "d3d9emu.color")),
+    (
+        "vocabulary",
+        ("d3d9emu.errors", "d3d9emu.constants", "d3d9emu.structs", "d3d9emu.fvf", "d3d9emu.color"),
+    ),
     ("maths and state", ("d3d9emu.d3dx.math", "d3d9emu.state", "d3d9emu.interface", "d3d9emu.arguments")),
     ("fixed-function translation", ("d3d9emu.ffp",)),
     ("backends", ("d3d9emu.backends",)),
@@ -101,7 +104,9 @@ def imports_of(name: str, path: Path, modules: dict[str, Path]) -> list[Import]:
                 origin = ".".join(base + ([node.module] if node.module else []))
             else:
                 origin = node.module or ""
-            targets = [f"{origin}.{a.name}" if f"{origin}.{a.name}" in modules else origin for a in node.names]
+            targets = [
+                f"{origin}.{a.name}" if f"{origin}.{a.name}" in modules else origin for a in node.names
+            ]
         else:
             continue
         found += [Import(t, lazy, node.lineno) for t in targets if t in modules and t != name]
@@ -158,7 +163,8 @@ def test_import_d3d9emu_needs_neither_pytest_nor_moderngl() -> None:
         print(tuple(int(v) for v in device.GetRenderTarget(0).to_array()[4, 4]))
         """
     )
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, timeout=120)
+    command = [sys.executable, "-c", code]
+    result = subprocess.run(command, capture_output=True, text=True, cwd=ROOT, timeout=120)
     assert result.returncode == 0, result.stderr
     assert result.stdout.strip() == "(51, 102, 153, 255)", result.stdout
 

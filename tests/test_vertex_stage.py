@@ -54,7 +54,6 @@ from d3d9emu import (
     D3DXMatrixLookAtLH,
     D3DXMatrixPerspectiveFovLH,
 )
-from d3d9emu.backends.gl.backend import uniform_bytes
 from d3d9emu.backends.gl.context import get_context
 from d3d9emu.backends.reference.vertex import (
     decode_vertices,
@@ -69,6 +68,7 @@ from d3d9emu.backends.reference.vertex import (
 from d3d9emu.ffp.constants import FFConstants
 from d3d9emu.ffp.glsl import uniform_declarations, vertex_shader
 from d3d9emu.ffp.key import ShaderKey
+from d3d9emu.ffp.uniforms import uniform_bytes
 from d3d9emu.fvf import decode_fvf
 
 FVF = D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_DIFFUSE | D3DFVF_SPECULAR
@@ -149,9 +149,9 @@ def _gl_vertex_colours(key: ShaderKey, constants: FFConstants, data: np.ndarray)
     """(N, 8): colour0 and colour1 as the generated GLSL computes them, captured by transform feedback."""
     ctx = get_context().ctx
     program = ctx.program(vertex_shader=vertex_shader(key), varyings=["color0", "color1"])
-    for name, glsl_type, count in uniform_declarations(key):
+    for name, _, _ in uniform_declarations(key):
         if name in program:
-            program[name].write(uniform_bytes(name, glsl_type, count, constants))  # type: ignore[union-attr]
+            program[name].write(uniform_bytes(name, constants))  # type: ignore[union-attr]
     layout = decode_fvf(FVF)
     buffer = ctx.buffer(np.ascontiguousarray(data).tobytes())
     vao = ctx.vertex_array(program, [])

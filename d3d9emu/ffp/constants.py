@@ -11,11 +11,11 @@ from typing import Any
 
 import numpy as np
 
+from .. import constants as d3d
 from ..state import DeviceState, Feeds, decode_color
 from ..structs import D3DCOLORVALUE, D3DLIGHT9
-from .key import LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT, ShaderKey
+from .key import LIGHT_GROUPS, ShaderKey
 
-RS_AMBIENT, RS_FOGCOLOR, RS_FOGSTART, RS_FOGEND, RS_FOGDENSITY, RS_ALPHAREF = 139, 34, 36, 37, 38, 24
 FLT_MAX = float(np.finfo(np.float32).max)
 
 
@@ -137,8 +137,8 @@ def light_constants(light: D3DLIGHT9, view: np.ndarray) -> LightConstants:
 
 
 def _transform_part(state: DeviceState, has_normal: bool) -> dict[str, Any]:
-    world_view = state.transform(256) @ state.transform(2)
-    projection = state.transform(3)
+    world_view = state.transform(d3d.D3DTS_WORLD) @ state.transform(d3d.D3DTS_VIEW)
+    projection = state.transform(d3d.D3DTS_PROJECTION)
     return {
         "world_view": world_view,
         "world_view_projection": world_view @ projection,
@@ -176,27 +176,23 @@ def _material_part(state: DeviceState) -> dict[str, Any]:
 def _render_state_part(state: DeviceState) -> dict[str, Any]:
     rs = state.render_states
     return {
-        "global_ambient": np.array(decode_color(rs[RS_AMBIENT]), dtype=np.float64),
-        "fog_color": np.array(decode_color(rs[RS_FOGCOLOR]), dtype=np.float64),
-        "fog_start": state.rs_float(RS_FOGSTART),
-        "fog_end": state.rs_float(RS_FOGEND),
-        "fog_density": state.rs_float(RS_FOGDENSITY),
-        "alpha_ref": (rs[RS_ALPHAREF] & 0xFF) / 255.0,
-        "alpha_func": rs[25],
+        "global_ambient": np.array(decode_color(rs[d3d.D3DRS_AMBIENT]), dtype=np.float64),
+        "fog_color": np.array(decode_color(rs[d3d.D3DRS_FOGCOLOR]), dtype=np.float64),
+        "fog_start": state.rs_float(d3d.D3DRS_FOGSTART),
+        "fog_end": state.rs_float(d3d.D3DRS_FOGEND),
+        "fog_density": state.rs_float(d3d.D3DRS_FOGDENSITY),
+        "alpha_ref": (rs[d3d.D3DRS_ALPHAREF] & 0xFF) / 255.0,
+        "alpha_func": rs[d3d.D3DRS_ALPHAFUNC],
     }
 
 
 def _light_part(state: DeviceState, lighting: bool) -> dict[str, Any]:
-    groups: dict[int, list[LightConstants]] = {LIGHT_DIRECTIONAL: [], LIGHT_POINT: [], LIGHT_SPOT: []}
+    by_type: dict[int, list[LightConstants]] = {light_type: [] for _, light_type in LIGHT_GROUPS}
     if lighting:
-        view = state.transform(2)
+        view = state.transform(d3d.D3DTS_VIEW)
         for _, light in state.active_lights():
-            groups[light.Type].append(light_constants(light, view))
-    return {
-        "directional": groups[LIGHT_DIRECTIONAL],
-        "point": groups[LIGHT_POINT],
-        "spot": groups[LIGHT_SPOT],
-    }
+            by_type[light.Type].append(light_constants(light, view))
+    return {group: by_type[light_type] for group, light_type in LIGHT_GROUPS}
 
 
 class ConstantsCache:

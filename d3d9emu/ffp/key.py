@@ -42,10 +42,6 @@ from ..constants import (
 from ..fvf import PositionKind, VertexLayout
 from ..state import DeviceState
 
-# ffp.constants still imports these three names
-LIGHT_POINT, LIGHT_SPOT, LIGHT_DIRECTIONAL = D3DLIGHT_POINT, D3DLIGHT_SPOT, D3DLIGHT_DIRECTIONAL
-
-
 LIGHT_GROUPS: tuple[tuple[str, int], ...] = (
     ("directional", D3DLIGHT_DIRECTIONAL),
     ("point", D3DLIGHT_POINT),

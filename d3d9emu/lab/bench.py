@@ -60,6 +60,7 @@ from .. import (
     D3DXMatrixTranslation,
     D3DXVec3Normalize,
 )
+from ..ffp.key import Fog, FogSource
 from ..headless import headless_device
 from ..scene import oracle_dir
 
@@ -302,8 +303,6 @@ def big_mesh(triangles: int) -> dict[str, float]:
 def _everything_key_and_constants(call: Any) -> tuple[Any, Any]:
     """One shader with every feature compiled in (8 lights of each type, specular, vertex fog), with
     the lights the scene lacks given zero colours and fog that leaves the colour as it is."""
-    from ..ffp.key import Fog, FogSource
-
     key = dataclasses.replace(
         call.key,
         lighting=True,

@@ -86,6 +86,7 @@ from ..d3dx import (
 from ..headless import headless_device
 from ..progress import progress
 from ..structs import D3DLIGHT9, D3DMATERIAL9
+from .stability import main as stability_main
 
 BACKENDS = ("gl", "reference")
 METHODS = ("flat", "gouraud", "per-pixel")
@@ -849,7 +850,6 @@ def main(argv: list[str] | None = None) -> int:
     arguments = sys.argv[1:] if argv is None else list(argv)
     if "--stability" in arguments:
         # the numerical-stability catalogue has its own table (d3d9emu/stability.py, docs/stability.md)
-        from .stability import main as stability_main
 
         return stability_main([a for a in arguments if a != "--stability"])
     parser.add_argument("--stability", action="store_true",

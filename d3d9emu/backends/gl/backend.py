@@ -14,7 +14,7 @@ from ...ffp.constants import PARTS, FFConstants
 from ...ffp.drawcall import DrawCall, RasterState, vertex_indices
 from ...ffp.glsl import COMPARISON_OPERATORS, fragment_stage, program_uniforms, vertex_stage
 from ...ffp.key import ShaderKey
-from ...ffp.uniforms import UNIFORM_BY_NAME, Uniform
+from ...ffp.uniforms import Uniform
 from ...fvf import PositionKind
 from .context import GLContext, GLFunctions, get_context
 
@@ -86,12 +86,6 @@ class CachedProgram:
     # the active uniforms per constants part, and the part objects last uploaded
     by_part: list[list[tuple[Uniform, Any]]] = field(default_factory=list)
     part_tokens: list[object | None] = field(default_factory=list)
-
-
-def uniform_bytes(name: str, glsl_type: str, count: int, constants: FFConstants) -> bytes:
-    """The bytes of uniform ``name`` for ``constants``, for callers that walk ``uniform_declarations``
-    (the name alone says type and length: ``ffp.uniforms.uniform_bytes(name, constants)``)."""
-    return UNIFORM_BY_NAME[name].data(constants)
 
 
 class GLBackend:
