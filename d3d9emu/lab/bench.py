@@ -63,6 +63,7 @@ from .. import (
 from ..ffp.key import Fog, FogSource
 from ..headless import headless_device
 from ..scene import oracle_dir
+from .common import format_number
 
 ORACLE_BENCH = os.environ.get("D3D9EMU_ORACLE_BENCH", str(oracle_dir() / "bench.exe"))
 
@@ -407,9 +408,7 @@ def run(quick: bool) -> dict[str, Any]:
 
 
 def table(results: dict[str, Any]) -> str:
-    def fmt(value: Any) -> str:
-        return "n/a" if value is None else f"{value:.3g}" if isinstance(value, float) else str(value)
-
+    fmt = format_number
     lines = [
         f"backend: {results['backend']}",
         "",

@@ -20,8 +20,6 @@ import csv
 import io
 import json
 import math
-import os
-import platform
 import statistics
 import sys
 import time
@@ -85,7 +83,9 @@ from ..d3dx import (
 )
 from ..headless import headless_device
 from ..progress import progress
+from ..scene.kit import make_light, make_material
 from ..structs import D3DLIGHT9, D3DMATERIAL9
+from .common import format_number, machine
 from .stability import main as stability_main
 
 BACKENDS = ("gl", "reference")
@@ -136,28 +136,18 @@ class Frames:
 
 def _material(diffuse: Sequence[float], specular: Sequence[float] = (0, 0, 0), power: float = 0.0,
               ambient: Sequence[float] | None = None) -> D3DMATERIAL9:
-    m = D3DMATERIAL9()
-    m.Diffuse.r, m.Diffuse.g, m.Diffuse.b = diffuse
-    m.Diffuse.a = 1.0
-    m.Ambient.r, m.Ambient.g, m.Ambient.b = diffuse if ambient is None else ambient
-    m.Ambient.a = 1.0
-    m.Specular.r, m.Specular.g, m.Specular.b = specular
-    m.Specular.a = 1.0
-    m.Power = power
-    return m
+    """An opaque material: rgb colours, alpha 1; the ambient colour is the diffuse one unless given."""
+    return make_material(diffuse=(*diffuse, 1.0), ambient=(*(diffuse if ambient is None else ambient), 1.0),
+                         specular=(*specular, 1.0), power=power)
 
 
 def _light(kind: int, diffuse: Sequence[float] = (1, 1, 1), specular: Sequence[float] = (0, 0, 0),
            position: Sequence[float] = (0, 0, 0), direction: Sequence[float] = (0, 0, 1),
            attenuation: Sequence[float] = (1, 0, 0), range_: float = 100.0, theta: float = 0.0,
            phi: float = 0.0, falloff: float = 1.0) -> D3DLIGHT9:
-    light = D3DLIGHT9(Type=kind, Range=range_, Theta=theta, Phi=phi, Falloff=falloff)
-    light.Diffuse.r, light.Diffuse.g, light.Diffuse.b = diffuse
-    light.Specular.r, light.Specular.g, light.Specular.b = specular
-    light.Position.x, light.Position.y, light.Position.z = position
-    light.Direction.x, light.Direction.y, light.Direction.z = direction
-    light.Attenuation0, light.Attenuation1, light.Attenuation2 = attenuation
-    return light
+    """A light of rgb colours (alpha 0) reaching 100 units with constant attenuation unless told."""
+    return make_light(kind, (*diffuse, 0.0), (*specular, 0.0), position=position, direction=direction,
+                      range_=range_, falloff=falloff, attenuation=attenuation, theta=theta, phi=phi)
 
 
 def _camera(dev: Any, eye: Sequence[float], aspect: float, far: float = 50.0) -> None:
@@ -560,11 +550,6 @@ class Settings:
         return Settings(False, {"gl": 31, "reference": 5}, 256, SHAPES_FULL)
 
 
-def machine() -> dict[str, Any]:
-    return {"cpu_cores": os.cpu_count(), "system": f"{platform.system()} {platform.machine()}",
-            "python": platform.python_version(), "numpy": np.__version__}
-
-
 def run_table1(settings: Settings, tick: Callable[[], None]) -> list[dict[str, Any]]:
     rows = []
     for scene in settings.scenes:
@@ -668,14 +653,6 @@ def run(quick: bool, show_progress: bool = True, settings: Settings | None = Non
 # --- output ---------------------------------------------------------------------------------------
 
 
-def _fmt(value: Any, digits: int = 3) -> str:
-    if isinstance(value, float):
-        if math.isinf(value):
-            return "inf"
-        return f"{value:.{digits}g}"
-    return str(value)
-
-
 def markdown(results: dict[str, Any]) -> str:
     m = results["machine"]
     lines = [
@@ -704,7 +681,7 @@ def markdown(results: dict[str, Any]) -> str:
     for r in results["table1"]:
         lines.append(
             f"| {r['scene']} | {r['width']}x{r['height']} | {r['max_abs']:.0f} | {r['mean_abs']:.3f} "
-            f"| {r['rmse']:.3f} | {_fmt(r['psnr_db'], 4)} | {100 * r['identical']:.2f}% "
+            f"| {r['rmse']:.3f} | {format_number(r['psnr_db'], 4)} | {100 * r['identical']:.2f}% "
             f"| {100 * r['within_1']:.2f}% "
             f"| {interior(r)} ({r['interior_pixels']}) | {r['gl_ms']:.2f} "
             f"| {r['reference_ms']:.1f} |")
