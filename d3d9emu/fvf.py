@@ -7,14 +7,29 @@ from enum import Enum
 
 import numpy as np
 
-POSITION_MASK = 0x400E
-XYZ, XYZRHW, XYZW = 0x002, 0x004, 0x4002
-_BLEND_WEIGHTS = {0x006: 1, 0x008: 2, 0x00A: 3, 0x00C: 4, 0x00E: 5}
-NORMAL, PSIZE, DIFFUSE, SPECULAR = 0x010, 0x020, 0x040, 0x080
-TEXCOUNT_MASK, TEXCOUNT_SHIFT = 0xF00, 8
-LASTBETA_UBYTE4, LASTBETA_D3DCOLOR = 0x1000, 0x8000
-_KNOWN_BITS = POSITION_MASK | NORMAL | PSIZE | DIFFUSE | SPECULAR | TEXCOUNT_MASK | 0xFFFF0000
-_TEXCOORD_FLOATS = {0: 2, 1: 3, 2: 4, 3: 1}  # D3DFVF_TEXTUREFORMAT2, 3, 4, 1
+from . import constants as d3d
+
+POSITION_MASK = int(d3d.D3DFVF_POSITION_MASK)
+XYZ, XYZRHW, XYZW = int(d3d.D3DFVF_XYZ), int(d3d.D3DFVF_XYZRHW), int(d3d.D3DFVF_XYZW)
+_BLEND_WEIGHTS = {
+    int(d3d.D3DFVF_XYZB1): 1,
+    int(d3d.D3DFVF_XYZB2): 2,
+    int(d3d.D3DFVF_XYZB3): 3,
+    int(d3d.D3DFVF_XYZB4): 4,
+    int(d3d.D3DFVF_XYZB5): 5,
+}
+NORMAL, PSIZE = int(d3d.D3DFVF_NORMAL), int(d3d.D3DFVF_PSIZE)
+DIFFUSE, SPECULAR = int(d3d.D3DFVF_DIFFUSE), int(d3d.D3DFVF_SPECULAR)
+TEXCOUNT_MASK, TEXCOUNT_SHIFT = int(d3d.D3DFVF_TEXCOUNT_MASK), int(d3d.D3DFVF_TEXCOUNT_SHIFT)
+LASTBETA_UBYTE4, LASTBETA_D3DCOLOR = int(d3d.D3DFVF_LASTBETA_UBYTE4), int(d3d.D3DFVF_LASTBETA_D3DCOLOR)
+TEXCOORD_SIZES_BITS = 0xFFFF0000  # two D3DFVF_TEXTUREFORMATn bits per texture coordinate set
+_KNOWN_BITS = POSITION_MASK | NORMAL | PSIZE | DIFFUSE | SPECULAR | TEXCOUNT_MASK | TEXCOORD_SIZES_BITS
+_TEXCOORD_FLOATS = {
+    int(d3d.D3DFVF_TEXTUREFORMAT1): 1,
+    int(d3d.D3DFVF_TEXTUREFORMAT2): 2,
+    int(d3d.D3DFVF_TEXTUREFORMAT3): 3,
+    int(d3d.D3DFVF_TEXTUREFORMAT4): 4,
+}
 
 
 class PositionKind(Enum):
@@ -54,36 +69,36 @@ class VertexLayout:
     def position_floats(self) -> int:
         return {PositionKind.XYZ: 3, PositionKind.NONE: 0}.get(self.position_kind, 4)
 
+    def fields(self) -> list[tuple[str, object, int]]:
+        """(name, numpy format, byte offset) of each component the vertex has, in memory order."""
+        found: list[tuple[str, object, int]] = []
+        if self.position_kind is not PositionKind.NONE:
+            found.append(("position", ("<f4", (4 if self.position_kind is PositionKind.XYZW else 3,)), 0))
+        if self.position_kind is PositionKind.XYZRHW:
+            found.append(("rhw", "<f4", 12))
+        if self.blend_weights:
+            found.append(("blend", ("<f4", (self.blend_weights,)), 12))
+        optional = (
+            ("normal", ("<f4", (3,)), self.normal),
+            ("psize", "<f4", self.psize),
+            ("diffuse", "<u4", self.diffuse),
+            ("specular", "<u4", self.specular),
+        )
+        found += [field for field in optional if field[2] >= 0]
+        found += [(f"tex{i}", ("<f4", (count,)), offset) for i, (offset, count) in enumerate(self.texcoords)]
+        return found
+
     def numpy_dtype(self) -> np.dtype:
         """The structured dtype a locked vertex buffer of this FVF shows, laid out as in memory."""
-        names: list[str] = []
-        formats: list[object] = []
-        offsets: list[int] = []
-
-        def add(name: str, fmt: object, offset: int) -> None:
-            names.append(name)
-            formats.append(fmt)
-            offsets.append(offset)
-
-        if self.position_kind is PositionKind.XYZW:
-            add("position", ("<f4", (4,)), 0)
-        elif self.position_kind is not PositionKind.NONE:
-            add("position", ("<f4", (3,)), 0)
-        if self.position_kind is PositionKind.XYZRHW:
-            add("rhw", "<f4", 12)
-        if self.blend_weights:
-            add("blend", ("<f4", (self.blend_weights,)), 12)
-        if self.normal >= 0:
-            add("normal", ("<f4", (3,)), self.normal)
-        if self.psize >= 0:
-            add("psize", "<f4", self.psize)
-        if self.diffuse >= 0:
-            add("diffuse", "<u4", self.diffuse)
-        if self.specular >= 0:
-            add("specular", "<u4", self.specular)
-        for i, (offset, count) in enumerate(self.texcoords):
-            add(f"tex{i}", ("<f4", (count,)), offset)
-        return np.dtype({"names": names, "formats": formats, "offsets": offsets, "itemsize": self.size})
+        fields = self.fields()
+        return np.dtype(
+            {
+                "names": [name for name, _, _ in fields],
+                "formats": [fmt for _, fmt, _ in fields],
+                "offsets": [offset for _, _, offset in fields],
+                "itemsize": self.size,
+            }
+        )
 
 
 def fvf_is_valid(fvf: int) -> bool:
