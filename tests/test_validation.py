@@ -22,16 +22,24 @@ from helpers import make_device
 
 from d3d9emu import (
     D3D_OK,
+    D3D_SDK_VERSION,
+    D3DADAPTER_DEFAULT,
+    D3DCREATE_SOFTWARE_VERTEXPROCESSING,
+    D3DDEVTYPE_HAL,
     D3DERR_INVALIDCALL,
     D3DERR_OUTOFVIDEOMEMORY,
     D3DFMT_A8R8G8B8,
     D3DFMT_INDEX16,
     D3DFMT_X8R8G8B8,
+    D3DFVF_NORMAL,
+    D3DFVF_XYZ,
     D3DLIGHT9,
     D3DMATERIAL9,
     D3DPOOL_MANAGED,
     D3DPOOL_SYSTEMMEM,
     D3DPRESENT_PARAMETERS,
+    D3DPT_TRIANGLELIST,
+    D3DPT_TRIANGLESTRIP,
     D3DVIEWPORT9,
     E_INVALIDARG,
     D3DError,
@@ -44,7 +52,9 @@ PROBE = [
 ]
 ORACLE = {name: int(value, 16) for name, value in PROBE if value != "crash"}
 CRASHED = {name for name, value in PROBE if value == "crash"}
-XYZ_NORMAL, TRIANGLELIST, TRIANGLESTRIP = 0x12, 4, 5
+XYZ_NORMAL = D3DFVF_XYZ | D3DFVF_NORMAL
+TRIANGLELIST, TRIANGLESTRIP = D3DPT_TRIANGLELIST, D3DPT_TRIANGLESTRIP
+ADAPTER, HAL, SOFTWARE_VP = D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, D3DCREATE_SOFTWARE_VERTEXPROCESSING
 QUAD = np.array(
     [[-1, -1, 0.5, 0, 0, -1], [-1, 1, 0.5, 0, 0, -1], [1, -1, 0.5, 0, 0, -1], [1, 1, 0.5, 0, 0, -1]],
     dtype=np.float32,
@@ -564,7 +574,7 @@ def _create(width: int, height: int, window: Any = None) -> Any:
         BackBufferHeight=height,
         BackBufferFormat=D3DFMT_X8R8G8B8,
     )
-    return Direct3DCreate9(32).CreateDevice(0, 1, window, 0x20, pp)
+    return Direct3DCreate9(D3D_SDK_VERSION).CreateDevice(ADAPTER, HAL, window, SOFTWARE_VP, pp)
 
 
 def test_back_buffer_of_size_0_without_a_window_is_rejected() -> None:
@@ -580,7 +590,7 @@ def test_back_buffer_of_size_0_without_a_window_is_rejected() -> None:
     assert error.value.hr == D3DERR_INVALIDCALL
     with pytest.raises(D3DError, match="BackBufferWidth"):
         pp = D3DPRESENT_PARAMETERS(Windowed=1, SwapEffect=1, BackBufferWidth=0, BackBufferHeight=16)
-        Direct3DCreate9(32).CreateDevice(0, 1, None, 0x20, pp)
+        Direct3DCreate9(D3D_SDK_VERSION).CreateDevice(ADAPTER, HAL, None, SOFTWARE_VP, pp)
     device = _create(0, 0, (40, 30))
     assert device.GetRenderTarget(0).GetDesc().Width == 40
     device.Release()
@@ -598,7 +608,7 @@ def test_back_buffer_beyond_the_gl_limit_is_rejected() -> None:
     assert error.value.hr == D3DERR_INVALIDCALL
     with pytest.raises(D3DError, match="16384"):
         pp = D3DPRESENT_PARAMETERS(Windowed=1, SwapEffect=1, BackBufferWidth=100000, BackBufferHeight=16)
-        Direct3DCreate9(32).CreateDevice(0, 1, None, 0x20, pp)
+        Direct3DCreate9(D3D_SDK_VERSION).CreateDevice(ADAPTER, HAL, None, SOFTWARE_VP, pp)
     device = _create(16384, 4)
     assert device.GetRenderTarget(0).GetDesc().Width == 16384
     device.Release()

@@ -18,6 +18,7 @@ from __future__ import annotations
 import argparse
 import csv
 import io
+import itertools
 import json
 import math
 import statistics
@@ -608,20 +609,22 @@ def run_table2(
                         tick()
                     mesh.Release()
                 dev.Release()
+    return rows, _slopes(rows, settings), exact_rows
+
+
+def _slopes(rows: list[dict[str, Any]], settings: Settings) -> list[dict[str, Any]]:
+    """How fast each method's error falls with the triangle count, per object, light and backend."""
     slopes = []
-    for shape in settings.shapes:
-        for light in LIGHTS2:
-            for backend in BACKENDS:
-                for method in METHODS:
-                    sel = [r for r in rows if (r["object"], r["light"], r["backend"], r["method"])
-                           == (shape.name, light, backend, method)]
-                    triangles = [r["triangles"] for r in sel]
-                    errors = [r["mean_abs"] for r in sel]
-                    slopes.append({"object": shape.name, "light": light, "backend": backend, "method": method,
-                                   "slope_mean_abs": slope(triangles, errors),
-                                   "slope_rmse": slope(triangles, [r["rmse"] for r in sel]),
-                                   "slope_above_floor": slope(triangles, errors, ABOVE_FLOOR)})
-    return rows, slopes, exact_rows
+    for shape, light, backend, method in itertools.product(settings.shapes, LIGHTS2, BACKENDS, METHODS):
+        sel = [r for r in rows if (r["object"], r["light"], r["backend"], r["method"])
+               == (shape.name, light, backend, method)]
+        triangles = [r["triangles"] for r in sel]
+        errors = [r["mean_abs"] for r in sel]
+        slopes.append({"object": shape.name, "light": light, "backend": backend, "method": method,
+                       "slope_mean_abs": slope(triangles, errors),
+                       "slope_rmse": slope(triangles, [r["rmse"] for r in sel]),
+                       "slope_above_floor": slope(triangles, errors, ABOVE_FLOOR)})
+    return slopes
 
 
 def run(quick: bool, show_progress: bool = True, settings: Settings | None = None) -> dict[str, Any]:
@@ -654,6 +657,11 @@ def run(quick: bool, show_progress: bool = True, settings: Settings | None = Non
 
 
 def markdown(results: dict[str, Any]) -> str:
+    """The report page: the run, table 1 (GL against the reference), table 2 and its slopes."""
+    return "\n".join(_table1_lines(results) + _table2_lines(results) + _slope_lines(results))
+
+
+def _table1_lines(results: dict[str, Any]) -> list[str]:
     m = results["machine"]
     lines = [
         "# d3d9emu accuracy report" + (" (--quick)" if results["quick"] else ""),
@@ -686,6 +694,11 @@ def markdown(results: dict[str, Any]) -> str:
             f"| {interior(r)} ({r['interior_pixels']}) | {r['gl_ms']:.2f} "
             f"| {r['reference_ms']:.1f} |")
     lines += ["", "Scenes: " + "; ".join(f"`{r['scene']}` {r['what']}" for r in results["table1"]) + ".", ""]
+    return lines
+
+
+def _table2_lines(results: dict[str, Any]) -> list[str]:
+    lines: list[str] = []
     size = results["table2_size"]
     lines += [
         "## Table 2: shading methods against the exact surface",
@@ -709,6 +722,12 @@ def markdown(results: dict[str, Any]) -> str:
                     times = " | ".join(f"{by[m]['ms']:.1f}" for m in METHODS)
                     lines.append(f"| {light} | {level} | {by['flat']['triangles']} | {errors} | {times} |")
             lines.append("")
+    return lines
+
+
+def _slope_lines(results: dict[str, Any]) -> list[str]:
+    rows = results["table2"]
+    lines: list[str] = []
     slopes = results["slopes"]
 
     def cell(value: float | None) -> str:
@@ -739,7 +758,7 @@ def markdown(results: dict[str, Any]) -> str:
               " error an exact image rounded to 8 bits would still have (the floor of every method): "
               + ", ".join(f"{e['object']}/{e['light']} {e['ms']:.0f} ms, {e['rounding_floor_mean_abs']:.3f}"
                           for e in exact) + ".", ""]
-    return "\n".join(lines)
+    return lines
 
 
 def _write_csv(path: Path, rows: list[dict[str, Any]]) -> None:
