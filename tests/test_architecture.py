@@ -308,3 +308,19 @@ def private_reads(path: Path) -> list[str]:
 def test_no_module_reads_another_modules_private_names(path: Path) -> None:
     allowed = {"sys._getframe", "os._exit"}
     assert [w for w in private_reads(path) if w.split(" reads ")[-1] not in allowed] == []
+
+
+def test_architecture_page_names_every_part_of_the_package() -> None:
+    """docs/architecture.md matches the tree: every module and sub-package is named on the page."""
+    page = (ROOT / "docs" / "architecture.md").read_text(encoding="utf-8")
+    missing = []
+    for path in sorted(PACKAGE.iterdir()):
+        if path.name.startswith(("_", ".")) or path.name == "py.typed" or path.suffix not in (".py", ""):
+            continue
+        name = f"{path.name}/" if path.is_dir() else path.stem
+        if name not in page:
+            missing.append(name)
+    for folder in ("backends/gl/", "backends/reference/", "ffp/key.py", "ffp/uniforms.py", "ffp/drawcall.py"):
+        if folder not in page:
+            missing.append(folder)
+    assert missing == []
