@@ -34,6 +34,17 @@ def safe_normalize(v: np.ndarray) -> np.ndarray:
 def normal_matrix(world_view: np.ndarray) -> np.ndarray:
     """The 3x3 that takes object-space normals (row vectors) to view space: inverse-transpose of WV."""
     upper = world_view[:3, :3]
+    if world_view[:3, 3].any() or world_view[3, 3] != 1.0:
+        # D3D9: a non-affine world*view transforms normals by the upper 3x3 of the inverse-transpose of
+        # the whole 4x4 (visual.c lighting_test, "Lit quad with non-affine matrix": Windows draws black,
+        # the normal's view-space xyz is 0); for an affine matrix that is the 3x3's inverse-transpose.
+        det4 = float(np.linalg.det(world_view))
+        if det4 != 0.0 and np.isfinite(det4):
+            with np.errstate(all="ignore"):
+                inverse = np.linalg.inv(world_view)
+            if np.isfinite(inverse).all():
+                return np.ascontiguousarray(inverse[:3, :3].T)
+        return upper.copy()
     (a, b, c), (d, e, f), (g, h, i) = upper.tolist()
     # the inverse-transpose is the cofactor matrix over the determinant
     cofactors = [
