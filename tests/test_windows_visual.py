@@ -38,6 +38,10 @@ from d3d9emu import (
     D3D_OK,
     D3D_SDK_VERSION,
     D3DADAPTER_DEFAULT,
+    D3DBLEND_DESTALPHA,
+    D3DBLEND_INVDESTALPHA,
+    D3DBLEND_INVSRCALPHA,
+    D3DBLEND_SRCALPHA,
     D3DCLEAR_TARGET,
     D3DCLEAR_ZBUFFER,
     D3DCMP_ALWAYS,
@@ -51,6 +55,7 @@ from d3d9emu import (
     D3DCREATE_HARDWARE_VERTEXPROCESSING,
     D3DCULL_NONE,
     D3DDEVTYPE_HAL,
+    D3DFMT_A8R8G8B8,
     D3DFMT_D24S8,
     D3DFMT_X8R8G8B8,
     D3DFVF_DIFFUSE,
@@ -70,10 +75,12 @@ from d3d9emu import (
     D3DMCS_MATERIAL,
     D3DPMISCCAPS_CLIPTLVERTS,
     D3DPOOL_DEFAULT,
+    D3DPOOL_MANAGED,
     D3DPOOL_SYSTEMMEM,
     D3DPRESENT_PARAMETERS,
     D3DPT_TRIANGLELIST,
     D3DPT_TRIANGLESTRIP,
+    D3DRS_ALPHABLENDENABLE,
     D3DRS_ALPHAFUNC,
     D3DRS_ALPHAREF,
     D3DRS_ALPHATESTENABLE,
@@ -82,15 +89,21 @@ from d3d9emu import (
     D3DRS_CLIPPING,
     D3DRS_COLORVERTEX,
     D3DRS_CULLMODE,
+    D3DRS_DESTBLEND,
     D3DRS_EMISSIVEMATERIALSOURCE,
     D3DRS_FOGENABLE,
     D3DRS_LIGHTING,
     D3DRS_LOCALVIEWER,
+    D3DRS_SHADEMODE,
     D3DRS_SPECULARENABLE,
+    D3DRS_SRCBLEND,
     D3DRS_STENCILENABLE,
     D3DRS_ZENABLE,
     D3DRS_ZFUNC,
     D3DRS_ZWRITEENABLE,
+    D3DSHADE_FLAT,
+    D3DSHADE_GOURAUD,
+    D3DSHADE_PHONG,
     D3DSWAPEFFECT_DISCARD,
     D3DTS_PROJECTION,
     D3DTS_VIEW,
@@ -926,3 +939,73 @@ def test_filling_convention(backend: str, case: str) -> None:
     device.EndScene()
     expected = [(x, y, _LETTER[rows[y][x].upper()]) for y in range(8) for x in range(8)]
     assert mismatches(pixels(device), expected, 1) == []
+
+
+# --- test_shademode ----------------------------------------------------------------------------------
+SHADEMODE_CASES = {
+    # name: (primitive type, D3DRS_SHADEMODE, colour at (100, 100), colour at (500, 350))
+    "strip_flat": (D3DPT_TRIANGLESTRIP, D3DSHADE_FLAT, 0xFF0000, 0x00FF00),
+    "strip_phong": (D3DPT_TRIANGLESTRIP, D3DSHADE_PHONG, 0x0DCA28, 0x0D45C7),
+    "strip_gouraud": (D3DPT_TRIANGLESTRIP, D3DSHADE_GOURAUD, 0x0DCA28, 0x0D45C7),
+    "list_flat": (D3DPT_TRIANGLELIST, D3DSHADE_FLAT, 0xFF0000, 0x0000FF),
+    "list_gouraud": (D3DPT_TRIANGLELIST, D3DSHADE_GOURAUD, 0x0DCA28, 0x0D45C7),
+}
+
+
+@pytest.mark.parametrize("case", list(SHADEMODE_CASES))
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_shademode(backend: str, case: str) -> None:
+    """visual.c test_shademode (fixed-function cases; its strip PHONG case appears twice there): flat
+    shading takes each triangle's first vertex colour, PHONG draws as GOURAUD; red, green, blue, white
+    corners as a strip or as a list of the same two triangles, a managed vertex buffer, probes inside
+    each triangle, tolerance 1."""
+    primitive, mode, expected0, expected1 = SHADEMODE_CASES[case]
+    device = device_640x480(backend)
+    device.SetRenderState(D3DRS_LIGHTING, FALSE)
+    device.SetRenderState(D3DRS_FOGENABLE, FALSE)
+    device.SetFVF(XYZ_DIFFUSE)
+    corners = [
+        (-1.0, -1.0, 0.0, 0xFFFF0000),
+        (-1.0, 1.0, 0.0, 0xFF00FF00),
+        (1.0, -1.0, 0.0, 0xFF0000FF),
+        (1.0, 1.0, 0.0, 0xFFFFFFFF),
+    ]
+    rows = corners if primitive == D3DPT_TRIANGLESTRIP else [corners[i] for i in (0, 1, 2, 2, 1, 3)]
+    data = pack("3fI", rows)
+    buffer = device.CreateVertexBuffer(len(data), 0, 0, D3DPOOL_MANAGED)
+    buffer.Lock(0, len(data), 0).view(np.uint8)[:] = np.frombuffer(data, np.uint8)
+    buffer.Unlock()
+    device.SetStreamSource(0, buffer, 0, 16)
+    device.Clear(0, None, D3DCLEAR_TARGET, 0xFFFFFFFF, 0.0, 0)
+    device.SetRenderState(D3DRS_SHADEMODE, mode)
+    device.BeginScene()
+    device.DrawPrimitive(primitive, 0, 2)
+    device.EndScene()
+    assert mismatches(pixels(device), [(100, 100, expected0), (500, 350, expected1)], 1) == []
+
+
+# --- test_blend --------------------------------------------------------------------------------------
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_blend_on_the_frame_buffer(backend: str) -> None:
+    """visual.c test_blend, the frame-buffer half: on an A8R8G8B8 back buffer cleared to 0x80ff0000, a
+    green quad of alpha 0x40 blended SRCALPHA / INVSRCALPHA gives 0xbf4000 (tolerance 1), a blue quad of
+    alpha 0xc0 blended DESTALPHA / INVDESTALPHA gives 0x7f0080 (tolerance 2)."""
+    device = device_640x480(backend, back_buffer_format=D3DFMT_A8R8G8B8)
+    device.Clear(0, None, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0x80FF0000, 1.0, 0)
+    device.SetFVF(XYZ_DIFFUSE)
+    device.SetRenderState(D3DRS_LIGHTING, FALSE)
+    device.SetRenderState(D3DRS_ALPHABLENDENABLE, TRUE)
+
+    def half(y0: float, y1: float, c: int) -> bytes:
+        return pack("3fI", [(-1.0, y0, 0.1, c), (-1.0, y1, 0.1, c), (1.0, y0, 0.1, c), (1.0, y1, 0.1, c)])
+
+    device.BeginScene()
+    device.SetRenderState(D3DRS_SRCBLEND, D3DBLEND_SRCALPHA)
+    device.SetRenderState(D3DRS_DESTBLEND, D3DBLEND_INVSRCALPHA)
+    device.DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, half(-1.0, 0.0, 0x4000FF00), 16)
+    device.SetRenderState(D3DRS_SRCBLEND, D3DBLEND_DESTALPHA)
+    device.SetRenderState(D3DRS_DESTBLEND, D3DBLEND_INVDESTALPHA)
+    device.DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, half(0.0, 1.0, 0xC00000FF), 16)
+    device.EndScene()
+    image = pixels(device)
+    assert mismatches(image, [(160, 360, 0xBF4000)], 1) + mismatches(image, [(160, 120, 0x7F0080)], 2) == []

@@ -11,16 +11,17 @@ import struct
 from collections.abc import Iterable, Sequence
 
 import numpy as np
-from helpers import make_device
 
 from d3d9emu import (
     D3DCOLORVALUE,
+    D3DFMT_D24S8,
     D3DFMT_INDEX16,
+    D3DFMT_X8R8G8B8,
     D3DMATRIX,
     D3DVECTOR,
     IDirect3DDevice9,
 )
-from d3d9emu.headless import to_rgb_array
+from d3d9emu.headless import headless_device, to_rgb_array
 
 WIDTH, HEIGHT = 640, 480
 BACKENDS = ["gl", "reference"]
@@ -28,9 +29,17 @@ BACKENDS = ["gl", "reference"]
 IDENTITY = ((1.0, 0.0, 0.0, 0.0), (0.0, 1.0, 0.0, 0.0), (0.0, 0.0, 1.0, 0.0), (0.0, 0.0, 0.0, 1.0))
 
 
-def device_640x480(backend: str, depth: bool = True) -> IDirect3DDevice9:
+def device_640x480(
+    backend: str, depth: bool = True, back_buffer_format: int = D3DFMT_X8R8G8B8
+) -> IDirect3DDevice9:
     """visual.c's create_device: 640x480 with an automatic D24S8 depth buffer (or none)."""
-    return make_device(WIDTH, HEIGHT, backend=backend, depth=depth)
+    return headless_device(
+        WIDTH,
+        HEIGHT,
+        backend,
+        back_buffer_format=back_buffer_format,
+        depth_format=D3DFMT_D24S8 if depth else None,
+    )
 
 
 def matrix(rows: Sequence[Sequence[float]]) -> D3DMATRIX:
