@@ -16,7 +16,18 @@ from typing import Any
 
 import numpy as np
 
-from .arguments import dword, int32, material_copy, matrix, memory, of_type, rounded_copy
+from .arguments import (
+    c_bool,
+    dword,
+    float32,
+    int32,
+    material_copy,
+    matrix,
+    memory,
+    of_type,
+    rounded_copy,
+    rounded_product,
+)
 from .backends import create_backend
 from .constants import (
     D3D_OK,
@@ -154,6 +165,42 @@ def _buffer_length_and_pool(Length: Any, Pool: Any) -> tuple[int, int]:
     if pool not in BUFFER_POOLS:
         raise fail(f"Pool {pool} is not D3DPOOL_DEFAULT, MANAGED or SYSTEMMEM")
     return length, pool
+
+
+RECT_FIELDS = ("x1", "y1", "x2", "y2")
+
+
+def _four_integers(value: Any) -> bool:
+    if isinstance(value, np.ndarray):
+        return value.shape == (4,) and value.dtype.kind in "iu"
+    return (
+        isinstance(value, (tuple, list))
+        and len(value) == 4
+        and all(isinstance(v, (int, np.integer)) and not isinstance(v, bool) for v in value)
+    )
+
+
+def _clear_rect(name: str, item: Any) -> tuple[int, int, int, int]:
+    if isinstance(item, D3DRECT):
+        values = (item.x1, item.y1, item.x2, item.y2)
+    elif _four_integers(item):
+        values = tuple(item)
+    else:
+        raise fail(f"{name} must be a D3DRECT or 4 integers, got {item!r:.60}")
+    x1, y1, x2, y2 = (int32(f"{name}.{field}", v) for field, v in zip(RECT_FIELDS, values, strict=True))
+    return x1, y1, x2, y2
+
+
+def _clear_rects(pRects: Any, count: int) -> list[tuple[int, int, int, int]]:
+    """Clear's ``const D3DRECT *pRects``: a D3DRECT, 4 integers (one rectangle) or a sequence of either;
+    the first ``count`` as (x1, y1, x2, y2) LONGs."""
+    if isinstance(pRects, D3DRECT) or _four_integers(pRects):
+        items = [pRects]
+    elif isinstance(pRects, (list, tuple, np.ndarray)):
+        items = list(pRects[:count])
+    else:
+        raise fail(f"pRects must be a D3DRECT, 4 integers or a list of them, got {type(pRects).__name__}")
+    return [_clear_rect(f"pRects[{i}]", item) for i, item in enumerate(items)]
 
 
 class _BackendSeam:
@@ -309,8 +356,8 @@ class IDirect3DDevice9(D3DObject):
         The new transform is pMatrix times the current one (row vectors: pMatrix applies first).
         """
         state = self._transform_state(State)
-        product = matrix("pMatrix", pMatrix) @ self._state.transform(state)
-        self._state.transforms[state] = product.astype(np.float32).astype(np.float64)
+        product = rounded_product(matrix("pMatrix", pMatrix), self._state.transform(state))
+        self._state.transforms[state] = product
         self._state.changed(TRANSFORM_FEEDS.get(state, Feeds.NOTHING))
         return D3D_OK
 
@@ -332,11 +379,11 @@ class IDirect3DDevice9(D3DObject):
     def SetLight(self, Index: int, pLight: D3DLIGHT9) -> HRESULT:
         """HRESULT SetLight(DWORD Index, const D3DLIGHT9 *pLight)"""
         index = dword("Index", Index)
-        of_type("pLight", pLight, D3DLIGHT9)
+        light = rounded_copy(of_type("pLight", pLight, D3DLIGHT9), "pLight")
         # D3D9: Type 0 and types above 5 are rejected, and negative attenuation on types 1, 2 and 5;
         # types 4 and 5 are accepted (and light nothing here); Range, Theta, Phi, Falloff and the
         # direction are not checked (oracle scene validation).
-        light_type = dword("pLight.Type", pLight.Type)
+        light_type = dword("pLight.Type", light.Type)
         if light_type not in ACCEPTED_LIGHT_TYPES:
             raise fail(
                 f"pLight.Type {light_type} is not D3DLIGHT_POINT (1), "
@@ -344,10 +391,10 @@ class IDirect3DDevice9(D3DObject):
             )
         if light_type in ATTENUATED_LIGHT_TYPES:
             for name in ("Attenuation0", "Attenuation1", "Attenuation2"):
-                value = getattr(pLight, name)
+                value = getattr(light, name)
                 if value < 0:
                     raise fail(f"pLight.{name} is {value}; attenuation must not be negative")
-        self._state.lights[index] = rounded_copy(pLight)
+        self._state.lights[index] = light
         self._state.changed(LIGHT_FEEDS)
         return D3D_OK
 
@@ -363,7 +410,7 @@ class IDirect3DDevice9(D3DObject):
     def LightEnable(self, Index: int, Enable: int) -> HRESULT:
         """HRESULT LightEnable(DWORD Index, BOOL Enable)"""
         index = dword("Index", Index)
-        enable = bool(dword("Enable", Enable))
+        enable = c_bool("Enable", Enable)
         if index not in self._state.lights:
             # D3D9: enabling (or disabling) a light never set installs the default light
             # (IDirect3DDevice9::LightEnable reference page; oracle scene default_light).
@@ -408,7 +455,7 @@ class IDirect3DDevice9(D3DObject):
                 f"the viewport ({vp.X}, {vp.Y}, {vp.Width}x{vp.Height}) does not fit "
                 f"the {width}x{height} render target",
             )
-        self._state.viewport = rounded_copy(vp)
+        self._state.viewport = rounded_copy(vp, "pViewport")
         self._state.changed(VIEWPORT_FEEDS)
         return D3D_OK
 
@@ -545,8 +592,14 @@ class IDirect3DDevice9(D3DObject):
         Clears the viewport, or the given rectangles inside it.
         """
         count = dword("Count", Count)
+        rect_list = None if pRects is None else _clear_rects(pRects, count)
         flags = dword("Flags", Flags)
         color = dword("Color", Color)
+        # D3D9: a Z outside [0, 1] is accepted (oracle validation probe clear_z_2); the depth buffer
+        # holds [0, 1], so the value is clamped as GL clamps a depth clear value.
+        z = float32("Z", Z)
+        z = 0.0 if z != z else min(max(z, 0.0), 1.0)  # NaN clears to 0, as GL's clamp gives
+        dword("Stencil", Stencil)
         if flags & ~(D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL):
             raise fail(f"Flags 0x{flags:X} must combine D3DCLEAR_TARGET, ZBUFFER and STENCIL")
         if not flags:
@@ -554,24 +607,17 @@ class IDirect3DDevice9(D3DObject):
             return D3D_OK
         if flags & (D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL) and not self._has_depth:
             raise fail("D3DCLEAR_ZBUFFER or STENCIL without a depth stencil surface")
-        if count and pRects is None:
+        if count and rect_list is None:
             raise fail(f"Count is {count} but pRects is NULL")
-        if isinstance(Z, bool) or not isinstance(Z, (int, float, np.integer, np.floating)):
-            raise fail(f"Z must be a float, got {type(Z).__name__}")
-        # D3D9: a Z outside [0, 1] is accepted (oracle validation probe clear_z_2); the depth buffer
-        # holds [0, 1], so the value is clamped as GL clamps a depth clear value.
-        z = float(Z)
-        z = 0.0 if z != z else min(max(z, 0.0), 1.0)  # NaN clears to 0, as GL's clamp gives
         vp = self._state.viewport
         box = (vp.X, vp.Y, vp.X + vp.Width, vp.Y + vp.Height)
         rects = [box]
-        if count:
-            rect_list = list(pRects) if not isinstance(pRects, D3DRECT) else [pRects]
+        if count and rect_list is not None:
             if len(rect_list) < count:
                 raise fail(f"Count is {count} but pRects holds {len(rect_list)} rectangles")
             rects = [
-                (max(r.x1, box[0]), max(r.y1, box[1]), min(r.x2, box[2]), min(r.y2, box[3]))
-                for r in rect_list[:count]
+                (max(x1, box[0]), max(y1, box[1]), min(x2, box[2]), min(y2, box[3]))
+                for x1, y1, x2, y2 in rect_list
             ]
         clear_color = color if flags & D3DCLEAR_TARGET else None
         clear_z = z if flags & D3DCLEAR_ZBUFFER else None

@@ -3,6 +3,8 @@ that the object is alive, and the HRESULTs returned instead of raised on an ``er
 
 A method decorated with ``d3d_method`` raises ``fail("...")`` for a bad call; the decorator turns it into
 ``D3DError(hr, "IDirect3DDevice9::SetLight: ...")``, so argument checks need not know which method runs them.
+``d3dx_function`` does the same for the D3DX functions ("D3DXCreateSphere: ..."), whose error mode is their
+device's.
 """
 
 from __future__ import annotations
@@ -54,6 +56,11 @@ class D3DObject:
         self._return_hresults = owner._return_hresults if owner is not None else return_hresults
 
     @property
+    def interface_name(self) -> str:
+        """The D3D interface the object implements: "IDirect3DDevice9", "ID3DXMesh", ..."""
+        return self._interface
+
+    @property
     def is_released(self) -> bool:
         """Beyond D3D9: whether Release took the last reference (every method but Release then fails)."""
         return self._released
@@ -92,3 +99,24 @@ def d3d_method(func: F) -> F:
             raise
 
     return method  # type: ignore[return-value]
+
+
+def d3dx_function(func: F) -> F:
+    """A D3DX function (``HRESULT D3DXCreateSphere(LPDIRECT3DDEVICE9 pDevice, ...)``): names failures after
+    the function, and returns the HRESULT instead of raising when the first D3D object among its
+    arguments (its device or surface) belongs to an ``errors="return"`` device."""
+    name = func.__name__
+
+    @functools.wraps(func)
+    def function(*args: Any, **kwargs: Any) -> Any:
+        try:
+            return func(*args, **kwargs)
+        except D3DError as error:
+            if isinstance(error, CallFailure):
+                error = D3DError(error.hr, f"{name}: {error.detail}")
+            owner = next((a for a in (*args, *kwargs.values()) if isinstance(a, D3DObject)), None)
+            if owner is not None and owner._return_hresults:
+                return as_hresult(error)
+            raise error from None
+
+    return function  # type: ignore[return-value]

@@ -6,7 +6,7 @@ from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
-from .arguments import uint
+from .arguments import dword, of_type, uint
 from .constants import (
     D3D_OK,
     D3DERR_INVALIDCALL,
@@ -106,10 +106,16 @@ class Buffer(Resource):
             raise fail(f"OffsetToLock {offset} + SizeToLock {size} exceeds the buffer's {length} bytes")
         return offset, size
 
-    def _lock_bytes(self, offset: int, size: int) -> np.ndarray:
-        start, size = self._lock_range(uint("OffsetToLock", offset), uint("SizeToLock", size))
+    def _lock_bytes(self, offset: int, size: int, flags: int) -> tuple[int, np.ndarray]:
+        """(the offset, the locked bytes) of a Lock(OffsetToLock, SizeToLock, Flags)."""
+        # D3D9: a C caller's Lock(-16, ...) passes the UINT 0xFFFFFFF0, which the range check then rejects
+        # (validation_probe vb_lock_offset_wraps; test_validation's Lock ranges).
+        start, size = self._lock_range(
+            uint("OffsetToLock", offset, negative_wraps=True), uint("SizeToLock", size, negative_wraps=True)
+        )
+        dword("Flags", flags)
         self._locks += 1
-        return self.data[start : start + size]
+        return start, self.data[start : start + size]
 
     @d3d_method
     def Unlock(self) -> HRESULT:
@@ -137,10 +143,10 @@ class IDirect3DVertexBuffer9(Buffer):
         Returns the locked bytes as a record array of the buffer's FVF when the range holds whole vertices
         (fields position, rhw, blend, normal, psize, diffuse, specular, tex0..), else as uint8 bytes.
         """
-        view = self._lock_bytes(OffsetToLock, SizeToLock)
+        start, view = self._lock_bytes(OffsetToLock, SizeToLock, Flags)
         if self.fvf:
             layout = decode_fvf(self.fvf)
-            if layout.size and view.nbytes % layout.size == 0 and int(OffsetToLock) % layout.size == 0:
+            if layout.size and view.nbytes % layout.size == 0 and start % layout.size == 0:
                 # A record array: `pVertices[i].position = D3DXVECTOR3(...)` reads like the C++.
                 return view.view(layout.numpy_dtype()).view(np.recarray)
         return view
@@ -165,8 +171,8 @@ class IDirect3DIndexBuffer9(Buffer):
     @d3d_method
     def Lock(self, OffsetToLock: int, SizeToLock: int, Flags: int = 0) -> np.ndarray:
         """HRESULT Lock(UINT OffsetToLock, UINT SizeToLock, void **ppbData, DWORD Flags)"""
-        view = self._lock_bytes(OffsetToLock, SizeToLock)
-        if view.nbytes % self.dtype.itemsize == 0 and int(OffsetToLock) % self.dtype.itemsize == 0:
+        start, view = self._lock_bytes(OffsetToLock, SizeToLock, Flags)
+        if view.nbytes % self.dtype.itemsize == 0 and start % self.dtype.itemsize == 0:
             return view.view(self.dtype)
         return view
 
@@ -256,6 +262,9 @@ class IDirect3DSurface9(Resource):
 
         pBits is a (rows, Pitch) uint8 numpy array over the surface memory (or over the locked rectangle).
         """
+        if pRect is not None:
+            of_type("pRect", pRect, RECT)
+        dword("Flags", Flags)
         if not self.lockable:
             raise fail(
                 "the surface is not lockable (a back buffer needs D3DPRESENTFLAG_LOCKABLE_BACKBUFFER)",

@@ -2,8 +2,9 @@
 
 Every struct uses the C field names and is all-zero when constructed without
 arguments, so ``D3DLIGHT9()`` plays the part of ``ZeroMemory(&light, sizeof(light))``.
-Float fields store ``float(value)`` exactly as given (no float32 rounding), integer
-fields store ``operator.index(value)``, and nested struct fields hold a private copy
+Float fields store ``float(value)`` exactly as given (no float32 rounding; TypeError for what is
+not a real number, ValueError for an integer no double can hold), integer fields store
+``operator.index(value)``, and nested struct fields hold a private copy
 of whatever is assigned to them, which mirrors C's by-value struct assignment.
 Assigning to a name that is not a field raises ``AttributeError`` so typos surface.
 
@@ -83,13 +84,23 @@ __all__ = [
 _T = TypeVar("_T")
 
 
+def _too_big(value: Any) -> str:
+    return f"an integer of {int(value).bit_length()} bits" if isinstance(value, int) else repr(value)
+
+
 def _as_float(owner: str, name: str, value: Any) -> float:
-    if isinstance(value, (str, bytes)):
-        raise TypeError(f"{owner}.{name} expects a number, got {type(value).__name__}")
-    try:
-        return float(value)
-    except (TypeError, ValueError):
-        raise TypeError(f"{owner}.{name} expects a number, got {type(value).__name__}") from None
+    """A float field's value: a real number as a double (TypeError for what is not one, ValueError for an
+    integer beyond a double's range). ``owner`` and ``name`` (may be empty) name it in the error."""
+    if not isinstance(value, (str, bytes, complex, np.complexfloating)):
+        try:
+            return float(value)
+        except OverflowError:
+            label = f"{owner}.{name}" if name else owner
+            raise ValueError(f"{label}: {_too_big(value)} is beyond the range of a double") from None
+        except (TypeError, ValueError):
+            pass
+    label = f"{owner}.{name}" if name else owner
+    raise TypeError(f"{label} expects a number, got {type(value).__name__}")
 
 
 def _as_int(owner: str, name: str, value: Any) -> int:
@@ -527,9 +538,15 @@ def to_matrix_array(m: Any) -> np.ndarray:
     if isinstance(m, (str, bytes)) or not array_like:
         raise TypeError(f"expected a D3DMATRIX, a 4x4 sequence or 16 numbers, got {type(m).__name__}")
     try:
-        arr = np.asarray(m, dtype=np.float64)
+        arr = np.asarray(m)
     except (TypeError, ValueError) as exc:
         raise ValueError(f"cannot read a 4x4 matrix from {m!r}: {exc}") from None
+    if arr.dtype.kind == "O":
+        flat = [_as_float(f"matrix element {i}", "", v) for i, v in enumerate(arr.ravel().tolist())]
+        arr = np.array(flat, dtype=np.float64).reshape(arr.shape)
+    elif arr.dtype.kind not in "biuf":
+        raise TypeError(f"a matrix holds numbers, not {arr.dtype} values")
+    arr = arr.astype(np.float64)
     if arr.shape == (4, 4):
         return arr.copy()
     if arr.shape == (16,):

@@ -1,14 +1,18 @@
 """d3d9emu.d3dx.shapes: counts, surfaces, winding and the exact D3DX vertex and face orders.
 
 The hard-coded values were read back from the oracle's D3DX (tests/oracle_scenes/verify_shapes.py
---buffers compares every vertex and index bit for bit); no Wine is needed here.
+--buffers compares every vertex and index bit for bit), the argument limits from tests/golden/d3dx_probe.hr
+(tests/golden/probe_d3dx.py); no Wine is needed here.
 """
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
+from d3d9emu import D3D_OK, D3DERR_INVALIDCALL
 from d3d9emu.d3dx import shapes
 
 
@@ -253,6 +257,68 @@ def test_torus_surface_and_winding(inner: float, outer: float, sides: int, rings
 def test_invalid_arguments_raise(build: object, args: tuple[float, ...]) -> None:
     with pytest.raises(ValueError):
         build(*args)  # type: ignore[operator]
+
+
+PROBE_FILE = Path(__file__).parent / "golden" / "d3dx_probe.hr"
+D3DX_ORACLE = {name: int(value, 16) for name, value in map(str.split, PROBE_FILE.read_text().splitlines())}
+ORACLE_CASES = {
+    "sphere_slices_0": (shapes.sphere_geometry, (1, 0, 8)),
+    "sphere_slices_1": (shapes.sphere_geometry, (1, 1, 8)),
+    "sphere_slices_2": (shapes.sphere_geometry, (1, 2, 8)),
+    "sphere_slices_3": (shapes.sphere_geometry, (1, 3, 8)),
+    "sphere_stacks_0": (shapes.sphere_geometry, (1, 8, 0)),
+    "sphere_stacks_1": (shapes.sphere_geometry, (1, 8, 1)),
+    "sphere_stacks_2": (shapes.sphere_geometry, (1, 8, 2)),
+    "sphere_radius_negative": (shapes.sphere_geometry, (-1, 8, 8)),
+    "sphere_radius_minus_zero": (shapes.sphere_geometry, (-0.0, 8, 8)),
+    "sphere_radius_zero": (shapes.sphere_geometry, (0, 8, 8)),
+    "sphere_radius_nan": (shapes.sphere_geometry, (np.nan, 8, 8)),
+    "sphere_radius_inf": (shapes.sphere_geometry, (np.inf, 8, 8)),
+    "cylinder_slices_1": (shapes.cylinder_geometry, (1, 1, 1, 1, 3)),
+    "cylinder_slices_2": (shapes.cylinder_geometry, (1, 1, 1, 2, 3)),
+    "cylinder_stacks_0": (shapes.cylinder_geometry, (1, 1, 1, 8, 0)),
+    "cylinder_stacks_1": (shapes.cylinder_geometry, (1, 1, 1, 8, 1)),
+    "cylinder_radius1_negative": (shapes.cylinder_geometry, (-1, 1, 1, 8, 3)),
+    "cylinder_radius2_negative": (shapes.cylinder_geometry, (1, -1, 1, 8, 3)),
+    "cylinder_length_negative": (shapes.cylinder_geometry, (1, 1, -1, 8, 3)),
+    "cylinder_length_zero": (shapes.cylinder_geometry, (1, 1, 0, 8, 3)),
+    "torus_sides_2": (shapes.torus_geometry, (0.25, 1, 2, 8)),
+    "torus_sides_3": (shapes.torus_geometry, (0.25, 1, 3, 8)),
+    "torus_rings_2": (shapes.torus_geometry, (0.25, 1, 8, 2)),
+    "torus_rings_3": (shapes.torus_geometry, (0.25, 1, 8, 3)),
+    "torus_inner_negative": (shapes.torus_geometry, (-0.25, 1, 8, 8)),
+    "torus_outer_negative": (shapes.torus_geometry, (0.25, -1, 8, 8)),
+    "box_zero": (shapes.box_geometry, (0, 0, 0)),
+    "box_width_negative": (shapes.box_geometry, (-1, 1, 1)),
+    "box_height_negative": (shapes.box_geometry, (1, -1, 1)),
+    "box_depth_negative": (shapes.box_geometry, (1, 1, -1)),
+    "box_width_nan": (shapes.box_geometry, (np.nan, 1, 1)),
+}
+
+
+@pytest.mark.parametrize("check", sorted(ORACLE_CASES))
+def test_arguments_rejected_exactly_where_the_oracle_rejects(check: str) -> None:
+    """d3dx_probe.hr: D3DX's D3DERR_INVALIDCALL (ValueError here) or D3D_OK for the same arguments: Slices 2
+    is accepted for spheres and cylinders, Stacks 1 for cylinders; NaN, inf and -0 pass the ``< 0`` checks."""
+    build, args = ORACLE_CASES[check]
+    if D3DX_ORACLE[check] == D3D_OK:
+        with np.errstate(invalid="ignore", over="ignore"):
+            vertices, faces = build(*args)  # type: ignore[operator]
+        assert len(vertices) > 0 and len(faces) > 0
+    else:
+        assert D3DX_ORACLE[check] == D3DERR_INVALIDCALL
+        with pytest.raises(ValueError):
+            build(*args)  # type: ignore[operator]
+
+
+def test_a_mesh_beyond_a_buffer_is_refused_before_it_is_built() -> None:
+    """0xFFFFFFFF slices of 8 stacks would need 721 GB of vertex buffer: MeshTooLarge at once."""
+    with pytest.raises(shapes.MeshTooLarge, match="30064771067 vertices"):
+        shapes.sphere_geometry(1.0, 0xFFFFFFFF, 8)
+    with pytest.raises(shapes.MeshTooLarge):
+        shapes.torus_geometry(1.0, 2.0, 0x10000, 0x10000)
+    with pytest.raises(shapes.MeshTooLarge):
+        shapes.cylinder_geometry(1.0, 1.0, 1.0, 3, 2**30)
 
 
 def test_minimum_arguments_accepted() -> None:

@@ -143,6 +143,21 @@ def test_int_fields_take_integers() -> None:
         D3DCOLORVALUE(r="red")
 
 
+def test_float_fields_take_real_numbers_a_double_holds() -> None:
+    """A float field stores a double: 1e39 and NaN as given (SetMaterial rounds them as C does), an
+    integer beyond a double's range is a ValueError, a complex number (numpy's too) a TypeError."""
+    light = D3DLIGHT9()
+    light.Range = 1e39
+    light.Falloff = 10**300
+    assert light.Range == 1e39 and light.Falloff == 1e300
+    with pytest.raises(ValueError, match="D3DLIGHT9.Range: an integer of 1329 bits"):
+        light.Range = 10**400
+    for value in (1j, np.complex128(1), None, "1.0", b"1"):
+        with pytest.raises(TypeError, match="D3DLIGHT9.Range expects a number"):
+            light.Range = value
+    assert light.Range == 1e39
+
+
 def test_unknown_field_is_rejected() -> None:
     light = D3DLIGHT9()
     with pytest.raises(AttributeError):
@@ -264,6 +279,16 @@ def test_to_matrix_array_rejects_bad_input() -> None:
         to_matrix_array([1, 2, 3])
     with pytest.raises(ValueError):
         to_matrix_array([[1, 2], [3]])
+    # The elements must be real numbers a double holds: no strings, complex numbers or None.
+    with pytest.raises(TypeError, match="numbers"):
+        to_matrix_array(["1"] * 16)
+    with pytest.raises(TypeError, match="numbers"):
+        to_matrix_array(np.eye(4) * 1j)
+    with pytest.raises(TypeError, match="matrix element 3 expects a number"):
+        to_matrix_array([0, 0, 0, None] + [0] * 12)
+    with pytest.raises(ValueError, match="matrix element 0: an integer of 1329 bits"):
+        to_matrix_array([10**400] + [0] * 15)
+    assert to_matrix_array([2**64] + [0] * 15)[0, 0] == 2.0**64  # an object array of ints a double holds
 
 
 def test_matrix_from_array() -> None:

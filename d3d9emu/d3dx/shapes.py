@@ -37,8 +37,11 @@ with Windows):
   faces (k, k', k + sides) and (k + sides, k', k' + sides).
 * Arguments D3DX rejects with D3DERR_INVALIDCALL (ValueError here): any negative box size,
   radius or length; sphere slices < 2 or stacks < 2; cylinder slices < 2 or stacks < 1; torus
-  sides < 3 or rings < 3. Zero sizes and -0.0 are accepted; the checks are ``x < 0``, so NaN
-  passes them too (from the source, not tried on the oracle).
+  sides < 3 or rings < 3. Zero sizes, -0.0, +inf and NaN are accepted (the checks are ``x < 0``).
+  All tried on the oracle: tests/golden/d3dx_probe.hr (sphere_*, cylinder_*, torus_*, box_*);
+  Wine's d3dx9 tests record the same sphere minima on Windows. A mesh whose buffers would exceed
+  ``MAX_BUFFER_BYTES`` raises MeshTooLarge (a ValueError; D3DX's E_OUTOFMEMORY) before any
+  geometry is computed.
 * Meshes are created D3DXMESH_MANAGED, i.e. with 16-bit indices even past 65535 vertices; there
   Wine stores each index modulo 65536 (a garbled mesh) and what Windows does is not verified.
   These functions return uint32 indices in that case; ``faces.astype(np.uint16)`` reproduces
@@ -133,14 +136,32 @@ def crt_cosf(angle: np.ndarray) -> np.ndarray:
     return _trig(angle, cosine=True)
 
 
-def _accumulate(start: np.float32, step: np.float32, count: int) -> np.ndarray:
-    """The angles ``start, start + step, ...`` summed one float32 addition at a time."""
-    out = np.empty(count, np.float32)
-    angle = _f32(start)
-    for i in range(count):
-        out[i] = angle
-        angle = _f32(angle + step)
-    return out
+def _accumulate(start: np.float32, step: np.float32, count: int, add: np.ufunc = np.add) -> np.ndarray:
+    """``start, start + step, ...`` (``add`` np.subtract: ``start - step, ...``) one float32 operation at a
+    time, as a C loop adds: a ufunc's accumulate is sequential."""
+    terms = np.full(count, step, np.float32)
+    if count:
+        terms[0] = start
+    return add.accumulate(terms, dtype=np.float32)
+
+
+# The largest vertex or index buffer a device creates (0x7FFFFFFF bytes, as d3d9emu.device's limit): a mesh
+# needing more is refused before any geometry is computed.
+MAX_BUFFER_BYTES = 0x7FFFFFFF
+
+
+class MeshTooLarge(ValueError):
+    """A mesh whose vertex or index buffer would exceed MAX_BUFFER_BYTES (D3DX: E_OUTOFMEMORY)."""
+
+
+def _check_buffers(vertex_count: int, face_count: int) -> None:
+    vertex_bytes = vertex_count * 24
+    index_bytes = face_count * 3 * (4 if vertex_count > 65535 else 2)
+    if max(vertex_bytes, index_bytes) > MAX_BUFFER_BYTES:
+        raise MeshTooLarge(
+            f"{vertex_count} vertices and {face_count} faces need {vertex_bytes} + {index_bytes} bytes of "
+            f"buffers, beyond the {MAX_BUFFER_BYTES} a buffer may hold"
+        )
 
 
 def _index_array(faces: np.ndarray, vertex_count: int) -> np.ndarray:
@@ -202,6 +223,7 @@ def sphere_geometry(radius: float, slices: int, stacks: int) -> Geometry:
     r = _check_size("radius", radius)
     slices = _check_count("slices", slices, 2)
     stacks = _check_count("stacks", stacks, 2)
+    _check_buffers(2 + slices * (stacks - 1), 2 * slices * (stacks - 1))
     sin_p, cos_p = _slice_table(slices)
     theta_step = _f32(D3DX_PI / _f32(stacks))
     theta = _accumulate(theta_step, theta_step, stacks - 1)
@@ -223,13 +245,10 @@ def sphere_geometry(radius: float, slices: int, stacks: int) -> Geometry:
     s = np.arange(slices)
     s_next = (s + 1) % slices
     top = np.stack([np.zeros(slices, np.int64), s_next + 1, s + 1], axis=1)
-    parts = [top]
-    for st in range(1, stacks - 1):
-        up, down = 1 + (st - 1) * slices, 1 + st * slices
-        quads = np.stack(
-            [up + s, up + s_next, down + s, up + s_next, down + s_next, down + s], axis=1
-        ).reshape(-1, 3)
-        parts.append(quads)
+    up = 1 + np.arange(stacks - 2)[:, None] * slices  # the upper ring of each band, stack by stack
+    down = up + slices
+    quads = np.stack([up + s, up + s_next, down + s, up + s_next, down + s_next, down + s], axis=-1)
+    parts = [top, quads.reshape(-1, 3)]
     last = 1 + (stacks - 2) * slices
     bottom = np.stack([last + s, last + s_next, np.full(slices, n - 1)], axis=1)
     parts.append(bottom)
@@ -254,6 +273,7 @@ def cylinder_geometry(radius1: float, radius2: float, length: float, slices: int
     ln = _check_size("length", length)
     slices = _check_count("slices", slices, 2)
     stacks = _check_count("stacks", stacks, 1)
+    _check_buffers(2 + slices * (stacks + 3), 2 * slices * (stacks + 1))
     sin_a, cos_a = _slice_table(slices)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         delta = _f32(r1 - r2)
@@ -264,14 +284,9 @@ def cylinder_geometry(radius1: float, radius2: float, length: float, slices: int
     if np.isnan(z_normal):
         z_normal = _f32(0.0)
 
-    radii = np.empty(stacks + 1, np.float32)
-    zs = np.empty(stacks + 1, np.float32)
-    radius, z = r1, z0
-    for i in range(stacks + 1):
-        radii[i], zs[i] = radius, z
-        if i < stacks:
-            z = _f32(z + z_step)
-            radius = _f32(radius - radius_step)
+    with np.errstate(invalid="ignore", over="ignore"):
+        radii = _accumulate(r1, radius_step, stacks + 1, np.subtract)
+        zs = _accumulate(z0, z_step, stacks + 1)
 
     n = 2 + slices * (stacks + 3)
     vertices = np.zeros((n, 6), np.float32)
@@ -292,12 +307,10 @@ def cylinder_geometry(radius1: float, radius2: float, length: float, slices: int
 
     s = np.arange(slices)
     s_next = (s + 1) % slices
-    parts = [np.stack([np.zeros(slices, np.int64), s + 1, s_next + 1], axis=1)]
-    for st in range(2, stacks + 2):
-        lo, hi = 1 + (st - 1) * slices, 1 + st * slices
-        parts.append(
-            np.stack([lo + s, hi + s, lo + s_next, lo + s_next, hi + s, hi + s_next], axis=1).reshape(-1, 3)
-        )
+    lo = 1 + np.arange(1, stacks + 1)[:, None] * slices  # the lower ring of each side band
+    hi = lo + slices
+    sides = np.stack([lo + s, hi + s, lo + s_next, lo + s_next, hi + s, hi + s_next], axis=-1)
+    parts = [np.stack([np.zeros(slices, np.int64), s + 1, s_next + 1], axis=1), sides.reshape(-1, 3)]
     top = 1 + (stacks + 2) * slices
     parts.append(np.stack([top + s, np.full(slices, n - 1), top + s_next], axis=1))
     faces = np.concatenate(parts)
@@ -310,6 +323,7 @@ def torus_geometry(inner_radius: float, outer_radius: float, sides: int, rings: 
     ro = _check_size("outer_radius", outer_radius)
     sides = _check_count("sides", sides, 3)
     rings = _check_count("rings", rings, 3)
+    _check_buffers(sides * rings, 2 * sides * rings)
     phi_step = _f32(_f32(D3DX_PI / _f32(sides)) * _f32(2.0))
     theta_step = _f32(_f32(D3DX_PI / _f32(rings)) * _f32(-2.0))
     phi = _accumulate(_f32(0.0), phi_step, sides)
