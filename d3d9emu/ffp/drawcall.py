@@ -35,6 +35,8 @@ from ..state import DeviceState
 from .constants import FFConstants
 from .key import ShaderKey
 
+MIN_DEPTH_SPAN = 0.001
+
 
 @dataclass(frozen=True)
 class RasterState:
@@ -78,7 +80,9 @@ class RasterState:
             blend_op_alpha=rs[D3DRS_BLENDOPALPHA] if separate else rs[D3DRS_BLENDOP],
             blend_factor=rs[D3DRS_BLENDFACTOR],
             viewport=(vp.X, vp.Y, vp.Width, vp.Height),
-            depth_range=(vp.MinZ, vp.MaxZ),
+            # D3D9: a depth range that is empty or inverted draws as MinZ .. MinZ + 0.001 (Windows in
+            # Wine's visual.c test_viewport: MinZ = MaxZ = 0 gives depth 0.001, MinZ 0.5, MaxZ 0 gives 0.501).
+            depth_range=(vp.MinZ, max(vp.MaxZ, vp.MinZ + MIN_DEPTH_SPAN)),
         )
 
 
@@ -132,6 +136,9 @@ class Backend(Protocol):
     def read_color(self, target: RenderTarget) -> np.ndarray: ...
 
     def cache_info(self) -> dict[str, int]: ...
+
+    def release_target(self, target: RenderTarget) -> None:
+        """Frees what the backend holds for a released device's target."""
 
 
 _TOPOLOGIES = {
