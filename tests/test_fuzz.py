@@ -13,7 +13,7 @@ import pytest
 
 from d3d9emu.lab.fuzz import fuzz
 
-CASES = [("gl", "raise", 160), ("gl", "return", 60), ("reference", "raise", 60), ("reference", "return", 30)]
+CASES = [("gl", "raise", 300), ("gl", "return", 100), ("reference", "raise", 100), ("reference", "return", 50)]
 
 
 @pytest.mark.parametrize(("backend", "errors", "default_count"), CASES)

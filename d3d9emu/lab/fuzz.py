@@ -411,7 +411,10 @@ def _checked_call(
         isinstance(result, int) and not isinstance(result, bool) and result < 0
     ):
         failed = failed or int(result) & 0x80000000 != 0
-    if failed and (device.emu.snapshot() != before or _pixels(device) != pixels):
+    # D3D9: ID3DXMesh::DrawSubset binds the mesh's FVF, stream 0 and indices before it draws, and a
+    # failed draw leaves them bound (tests/golden/d3dx_probe.hr): only its pixels must stay.
+    state_kept = name == "DrawSubset" or device.emu.snapshot() == before
+    if failed and (not state_kept or _pixels(device) != pixels):
         findings.append(Finding(index, number, name, "a failed call changed the device state or the pixels"))
     _keep(result, made)
     return _result_text(result)
