@@ -36,6 +36,7 @@ from .constants import (
     D3DPCMPCAPS_LESSEQUAL,
     D3DPCMPCAPS_NEVER,
     D3DPCMPCAPS_NOTEQUAL,
+    D3DPMISCCAPS_CLIPTLVERTS,
     D3DPMISCCAPS_CULLCCW,
     D3DPMISCCAPS_CULLCW,
     D3DPMISCCAPS_CULLNONE,
@@ -493,7 +494,12 @@ def emulator_caps() -> D3DCAPS9:
         DeviceType=D3DDEVTYPE_HAL,
         AdapterOrdinal=0,
         DevCaps=D3DDEVCAPS_HWTRANSFORMANDLIGHT | D3DDEVCAPS_DRAWPRIMTLVERTEX | D3DDEVCAPS_HWRASTERIZATION,
-        PrimitiveMiscCaps=D3DPMISCCAPS_CULLNONE | D3DPMISCCAPS_CULLCW | D3DPMISCCAPS_CULLCCW,
+        # D3D9: pretransformed vertices are clipped as by a driver reporting CLIPTLVERTS (Windows' results in
+        # visual.c z_range_test and depth_clamp_test assume that driver; Wine reports the bit too)
+        PrimitiveMiscCaps=D3DPMISCCAPS_CULLNONE
+        | D3DPMISCCAPS_CULLCW
+        | D3DPMISCCAPS_CULLCCW
+        | D3DPMISCCAPS_CLIPTLVERTS,
         RasterCaps=D3DPRASTERCAPS_FOGVERTEX
         | D3DPRASTERCAPS_FOGTABLE
         | D3DPRASTERCAPS_FOGRANGE

@@ -239,7 +239,7 @@ def test_emulator_caps() -> None:
     assert caps.ShadeCaps == 0x00008 | 0x00200 | 0x80000
     assert caps.RasterCaps == 0x80 | 0x100 | 0x10000 | 0x10 | 0x200000 | 0x100000
     assert caps.ZCmpCaps == 0xFF
-    assert caps.PrimitiveMiscCaps == 0x10 | 0x20 | 0x40
+    assert caps.PrimitiveMiscCaps == 0x10 | 0x20 | 0x40 | 0x200  # CULLNONE, CULLCW, CULLCCW, CLIPTLVERTS
     assert caps.DevCaps == 0x10000 | 0x400 | 0x80000
     assert caps.VS20Caps == D3DVSHADERCAPS2_0()
     assert emulator_caps() is not caps

@@ -132,11 +132,6 @@ NEEDS_VIEWPORT_BEYOND_TARGET = pytest.mark.xfail(
     strict=True,
     reason="needs SetViewport to accept viewports beyond the render target (device.py)",
 )
-NEEDS_CLIPTLVERTS_CAP = pytest.mark.xfail(
-    strict=True,
-    reason="the emulator clips pretransformed vertices outside 0 <= z <= 1 as a driver reporting "
-    "D3DPMISCCAPS_CLIPTLVERTS does (Wine too), but its caps (structs.py) do not report the bit",
-)
 NEEDS_NO_Z_CLIP_WITHOUT_Z_TEST = pytest.mark.xfail(
     strict=True,
     reason="needs pretransformed vertices left unclipped in z when there is no depth test (both backends: "
@@ -623,7 +618,6 @@ def test_zenable_test(backend: str, setup: str) -> None:
 
 
 # --- z_range_test ------------------------------------------------------------------------------------
-@NEEDS_CLIPTLVERTS_CAP
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_z_range_test(backend: str) -> None:
     """visual.c z_range_test (fixed-function part): quads whose z runs from 1.1 to -1.1 across the
@@ -766,7 +760,6 @@ def _hardware_vp_device(backend: str) -> IDirect3DDevice9:
     )
 
 
-@NEEDS_CLIPTLVERTS_CAP
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_depth_clamp_test(backend: str) -> None:
     """visual.c depth_clamp_test: with hardware vertex processing D3DRS_CLIPPING is ignored, untransformed
