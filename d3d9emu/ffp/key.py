@@ -272,7 +272,9 @@ def shader_key(
         spot_lights=counts["spot"],
         specular=specular,
         local_viewer=bool(rs[D3DRS_LOCALVIEWER]) and lit_specular,
-        normalize_normals=bool(rs[D3DRS_NORMALIZENORMALS]) and has_normal,
+        # Beyond D3D9, per-pixel lighting is Phong shading: the interpolated normal is normalised at every
+        # pixel whatever D3DRS_NORMALIZENORMALS says (the lecture's Phong model).
+        normalize_normals=bool(rs[D3DRS_NORMALIZENORMALS] or (per_pixel and has_lights)) and has_normal,
         diffuse_source=sources[0],
         ambient_source=sources[1],
         specular_source=sources[2],
