@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 from helpers import make_device
 
-from d3d9emu import D3D_OK, D3DCOLORVALUE, D3DERR_INVALIDCALL, D3DLIGHT9, D3DVECTOR
+from d3d9emu import D3D_OK, D3DCOLORVALUE, D3DERR_INVALIDCALL, D3DLIGHT9, D3DTS_PROJECTION, D3DVECTOR
 from d3d9emu.device import EmulatorWarning
 from d3d9emu.scene import SceneScript, play
 
@@ -278,9 +278,12 @@ def test_attenuation_all_zero_renders_finite() -> None:
 
 
 def test_table_fog_on_pretransformed_vertices_uses_w() -> None:
-    """XYZRHW with table fog takes w = 1/rhw, as Windows does (DXVK, verified on Windows); Wine takes
-    z instead, so no golden captures it."""
+    """XYZRHW with table fog under a perspective projection takes w = 1/rhw (DXVK, verified on Windows).
+    Under an affine (identity) projection Windows takes z (visual.c test_table_fog_zw, transcribed in
+    tests/test_windows_fog.py), so this test, which expected w with none set, now sets one."""
     s = SceneScript(16, 16)
+    # D3D9 reads the projection's fourth column even for pretransformed vertices ("Pixel Fog" page).
+    s.xform(D3DTS_PROJECTION, np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 1], [0, 0, -0.5, 0]], float))
     s.rs(RS_LIGHTING, 0)
     s.rs(RS_FOGENABLE, 1)
     s.rs(RS_FOGCOLOR, 0xFF000000)

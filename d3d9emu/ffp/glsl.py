@@ -206,10 +206,15 @@ def _vertex_fog(w: GlslWriter, key: ShaderKey) -> None:
         # D3D9: the fog factor is the alpha of the vertex's own specular colour, 0 without one,
         # whatever lighting computes (oracle scene fog_specular_alpha, dump lit_material_specular_alpha).
         w.line("fog_factor = vertex_specular.a;")
-    elif key.fog_source is FogSource.VERTEX_DEPTH:
-        _fog_factor_lines(w, key, "abs(view_position.z)")
-    elif key.fog_source is FogSource.VERTEX_RANGE:
-        _fog_factor_lines(w, key, "length(view_position)")
+    elif key.fog_source in VERTEX_FOG:
+        depth = key.fog_source is FogSource.VERTEX_DEPTH
+        distance = "abs(view_position.z)" if depth else "length(view_position)"
+        _fog_factor_lines(w, key, distance)
+        # D3D9: vertex fog (EXP and EXP2 too) is evaluated per vertex and handed on unclamped; the
+        # pixel stage clamps after interpolation (Windows driver documentation, "Clamping fog intensity
+        # per pixel"; visual.c test_fog_interpolation). Kept within float32 so that interpolating never
+        # multiplies an infinity by 0; a NaN stays NaN.
+        w.line("fog_factor = isnan(fog_factor) ? fog_factor : clamp(fog_factor, -FLT_MAX, FLT_MAX);")
     elif key.fog_source is FogSource.TABLE_W:
         w.line("fog_w = gl_Position.w;")
     elif key.fog_source is FogSource.TABLE_Z:
@@ -270,7 +275,11 @@ def _pixel_fog(w: GlslWriter, key: ShaderKey) -> None:
         distance = "gl_FragCoord.z" if key.fog_source is FogSource.TABLE_Z else "fog_w"
         _fog_factor_lines(w, key, distance)
     if key.fog_source is not FogSource.NONE:
-        w.line("color.rgb = mix(fog_color, color.rgb, clamp(fog_factor, 0.0, 1.0));")
+        # D3D9: the factor saturates per pixel, after interpolation, a NaN one (FOGDENSITY NaN) to 0:
+        # all fog (Windows driver documentation, "Clamping fog intensity per pixel"; oracle scene
+        # stability_nonfinite, dump nan_fog_density).
+        w.line("float fog = isnan(fog_factor) ? 0.0 : clamp(fog_factor, 0.0, 1.0);")
+        w.line("color.rgb = mix(fog_color, color.rgb, fog);")
 
 
 def _alpha_test(w: GlslWriter) -> None:
@@ -291,7 +300,7 @@ def _alpha_test(w: GlslWriter) -> None:
 
 
 def _fog_factor_lines(w: GlslWriter, key: ShaderKey, distance: str) -> None:
-    """``fog_factor`` from ``distance`` by the fog mode of ``key`` (the reference's copy in
+    """``fog_factor`` from ``distance`` by the fog mode of ``key``, unclamped (the reference's copy in
     backends/reference/vertex.py is independent on purpose)."""
     if key.fog_mode is Fog.LINEAR:
         w.line("float fog_span = fog_end - fog_start;")
@@ -309,9 +318,6 @@ def _fog_factor_lines(w: GlslWriter, key: ShaderKey, distance: str) -> None:
     else:
         w.line(f"float fog_exponent = fog_density * {distance};")
         w.line("fog_factor = exp(-fog_exponent * fog_exponent);")
-    # D3D9: the factor saturates, a NaN one (FOGDENSITY NaN) to 0: all fog (oracle scene
-    # stability_nonfinite, dump nan_fog_density).
-    w.line("fog_factor = isnan(fog_factor) ? 0.0 : clamp(fog_factor, 0.0, 1.0);")
 
 
 # safe_normalize scales by the largest component first, so that no float32 length (1e-20 or 1e20)

@@ -200,10 +200,13 @@ def _fog(state: DeviceState, transformed: bool) -> tuple[FogSource, Fog]:
         return FogSource.NONE, Fog.NONE
     table, vertex = rs[D3DRS_FOGTABLEMODE], rs[D3DRS_FOGVERTEXMODE]
     if table in _FOG_MODES:
-        # D3D9: pretransformed vertices and perspective projections take w; an affine projection z
-        # (D3D9 "Pixel Fog" page, "Eye-relative vs. Z-based depth").
+        # D3D9: the projection's fourth column decides, for pretransformed vertices too: an affine one
+        # takes z, a perspective one w (D3D9 "Pixel Fog" page: the current projection is used "even if
+        # it does not use the Direct3D transformation pipeline"). Windows fogs XYZRHW vertices under an
+        # identity projection from z whatever their rhw (visual.c test_table_fog_zw,
+        # test_negative_fixedfunction_fog's XYZRHW cases).
         affine = is_affine_projection(state.transform(D3DTS_PROJECTION))
-        return (FogSource.TABLE_Z if affine and not transformed else FogSource.TABLE_W), Fog(table)
+        return (FogSource.TABLE_Z if affine else FogSource.TABLE_W), Fog(table)
     if vertex in _FOG_MODES and not transformed:
         return (FogSource.VERTEX_RANGE if rs[D3DRS_RANGEFOGENABLE] else FogSource.VERTEX_DEPTH), Fog(vertex)
     return FogSource.SPECULAR_ALPHA, Fog.NONE

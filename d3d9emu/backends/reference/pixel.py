@@ -12,7 +12,7 @@ from ...ffp.drawcall import RasterState
 from ...ffp.key import FogSource, ShaderKey
 from .primitives import COLOR0, COLOR1, FOG, NORMAL, VERTEX_DIFFUSE, VERTEX_SPECULAR, VIEW_POSITION
 from .raster import compare
-from .vertex import fog_from_distance, light_vertices
+from .vertex import fog_from_distance, light_vertices, saturate
 
 
 def used_columns(key: ShaderKey) -> np.ndarray:
@@ -63,7 +63,10 @@ def fog_factor(
         return fog_from_distance(key, constants, depth)
     if source is FogSource.TABLE_W:
         return fog_from_distance(key, constants, w)
-    return np.clip(rows[:, FOG], 0.0, 1.0)
+    # D3D9: the interpolated per-vertex factor is clamped here, per pixel, not at the vertices
+    # (Windows driver documentation, "Clamping fog intensity per pixel"); a NaN one fogs fully (oracle
+    # scene stability_nonfinite, dump nan_fog_density).
+    return saturate(rows[:, FOG])
 
 
 def shade(

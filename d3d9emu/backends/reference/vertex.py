@@ -34,7 +34,7 @@ class VertexOutput:
     clip: np.ndarray  # (N, 4) clip-space x, y, z, w (for XYZRHW: built so that the viewport maps back)
     color0: np.ndarray  # (N, 4) lit (or passed-through) diffuse, clamped
     color1: np.ndarray  # (N, 4) lit (or passed-through) specular, clamped
-    fog: np.ndarray | None  # (N,) per-vertex fog factor in [0, 1], None without vertex fog
+    fog: np.ndarray | None  # (N,) per-vertex fog factor, unclamped (the pixel stage clamps), or None
     view_positions: np.ndarray | None  # (N, 3), for per-pixel lighting and table fog from w
     normals: np.ndarray | None  # (N, 3) view space, for per-pixel lighting
     vertex_diffuse: np.ndarray  # (N, 4) the unlit vertex colours, for per-pixel lighting
@@ -427,7 +427,9 @@ def vertex_fog(
 ) -> np.ndarray | None:
     """(N,) per-vertex fog factors, or None when fog is off or evaluated per pixel (table fog).
 
-    ``vertex_specular`` is the (N, 4) specular colour of the vertex data (zero where it has none).
+    ``vertex_specular`` is the (N, 4) specular colour of the vertex data (zero where it has none). The
+    factors of vertex fog are not clamped, whatever ``saturate_outputs`` says: the pixel stage clamps
+    them after interpolation.
     """
     source = key.fog_source
     if source is FogSource.SPECULAR_ALPHA:
@@ -437,11 +439,19 @@ def vertex_fog(
         alpha = vertex_specular[:, 3]
         return saturate(alpha) if saturate_outputs else alpha
     if source is FogSource.VERTEX_DEPTH and view_pos is not None:
-        return fog_from_distance(key, constants, np.abs(view_pos[:, 2]), saturate_outputs)
-    if source is FogSource.VERTEX_RANGE and view_pos is not None:
+        distance = np.abs(view_pos[:, 2])
+    elif source is FogSource.VERTEX_RANGE and view_pos is not None:
         distance = np.sqrt(np.einsum("ij,ij->i", view_pos, view_pos))
-        return fog_from_distance(key, constants, distance, saturate_outputs)
-    return None
+    else:
+        return None
+    # D3D9: the runtime evaluates vertex fog per vertex (EXP and EXP2 too) and hands the factor on
+    # unclamped; the driver clamps it per pixel after interpolation (Windows driver documentation,
+    # "Clamping fog intensity per pixel"; visual.c test_fog_interpolation: EXP vertex fog halfway
+    # between factors 1 and exp(-5) is their mean). Linear fog across FOGSTART or FOGEND therefore
+    # keeps its slope up to the crossing. The factor is kept within the float32 range (so 0 * huge is
+    # 0 when interpolated, as in the GLSL); a NaN stays NaN and fogs fully per pixel.
+    factor = fog_from_distance(key, constants, distance, saturate_outputs=False)
+    return np.where(np.isnan(factor), factor, finite32(factor))
 
 
 def process_vertices(
