@@ -47,8 +47,9 @@ def _linear_fog_from(dev: ScriptDevice, color: int, start: float, end: float) ->
 @scene(96, 96)
 def fog_vertex(dev: ScriptDevice) -> None:
     """Vertex fog LINEAR / EXP / EXP2 from view-space depth, and RANGEFOGENABLE (distance)."""
-    # D3D9 interpolates per-vertex fog factors, Wine evaluates the formula per pixel: the two differ
-    # where a triangle crosses FOGSTART or FOGEND, so every vertex lies between them here.
+    # D3D9 interpolates per-vertex fog factors, Wine evaluates the formula per pixel from the
+    # interpolated distance: the same for LINEAR (scene fog_crossing), not for EXP and EXP2, whose
+    # factors here change little across each small triangle.
     _linear_fog_from(dev, 0xFF3050C0, 1.0, 30.0)
     for label, mode, density, rangefog in (
         ("linear", d3d9.D3DFOG_LINEAR, 0.0, d3d9.FALSE),
@@ -111,8 +112,51 @@ def fog_table(dev: ScriptDevice) -> None:
     dev.SetRenderState(d3d9.D3DRS_FOGEND, d3d9.F2DW(0.7))
     _ground(dev)
     dev.dump("table_over_vertex")
-    # Not captured: table fog on pretransformed vertices, where Wine takes z and Windows w (DXVK,
-    # verified on Windows); d3d9emu follows Windows.
+    # Table fog on pretransformed vertices under an identity projection: scene fog_crossing. Not
+    # captured: under a perspective projection, where Windows takes w (DXVK) and Wine z.
+
+
+@scene(96, 96)
+def fog_crossing(dev: ScriptDevice) -> None:
+    """Linear vertex fog across FOGSTART and FOGEND, and table fog of pretransformed vertices from z."""
+    # D3D9 interpolates the per-vertex factor unclamped and clamps per pixel; Wine evaluates linear fog
+    # per pixel from the interpolated distance, which gives the same. A per-vertex clamp would bend
+    # the ramp inside each triangle that crosses FOGSTART or FOGEND.
+    _linear_fog_from(dev, 0xFF3050C0, 4.0, 12.0)
+    dev.SetRenderState(d3d9.D3DRS_FOGVERTEXMODE, d3d9.D3DFOG_LINEAR)
+    for label, rangefog, start, end in (
+        ("linear", d3d9.FALSE, 4.0, 12.0),
+        ("linear_range", d3d9.TRUE, 4.0, 12.0),
+        ("reversed", d3d9.FALSE, 12.0, 4.0),
+    ):
+        clear(dev, 0xFF000000)
+        dev.SetRenderState(d3d9.D3DRS_RANGEFOGENABLE, rangefog)
+        dev.SetRenderState(d3d9.D3DRS_FOGSTART, d3d9.F2DW(start))
+        dev.SetRenderState(d3d9.D3DRS_FOGEND, d3d9.F2DW(end))
+        _ground(dev)
+        dev.dump(label)
+    clear(dev, 0xFF000000)
+    dev.SetRenderState(d3d9.D3DRS_RANGEFOGENABLE, d3d9.FALSE)
+    dev.SetRenderState(d3d9.D3DRS_FOGSTART, d3d9.F2DW(6.0))
+    dev.SetRenderState(d3d9.D3DRS_FOGEND, d3d9.F2DW(14.0))
+    corners = [(-8.0, 0.0, 1.0), (0.0, 0.0, 30.0), (8.0, 0.0, 1.0)]
+    draw_triangles(dev, corners, np.array([0, 1, 2], np.uint16), diffuse=[argb(0.9, 0.75, 0.5)] * 3)
+    dev.dump("one_triangle")
+    # Pretransformed vertices, identity projection: table fog from z (0.2 on the left, 0.8 on the
+    # right), not from w = 2, which would fog everything (visual.c test_table_fog_zw). One rhw for
+    # all four: with rhw varying Wine interpolates z with perspective, d3d9emu linearly on screen as
+    # the depth buffer does, and which of the two Windows does is not known here.
+    clear(dev, 0xFF000000)
+    dev.SetTransform(d3d9.D3DTS_PROJECTION, np.eye(4))
+    dev.SetRenderState(d3d9.D3DRS_FOGVERTEXMODE, d3d9.D3DFOG_NONE)
+    dev.SetRenderState(d3d9.D3DRS_FOGTABLEMODE, d3d9.D3DFOG_LINEAR)
+    dev.SetRenderState(d3d9.D3DRS_FOGSTART, d3d9.F2DW(0.1))
+    dev.SetRenderState(d3d9.D3DRS_FOGEND, d3d9.F2DW(0.9))
+    words, fvf, stride = pack_vertices([(8, 8, 0.2, 0.5), (88, 8, 0.8, 0.5), (8, 88, 0.2, 0.5),
+                                        (88, 88, 0.8, 0.5)], diffuse=[argb(0.9, 0.75, 0.5)] * 4, rhw=True)
+    dev.SetFVF(fvf)
+    dev.DrawPrimitiveUP(d3d9.D3DPT_TRIANGLESTRIP, 2, words, stride)
+    dev.dump("pretransformed_table")
 
 
 def _dim_gradient(points: np.ndarray) -> np.ndarray:
