@@ -22,6 +22,7 @@ from .errors import D3DError
 from .fvf import decode_fvf
 from .interface import D3DObject, d3d_method, fail
 from .structs import D3DINDEXBUFFER_DESC, D3DLOCKED_RECT, D3DSURFACE_DESC, D3DVERTEXBUFFER_DESC, RECT
+from .vertex_memory import VertexArray
 
 if TYPE_CHECKING:
     from PIL import Image
@@ -147,8 +148,9 @@ class IDirect3DVertexBuffer9(Buffer):
         if self.fvf:
             layout = decode_fvf(self.fvf)
             if layout.size and view.nbytes % layout.size == 0 and start % layout.size == 0:
-                # A record array: `pVertices[i].position = D3DXVECTOR3(...)` reads like the C++.
-                return view.view(layout.numpy_dtype()).view(np.recarray)
+                # A record array: `pVertices[i].position = D3DXVECTOR3(...)` reads like the C++, and
+                # `pVertices[:] = g_Vertices` copies a program's own vertex type in as memcpy would.
+                return view.view(layout.numpy_dtype()).view(VertexArray)
         return view
 
     @d3d_method
