@@ -34,6 +34,7 @@ __all__ = [
     "D3DX_PI",
     "D3DXCOLOR",
     "D3DXMATRIX",
+    "D3DXMATRIXA16",
     "D3DXVECTOR2",
     "D3DXVECTOR3",
     "D3DXVECTOR4",
@@ -414,6 +415,11 @@ class D3DXMATRIX(_Value, D3DMATRIX):
 
     def __call__(self, row: int, col: int) -> float:
         return self[row, col]
+
+
+# d3dx9math.h: D3DXMATRIXA16 is a D3DXMATRIX that the compiler aligns to 16 bytes (for SSE); Python objects
+# have no alignment, so it is the same type and every D3DX function fills or returns one.
+D3DXMATRIXA16 = D3DXMATRIX
 
 
 def matrix_from_array(a: Any) -> D3DXMATRIX:
