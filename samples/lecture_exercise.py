@@ -1,12 +1,15 @@
 """The lighting lecture's exercise: a red cube lit by a yellow directional light and a white point light.
 
 Written with d3d9emu.d3dutil, the lecture's helper module, so it reads like the C++ of the course
-(``d3d::InitDirectionalLight``, ``d3d::RED_MTRL``). Where the Python differs from the C++, a comment shows
-the C++ line.
+(``d3d::InitDirectionalLight``, ``d3d::RED_MTRL``, ``d3d::InitD3D``, ``d3d::EnterMsgLoop``). Where the Python
+differs from the C++, a comment shows the C++ line. ``--window`` runs the book's WinMain (a real window where
+a display exists; Escape or closing it quits).
 
     python samples/lecture_exercise.py                   # lecture_exercise.png
     python samples/lecture_exercise.py --time-ms 800 --out cube.png
     python samples/lecture_exercise.py --gif cube.gif --frames 48
+    python samples/lecture_exercise.py --window          # WinMain: d3d::InitD3D, d3d::EnterMsgLoop(Display)
+    python samples/lecture_exercise.py --window --frames 48 --gif cube.gif   # the loop headless
 """
 
 from __future__ import annotations
@@ -16,12 +19,14 @@ import sys
 
 import d3d9emu.d3dutil as d3d
 from d3d9emu import *  # noqa: F403  (#include "d3dUtility.h")
+from d3d9emu import win32  # the emulator's desktop: win32.simulate() scripts the clock and the keys
 
 Width = 320
 Height = 240
 
-Device = None  # IDirect3DDevice9* Device = 0;
-Box = None  # ID3DXMesh* Box = 0;
+Device: LPDIRECT3DDEVICE9 | None = NULL  # IDirect3DDevice9* Device = 0;
+Box: LPD3DXMESH | None = NULL  # ID3DXMesh* Box = 0;
+Angle = 0.0  # Display's `static float y`: the cube's turn about y, in radians
 
 # The scene, kept in one place so the golden test can rebuild it for the real D3D9.
 BOX_SIZE = 2.0
@@ -70,44 +75,51 @@ def Setup() -> bool:
 
 def Cleanup() -> None:
     """void Cleanup()"""
-    if Box is not None:
-        Box.Release()  # d3d::Release<ID3DXMesh*>(Box);
+    d3d.Release(Box)  # d3d::Release<ID3DXMesh*>(Box);
 
 
-def Display(time_ms: float) -> bool:
-    """bool Display(float timeDelta): draws the cube, turned about y by the elapsed time."""
-    world = D3DXMATRIX()
-    D3DXMatrixRotationY(world, time_ms * SPIN_RADIANS_PER_MS)
-    Device.SetTransform(D3DTS_WORLD, world)
+def Display(timeDelta: float) -> bool:
+    """bool Display(float timeDelta): turns the cube about y by the time since the last frame and draws it."""
+    global Angle
+    if Device:
+        Angle += timeDelta * 1000.0 * SPIN_RADIANS_PER_MS
+        world = D3DXMATRIX()
+        D3DXMatrixRotationY(world, Angle)
+        Device.SetTransform(D3DTS_WORLD, world)
 
-    Device.Clear(0, None, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0xFF000000, 1.0, 0)
-    Device.BeginScene()
-    Device.SetMaterial(d3d.RED_MTRL)  # Device->SetMaterial(&d3d::RED_MTRL);
-    Box.DrawSubset(0)
-    Device.EndScene()
-    Device.Present(None, None, None, None)
+        Device.Clear(0, NULL, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0xFF000000, 1.0, 0)
+        Device.BeginScene()
+        Device.SetMaterial(d3d.RED_MTRL)  # Device->SetMaterial(&d3d::RED_MTRL);
+        Box.DrawSubset(0)
+        Device.EndScene()
+        Device.Present(NULL, NULL, NULL, NULL)
     return True
 
 
-def InitD3D(width: int, height: int) -> IDirect3DDevice9:
-    """bool d3d::InitD3D(HINSTANCE, int width, int height, bool windowed, D3DDEVTYPE, IDirect3DDevice9**)"""
-    d3d9 = Direct3DCreate9(D3D_SDK_VERSION)
-    d3dpp = D3DPRESENT_PARAMETERS()
-    d3dpp.BackBufferWidth = width
-    d3dpp.BackBufferHeight = height
-    d3dpp.BackBufferFormat = D3DFMT_A8R8G8B8
-    d3dpp.BackBufferCount = 1
-    d3dpp.SwapEffect = D3DSWAPEFFECT_DISCARD
-    d3dpp.Windowed = TRUE
-    d3dpp.EnableAutoDepthStencil = TRUE
-    d3dpp.AutoDepthStencilFormat = D3DFMT_D24S8
-    return d3d9.CreateDevice(
-        D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, None, D3DCREATE_SOFTWARE_VERTEXPROCESSING, d3dpp
-    )
+def WinMain(hinstance: int, prevInstance: int | None, cmdLine: str, showCmd: int) -> int:
+    """int WINAPI WinMain(HINSTANCE hinstance, HINSTANCE prevInstance, PSTR cmdLine, int showCmd)"""
+    global Device
+    # if(!d3d::InitD3D(hinstance, Width, Height, true, D3DDEVTYPE_HAL, &Device))
+    Device = d3d.InitD3D(hinstance, Width, Height, True, D3DDEVTYPE_HAL)
+    if not Device:
+        MessageBox(0, "InitD3D() - FAILED", 0, 0)
+        return 0
+
+    if not Setup():
+        MessageBox(0, "Setup() - FAILED", 0, 0)
+        return 0
+
+    d3d.EnterMsgLoop(Display)
+
+    Cleanup()
+
+    Device.Release()
+
+    return 0
 
 
 def main(argv: list[str] | None = None) -> int:
-    global Device, Width, Height
+    global Device, Width, Height, Angle
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--time-ms", type=float, default=0.0)
     parser.add_argument("--frames", type=int, default=0)
@@ -115,28 +127,47 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", default="lecture_exercise.png")
     parser.add_argument("--gif", default=None)
     parser.add_argument("--size", default=f"{Width}x{Height}")
+    parser.add_argument("--window", action="store_true", help="run the book's WinMain (--frames: headless)")
     args = parser.parse_args(argv)
     Width, Height = (int(v) for v in args.size.lower().split("x"))
-    Device = InitD3D(Width, Height)
-    Setup()
-    if args.gif:
-        frames = []
-        for k in range(max(args.frames, 1)):
-            Display(args.time_ms + 1000.0 * k / args.fps)
-            frames.append(Device.GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO).to_image())
-        frames[0].save(
-            args.gif, save_all=True, append_images=frames[1:], duration=int(1000 / args.fps), loop=0
-        )
-        print(f"wrote {args.gif} ({len(frames)} frames)")
-    else:
-        Display(args.time_ms)
-        D3DXSaveSurfaceToFile(
-            args.out, D3DXIFF_PNG, Device.GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO), None, None
-        )
-        print(f"wrote {args.out} ({Width}x{Height}, {Device.emu.backend})")
-    Cleanup()
-    Device.Release()
+    Angle = 0.0
+    if args.window:
+        return run_window(args.frames, args.fps, args.gif)
+    with win32.simulate():  # d3d::InitD3D makes a window: here a headless one, the frames drawn directly
+        Device = d3d.InitD3D(GetModuleHandle(NULL), Width, Height, True, D3DDEVTYPE_HAL)
+        Setup()
+        if args.gif:
+            frames = []
+            for k in range(max(args.frames, 1)):
+                Display(args.time_ms / 1000.0 if k == 0 else 1.0 / args.fps)
+                frames.append(Device.GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO).to_image())
+            frames[0].save(
+                args.gif, save_all=True, append_images=frames[1:], duration=int(1000 / args.fps), loop=0
+            )
+            print(f"wrote {args.gif} ({len(frames)} frames)")
+        else:
+            Display(args.time_ms / 1000.0)
+            D3DXSaveSurfaceToFile(
+                args.out, D3DXIFF_PNG, Device.GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO), None, None
+            )
+            print(f"wrote {args.out} ({Width}x{Height}, {Device.emu.backend})")
+        Cleanup()
+        Device.Release()
     return 0
+
+
+def run_window(frames: int, fps: float, gif: str | None) -> int:
+    """The book's WinMain: in a real window (0 frames: until Escape or the window is closed), or for
+    ``frames`` frames of a scripted clock at ``fps``, headless, the frames written to ``gif``."""
+    if not frames:
+        return WinMain(GetModuleHandle(NULL), NULL, "", SW_SHOWDEFAULT)
+    with win32.simulate(frames=frames, fps=fps, record=bool(gif)) as desktop:
+        code = WinMain(GetModuleHandle(NULL), NULL, "", SW_SHOWDEFAULT)
+    if gif:
+        desktop.frames[0].save(gif, save_all=True, append_images=desktop.frames[1:],
+                               duration=int(1000 / fps), loop=0)  # fmt: skip
+        print(f"wrote {gif} ({len(desktop.frames)} frames of the message loop)")
+    return code
 
 
 if __name__ == "__main__":

@@ -1,14 +1,17 @@
 """Tutorial 4 "Lights" of the DirectX 9 SDK, ported line for line to d3d9emu.
 
 A yellow cylinder turns about the x axis under a white directional light that circles it. Where the
-Python differs from the C++, a comment shows the C++ line. Instead of a message loop it renders the
-frames asked for:
+Python differs from the C++, a comment shows the C++ line. ``--window`` runs the SDK's wWinMain, its window
+and its message loop (d3d9emu.win32: a real window where a display exists; Escape or closing it quits);
+otherwise it renders the frames asked for:
 
     python samples/tut04_lights.py                      # tut04_lights.png at t = 0 ms
     python samples/tut04_lights.py --time-ms 1500 --out frame.png
     python samples/tut04_lights.py --frames 30 --fps 15 --out frames/
     python samples/tut04_lights.py --gif tut04.gif --frames 60
     python samples/tut04_lights.py --size 640x480
+    python samples/tut04_lights.py --window             # the SDK's window and message loop
+    python samples/tut04_lights.py --window --frames 90 --gif tut04.gif   # the loop headless, 90 frames
 """
 
 from __future__ import annotations
@@ -20,21 +23,15 @@ import sys
 
 import numpy as np
 
-from d3d9emu import *  # noqa: F403  (#include <d3dx9.h>)
+from d3d9emu import *  # noqa: F403  (#include <d3dx9.h>, <windows.h>, <mmsystem.h>)
+from d3d9emu import win32  # the emulator's desktop: win32.simulate() scripts the clock and the keys
 
 # -----------------------------------------------------------------------------
 # Global variables
 # -----------------------------------------------------------------------------
-g_pD3D = None  # Used to create the D3DDevice
-g_pd3dDevice = None  # Our rendering device
-g_pVB = None  # Buffer to hold vertices
-
-g_time_ms = 0  # the clock timeGetTime() reads: set per frame instead of a real clock
-
-
-def timeGetTime() -> int:
-    """DWORD timeGetTime(): the frame's time in milliseconds (a simulated clock)."""
-    return g_time_ms
+g_pD3D: LPDIRECT3D9 | None = NULL  # Used to create the D3DDevice
+g_pd3dDevice: LPDIRECT3DDEVICE9 | None = NULL  # Our rendering device
+g_pVB: LPDIRECT3DVERTEXBUFFER9 | None = NULL  # Buffer to hold vertices
 
 
 # A structure for our custom vertex type. We added a normal, and omitted the color (which is
@@ -46,7 +43,7 @@ CUSTOMVERTEX = np.dtype([("position", "<f4", (3,)), ("normal", "<f4", (3,))])
 D3DFVF_CUSTOMVERTEX = D3DFVF_XYZ | D3DFVF_NORMAL
 
 
-def InitD3D(hWnd: tuple[int, int]) -> int:
+def InitD3D(hWnd: HWND | tuple[int, int]) -> int:
     """HRESULT InitD3D( HWND hWnd ): initializes Direct3D."""
     global g_pD3D, g_pd3dDevice
     # Create the D3D object.
@@ -56,7 +53,8 @@ def InitD3D(hWnd: tuple[int, int]) -> int:
 
     # Set up the structure used to create the D3DDevice. Since we are now using more complex
     # geometry, we will create a device with a zbuffer.
-    d3dpp = D3DPRESENT_PARAMETERS()  # ZeroMemory( &d3dpp, sizeof(d3dpp) );
+    d3dpp = D3DPRESENT_PARAMETERS()  # D3DPRESENT_PARAMETERS d3dpp;
+    ZeroMemory(d3dpp, sizeof(d3dpp))
     d3dpp.Windowed = TRUE
     d3dpp.SwapEffect = D3DSWAPEFFECT_DISCARD
     d3dpp.BackBufferFormat = D3DFMT_UNKNOWN
@@ -82,11 +80,9 @@ def InitGeometry() -> int:
     """HRESULT InitGeometry(): creates the scene geometry."""
     global g_pVB
     # Create the vertex buffer.
-    # g_pd3dDevice->CreateVertexBuffer( 50*2*sizeof(CUSTOMVERTEX), 0, D3DFVF_CUSTOMVERTEX,
-    #                                   D3DPOOL_DEFAULT, &g_pVB, NULL )
     g_pVB = g_pd3dDevice.CreateVertexBuffer(
-        50 * 2 * CUSTOMVERTEX.itemsize, 0, D3DFVF_CUSTOMVERTEX, D3DPOOL_DEFAULT, None
-    )
+        50 * 2 * sizeof(CUSTOMVERTEX), 0, D3DFVF_CUSTOMVERTEX, D3DPOOL_DEFAULT, NULL
+    )  # ..., D3DPOOL_DEFAULT, &g_pVB, NULL )
 
     # Fill the vertex buffer. We are algorithmically generating a cylinder here, including the
     # normals, which are used for lighting.
@@ -115,7 +111,7 @@ def Cleanup() -> None:
 def SetupMatrices() -> None:
     """VOID SetupMatrices(): sets up the world, view, and projection transform matrices."""
     # Set up world matrix
-    matWorld = D3DXMATRIX()  # D3DXMATRIXA16 matWorld;
+    matWorld = D3DXMATRIXA16()
     D3DXMatrixIdentity(matWorld)
     D3DXMatrixRotationX(matWorld, timeGetTime() / 500.0)
     g_pd3dDevice.SetTransform(D3DTS_WORLD, matWorld)
@@ -125,14 +121,14 @@ def SetupMatrices() -> None:
     vEyePt = D3DXVECTOR3(0.0, 3.0, -5.0)
     vLookatPt = D3DXVECTOR3(0.0, 0.0, 0.0)
     vUpVec = D3DXVECTOR3(0.0, 1.0, 0.0)
-    matView = D3DXMATRIX()
+    matView = D3DXMATRIXA16()
     D3DXMatrixLookAtLH(matView, vEyePt, vLookatPt, vUpVec)
     g_pd3dDevice.SetTransform(D3DTS_VIEW, matView)
 
     # For the projection matrix, we set up a perspective transform (which transforms geometry
     # from 3D view space to 2D viewport space, with a perspective divide making objects smaller
     # in the distance).
-    matProj = D3DXMATRIX()
+    matProj = D3DXMATRIXA16()
     D3DXMatrixPerspectiveFovLH(matProj, D3DX_PI / 4, 1.0, 1.0, 100.0)
     g_pd3dDevice.SetTransform(D3DTS_PROJECTION, matProj)
 
@@ -141,7 +137,8 @@ def SetupLights() -> None:
     """VOID SetupLights(): sets up the lights and materials for the scene."""
     # Set up a material. The material here just has the diffuse and ambient colors set to
     # yellow. Note that only one material can be used at a time.
-    mtrl = D3DMATERIAL9()  # ZeroMemory( &mtrl, sizeof(D3DMATERIAL9) );
+    mtrl = D3DMATERIAL9()  # D3DMATERIAL9 mtrl;
+    ZeroMemory(mtrl, sizeof(D3DMATERIAL9))
     mtrl.Diffuse.r = mtrl.Ambient.r = 1.0
     mtrl.Diffuse.g = mtrl.Ambient.g = 1.0
     mtrl.Diffuse.b = mtrl.Ambient.b = 0.0
@@ -152,7 +149,8 @@ def SetupLights() -> None:
     # may be active at a time (but each one slows down the rendering of our scene). However,
     # here we are just using one. Also, we need to set the D3DRS_LIGHTING renderstate to enable
     # lighting
-    light = D3DLIGHT9()  # ZeroMemory( &light, sizeof(D3DLIGHT9) );
+    light = D3DLIGHT9()  # D3DLIGHT9 light;
+    ZeroMemory(light, sizeof(D3DLIGHT9))
     light.Type = D3DLIGHT_DIRECTIONAL
     light.Diffuse.r = 1.0
     light.Diffuse.g = 1.0
@@ -184,7 +182,7 @@ def Render() -> None:
         SetupMatrices()
 
         # Render the vertex buffer contents
-        g_pd3dDevice.SetStreamSource(0, g_pVB, 0, CUSTOMVERTEX.itemsize)  # sizeof(CUSTOMVERTEX)
+        g_pd3dDevice.SetStreamSource(0, g_pVB, 0, sizeof(CUSTOMVERTEX))
         g_pd3dDevice.SetFVF(D3DFVF_CUSTOMVERTEX)
         g_pd3dDevice.DrawPrimitive(D3DPT_TRIANGLESTRIP, 0, 2 * 50 - 2)
 
@@ -195,11 +193,61 @@ def Render() -> None:
     g_pd3dDevice.Present(None, None, None, None)
 
 
+def MsgProc(hWnd: HWND, msg: int, wParam: int, lParam: int) -> int:
+    """LRESULT WINAPI MsgProc( HWND hWnd, UINT msg, WPARAM wParam, LPARAM lParam ): the window's message
+    handler."""
+    if msg == WM_DESTROY:  # switch( msg ) { case WM_DESTROY:
+        Cleanup()
+        PostQuitMessage(0)
+        return 0
+
+    return DefWindowProc(hWnd, msg, wParam, lParam)
+
+
+def wWinMain(hInst: int, hPrevInstance: int | None, lpCmdLine: str, nShowCmd: int) -> int:
+    """INT WINAPI wWinMain( HINSTANCE hInst, HINSTANCE, LPWSTR, INT ): the application's entry point."""
+    UNREFERENCED_PARAMETER(hInst)
+
+    # Register the window class
+    wc = WNDCLASSEX(
+        sizeof(WNDCLASSEX), CS_CLASSDC, MsgProc, 0, 0, GetModuleHandle(NULL), NULL, NULL, NULL, NULL,
+        "D3D Tutorial", NULL
+    )  # WNDCLASSEX wc = { ... };
+    RegisterClassEx(wc)
+
+    # Create the application's window
+    hWnd = CreateWindow(
+        "D3D Tutorial", "D3D Tutorial 04: Lights", WS_OVERLAPPEDWINDOW, 100, 100, 300, 300, NULL, NULL,
+        wc.hInstance, NULL
+    )
+
+    # Initialize Direct3D
+    if SUCCEEDED(InitD3D(hWnd)):
+        # Create the geometry
+        if SUCCEEDED(InitGeometry()):
+            # Show the window
+            ShowWindow(hWnd, SW_SHOWDEFAULT)
+            UpdateWindow(hWnd)
+
+            # Enter the message loop
+            msg = MSG()
+            ZeroMemory(msg, sizeof(msg))
+            while msg.message != WM_QUIT:
+                if PeekMessage(msg, NULL, 0, 0, PM_REMOVE):
+                    TranslateMessage(msg)
+                    DispatchMessage(msg)
+                else:
+                    Render()
+
+    UnregisterClass("D3D Tutorial", wc.hInstance)
+    return 0
+
+
 def render_frame(time_ms: float) -> IDirect3DSurface9:
-    """Renders the frame at ``time_ms`` and returns the back buffer (instead of a window showing it)."""
-    global g_time_ms
-    g_time_ms = time_ms
-    Render()
+    """Renders the frame at timeGetTime() == ``time_ms`` and returns the back buffer (instead of a window
+    showing it)."""
+    with win32.simulate(start_ms=time_ms):
+        Render()
     return g_pd3dDevice.GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO)
 
 
@@ -216,8 +264,23 @@ def save_frame(path: str) -> None:
     pp_surface.Release()
 
 
+def run_window(frames: int, fps: float, gif: str | None) -> int:
+    """The SDK's wWinMain: in a real window (0 frames: until Escape or the window is closed), or for
+    ``frames`` frames of a scripted clock at ``fps``, headless, the frames written to ``gif``."""
+    hInstance = GetModuleHandle(NULL)
+    if not frames:
+        return wWinMain(hInstance, NULL, "", SW_SHOWDEFAULT)
+    with win32.simulate(frames=frames, fps=fps, record=bool(gif)) as desktop:
+        code = wWinMain(hInstance, NULL, "", SW_SHOWDEFAULT)
+    if gif:
+        desktop.frames[0].save(gif, save_all=True, append_images=desktop.frames[1:],
+                               duration=int(1000 / fps), loop=0)  # fmt: skip
+        print(f"wrote {gif} ({len(desktop.frames)} frames of the message loop)")
+    return code
+
+
 def main(argv: list[str] | None = None) -> int:
-    """INT WINAPI wWinMain(...): instead of a window and a message loop, renders the asked frames."""
+    """Renders the asked frames, or with --window runs the SDK's wWinMain."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--time-ms", type=float, default=0.0, help="timeGetTime() of a single frame")
     parser.add_argument("--frames", type=int, default=0, help="render this many frames from --time-ms")
@@ -226,13 +289,18 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--gif", default=None, help="write the frames as an animated GIF")
     parser.add_argument("--size", default="300x300", help="back buffer WxH (the SDK's window is 300x300)")
     parser.add_argument("--backend", default=None, help='"gl" (default) or "reference"')
+    parser.add_argument(
+        "--window", action="store_true", help="run the SDK's wWinMain and message loop (--frames: headless)"
+    )
     args = parser.parse_args(argv)
     width, height = (int(v) for v in args.size.lower().split("x"))
+    if args.backend:
+        os.environ["D3D9EMU_BACKEND"] = args.backend
+    if args.window:
+        return run_window(args.frames, args.fps, args.gif)
 
     # CreateWindow( "D3D Tutorial", "D3D Tutorial 04: Lights", WS_OVERLAPPEDWINDOW, 100, 100, 300, 300, ...)
     hWnd = (width, height)
-    if args.backend:
-        os.environ["D3D9EMU_BACKEND"] = args.backend
     if SUCCEEDED(InitD3D(hWnd)) and SUCCEEDED(InitGeometry()):
         times = [args.time_ms + 1000.0 * k / args.fps for k in range(max(args.frames, 1))]
         if args.gif or args.frames:
