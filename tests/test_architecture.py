@@ -44,6 +44,8 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
             "d3d9emu.progress",
             "d3d9emu.animation",
             "d3d9emu.scene",
+            "d3d9emu.vertex_memory",
+            "d3d9emu.win32",
         ),
     ),
     ("lab and tools", ("d3d9emu.lab", "d3d9emu.testing", "d3d9emu.cli", "d3d9emu.__main__")),
