@@ -222,6 +222,18 @@ class _BackendSeam:
         if forget is not None:
             forget(buffer)
 
+    def create_target(self, owner: Any, width: int, height: int) -> Any:
+        """The back buffer's render target; where the backend holds GL objects for it, they are freed
+        when ``owner`` (the device) is garbage-collected without Release."""
+        target = self._backend.create_target(width, height)
+        free_with = getattr(self._backend, "free_with", None)
+        if free_with is not None:
+            free_with(owner, target)
+        return target
+
+    def release_target(self, target: Any) -> None:
+        self._backend.release_target(target)
+
 
 class IDirect3DDevice9(D3DObject):
     """A device rendering the D3D9 fixed-function pipeline through a backend (GL or the reference)."""
@@ -239,7 +251,7 @@ class IDirect3DDevice9(D3DObject):
         # D3D9: D3DRS_ZENABLE defaults to D3DZB_TRUE only with an automatic depth stencil
         # (D3DRENDERSTATETYPE reference page).
         self._state.render_states[D3DRS_ZENABLE] = D3DZB_TRUE if self._has_depth else D3DZB_FALSE
-        self._target = backend.create_target(width, height)
+        self._target = self._seam.create_target(self, width, height)
         self._back_buffer = IDirect3DSurface9(
             self,
             self._seam,
@@ -960,9 +972,10 @@ class IDirect3DDevice9(D3DObject):
         """ULONG Release()"""
         if not self._released:
             self._released = True
-            release = getattr(self._backend, "release_target", None)
-            if release is not None:
-                release(self._target)
+            self._seam.release_target(self._target)
+            # the buffers still bound are no longer kept alive by the device
+            self._stream = (None, 0, 0)
+            self._indices = None
         return 0
 
     def __enter__(self) -> IDirect3DDevice9:

@@ -26,27 +26,22 @@ def create_backend(name: str | None = None) -> Backend:
         raise ValueError(f'backend must be "gl", "egl", "osmesa" or "reference", not {choice!r}')
     if choice == "reference":
         return ReferenceBackend()
-    backend = _gl_backends.get(choice)
-    if backend is None:
-        try:
-            from .gl import GLBackend  # moderngl is imported only when GL is asked for
+    try:
+        from .gl import shared_backend  # moderngl is imported only when GL is asked for
 
-            # One GL backend per process and kind: devices share its context and its program cache.
-            backend = _gl_backends[choice] = GLBackend(None if choice == "gl" else choice)
-        except ImportError as error:
-            if choice != "gl":
-                raise
-            return _fallback(f"the GL backend cannot be imported ({error})")
-        except D3DError as error:
-            if error.hr != D3DERR_NOTAVAILABLE or choice != "gl":
-                raise
-            return _fallback(str(error))
-    return backend
+        # One GL backend per process: devices share its context and its program cache.
+        return shared_backend(None if choice == "gl" else choice)
+    except ImportError as error:
+        if choice != "gl":
+            raise
+        return _fallback(f"the GL backend cannot be imported ({error})")
+    except D3DError as error:
+        if error.hr != D3DERR_NOTAVAILABLE or choice != "gl":
+            raise
+        return _fallback(str(error))
 
 
 def _fallback(reason: str) -> Backend:
     warnings.warn(f"d3d9emu: no GL, rendering with the float64 reference backend: {reason}", stacklevel=3)
     return ReferenceBackend()
 
-
-_gl_backends: dict[str, Backend] = {}

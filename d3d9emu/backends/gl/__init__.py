@@ -1,5 +1,5 @@
 """The GL backend: GLSL from the shader key on a headless moderngl context."""
 
-from .backend import GLBackend
+from .backend import GLBackend, shared_backend
 
-__all__ = ["GLBackend"]
+__all__ = ["GLBackend", "shared_backend"]

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import weakref
+from collections import deque
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -16,7 +18,7 @@ from ...ffp.glsl import COMPARISON_OPERATORS, fragment_stage, program_uniforms, 
 from ...ffp.key import ShaderKey
 from ...ffp.uniforms import Uniform
 from ...fvf import PositionKind
-from .context import GLContext, GLFunctions, get_context
+from .context import GLContext, GLFunctions, shared_context
 
 GL_FRONT_AND_BACK, GL_POINT, GL_LINE, GL_FILL = 0x0408, 0x1B00, 0x1B01, 0x1B02
 GL_PACK_ALIGNMENT, GL_BGRA, GL_UNSIGNED_BYTE = 0x0D05, 0x80E1, 0x1401
@@ -60,9 +62,9 @@ _COLOR_WRITE_BITS = (
     d3d.D3DCOLORWRITEENABLE_BLUE,
     d3d.D3DCOLORWRITEENABLE_ALPHA,
 )
-
-
-_PARKING: dict[int, moderngl.Framebuffer] = {}  # per context: bound when a device's target goes
+# Vertex arrays kept at most (the oldest is released first): a buffer drawn at ever new offsets, or
+# programs without end, must not grow them without bound.
+MAX_VERTEX_ARRAYS = 512
 
 
 @dataclass
@@ -70,6 +72,22 @@ class GLTarget:
     width: int
     height: int
     fbo: moderngl.Framebuffer
+    color: moderngl.Renderbuffer
+    depth: moderngl.Renderbuffer
+    finalizer: weakref.finalize | None = None  # frees the objects when the owner is collected
+
+
+@dataclass(eq=False)
+class GLBuffer:
+    """The GL copy of a D3D vertex or index buffer, held by a weak reference to the D3D buffer (the
+    backend keeps no D3D object alive: a garbage-collected buffer frees its GL buffer)."""
+
+    key: int  # id() of the D3D buffer
+    source: weakref.ref[Any]
+    version: int
+    buffer: moderngl.Buffer
+    vertex_arrays: set[tuple[Any, ...]] = field(default_factory=set)  # the cached ones that read it
+    freed: bool = False
 
 
 @dataclass
@@ -89,29 +107,43 @@ class CachedProgram:
 
 
 class GLBackend:
-    """Renders draw calls with GLSL generated from their shader keys."""
+    """Renders draw calls with GLSL generated from their shader keys.
 
-    def __init__(self, kind: str | None = None) -> None:
-        self.gl: GLContext = get_context(kind)
+    One per GL context (``shared_backend``); every method that reaches GL runs inside ``with self.gl``
+    (the context's lock, the context current on the calling thread), so devices render from any thread.
+    """
+
+    def __init__(self, context: GLContext | None = None) -> None:
+        self.gl: GLContext = context or shared_context()
         self.ctx = self.gl.ctx
-        self.functions = GLFunctions(self.gl)
         self.description = self.gl.description
         self.programs: dict[ShaderKey, CachedProgram] = {}
         self.hits = 0
         self.misses = 0
         self.compilations = 0
-        self._buffers: dict[int, tuple[object, int, moderngl.Buffer]] = {}
-        self._stream = self.ctx.buffer(reserve=1 << 16, dynamic=True)
-        self._index_stream = self.ctx.buffer(reserve=1 << 16, dynamic=True)
-        self._vaos: dict[tuple[Any, ...], moderngl.VertexArray] = {}
+        self._buffers: dict[int, GLBuffer] = {}
+        # GL copies of garbage-collected D3D buffers and targets of collected devices: freed at the next
+        # call, under the lock
+        self._doomed: deque[GLBuffer | GLTarget] = deque()
+        self._vaos: dict[tuple[Any, ...], tuple[moderngl.VertexArray, tuple[GLBuffer, ...]]] = {}
         self._raster: RasterState | None = None
         self._target: GLTarget | None = None
-        self.ctx.provoking_vertex = moderngl.FIRST_VERTEX_CONVENTION
-        # D3D9 depth is z/w in [0, 1]; GL's default maps [-1, 1].
-        self.functions.clip_control(GL_LOWER_LEFT, GL_ZERO_TO_ONE)
+        self._scratch: moderngl.Framebuffer | None = None
+        with self.gl:
+            self.functions = GLFunctions(self.gl)
+            self._stream = self.ctx.buffer(reserve=1 << 16, dynamic=True)
+            self._index_stream = self.ctx.buffer(reserve=1 << 16, dynamic=True)
+            self.ctx.provoking_vertex = moderngl.FIRST_VERTEX_CONVENTION
+            # D3D9 depth is z/w in [0, 1]; GL's default maps [-1, 1].
+            self.functions.clip_control(GL_LOWER_LEFT, GL_ZERO_TO_ONE)
 
     # --- programs -------------------------------------------------------------------------------
     def program(self, key: ShaderKey) -> CachedProgram:
+        """The linked program of a key, compiled on first use."""
+        with self.gl:
+            return self._program(key)
+
+    def _program(self, key: ShaderKey) -> CachedProgram:
         cached = self.programs.get(key)
         if cached is not None:
             self.hits += 1
@@ -173,9 +205,11 @@ class GLBackend:
 
     # --- targets --------------------------------------------------------------------------------
     def create_target(self, width: int, height: int) -> GLTarget:
-        color = self.ctx.renderbuffer((width, height), components=4)
-        depth = self.ctx.depth_renderbuffer((width, height))
-        return GLTarget(width, height, self.ctx.framebuffer([color], depth))
+        with self.gl:
+            self._free_doomed()
+            color = self.ctx.renderbuffer((width, height), components=4)
+            depth = self.ctx.depth_renderbuffer((width, height))
+            return GLTarget(width, height, self.ctx.framebuffer([color], depth), color, depth)
 
     def _use(self, target: GLTarget) -> None:
         # the context is shared: other code (a transform-feedback test, a second device) may have bound
@@ -186,6 +220,12 @@ class GLBackend:
             self._raster = None
 
     def clear(
+        self, target: GLTarget, rects: list[tuple[int, int, int, int]], color: int | None, z: float | None
+    ) -> None:
+        with self.gl:
+            self._clear(target, rects, color, z)
+
+    def _clear(
         self, target: GLTarget, rects: list[tuple[int, int, int, int]], color: int | None, z: float | None
     ) -> None:
         self._use(target)
@@ -216,7 +256,8 @@ class GLBackend:
 
     def read_color(self, target: GLTarget) -> np.ndarray:
         out = np.empty((target.height, target.width, 4), dtype=np.uint8)
-        target.fbo.read_into(out, components=4, alignment=1)
+        with self.gl:
+            target.fbo.read_into(out, components=4, alignment=1)
         # GL's row 0 is D3D's top row: the projection flips y, so no flip here.
         return out
 
@@ -224,14 +265,16 @@ class GLBackend:
         """Reads the target straight into ``out`` ((H, 4 W) uint8) in D3DFMT_X8R8G8B8's byte order."""
         if out.shape != (target.height, 4 * target.width) or not out.flags.c_contiguous:
             raise ValueError(f"read_bgra_into needs a contiguous ({target.height}, {4 * target.width}) array")
-        self._use(target)
-        self.functions.pixel_store(GL_PACK_ALIGNMENT, 1)
-        self.functions.read_pixels(0, 0, target.width, target.height, GL_BGRA, GL_UNSIGNED_BYTE,
-                                   out.ctypes.data)
+        with self.gl:
+            self._use(target)
+            self.functions.pixel_store(GL_PACK_ALIGNMENT, 1)
+            self.functions.read_pixels(0, 0, target.width, target.height, GL_BGRA, GL_UNSIGNED_BYTE,
+                                       out.ctypes.data)
 
     # --- drawing --------------------------------------------------------------------------------
     def _apply_raster(self, raster: RasterState) -> None:
-        if raster == self._raster:
+        # the device hands the same object while the state is unchanged: no field-by-field comparison
+        if raster is self._raster or raster == self._raster:
             return
         fbo = self._target.fbo  # type: ignore[union-attr]
         self._apply_cull(raster.cull)
@@ -281,33 +324,68 @@ class GLBackend:
             _BLEND_OPS.get(raster.blend_op_alpha, moderngl.FUNC_ADD),
         )
 
-    def _vertex_buffer(self, call: DrawCall, size: int) -> tuple[moderngl.Buffer, int]:
+    def _vertex_buffer(self, call: DrawCall, size: int) -> tuple[moderngl.Buffer, GLBuffer | None, int]:
         if call.source is None:
             data = call.vertices[:size]
             if self._stream.size < size:
                 self._stream.orphan(max(size, 2 * self._stream.size))
             self._stream.write(data)
-            return self._stream, 0
-        cached = self._buffers.get(id(call.source))
-        if cached is None or cached[0] is not call.source or cached[1] != call.source_version:
-            whole: np.ndarray = call.source.data  # type: ignore[attr-defined]
-            if cached is not None and cached[0] is call.source and cached[2].size == whole.nbytes:
-                cached[2].write(whole)
-                buffer = cached[2]
-            else:
-                if cached is not None:
-                    cached[2].release()
-                buffer = self.ctx.buffer(whole)
-            self._buffers[id(call.source)] = (call.source, call.source_version, buffer)
-            cached = self._buffers[id(call.source)]
-        return cached[2], call.source_offset
+            return self._stream, None, 0
+        record = self._gl_buffer(call.source, call.source_version)
+        return record.buffer, record, call.source_offset
+
+    def _gl_buffer(self, source: Any, version: int) -> GLBuffer:
+        """The GL copy of a D3D buffer, uploaded again when its version moved (after an Unlock)."""
+        record = self._buffers.get(id(source))
+        if record is not None and record.source() is not source:
+            self._free(record)  # its D3D buffer died and another one took its id
+            record = None
+        if record is None:
+            record = GLBuffer(id(source), weakref.ref(source), version, self.ctx.buffer(source.data))
+            record.source = _watched(source, self._doomed, record)
+            self._buffers[record.key] = record
+        elif record.version != version:
+            # the same GL buffer, its storage orphaned: vertex arrays that name it stay valid, and a
+            # draw still reading the old contents does not stall the upload
+            data = source.data
+            record.buffer.orphan(data.nbytes)
+            record.buffer.write(data)
+            record.version = version
+        return record
 
     def forget_buffer(self, source: object) -> None:
-        cached = self._buffers.pop(id(source), None)
-        if cached is not None:
-            cached[2].release()
-            for vao_key in [k for k in self._vaos if id(cached[2]) in (k[1], k[5])]:
-                self._vaos.pop(vao_key).release()
+        """Frees the GL copy of a released D3D buffer and the vertex arrays that read it."""
+        if self.gl.abandoned is not None:
+            return
+        with self.gl:
+            record = self._buffers.get(id(source))
+            if record is not None and record.source() is source:
+                self._free(record)
+            self._free_doomed()
+
+    def _free(self, record: GLBuffer) -> None:
+        if record.freed:
+            return
+        record.freed = True
+        if self._buffers.get(record.key) is record:
+            del self._buffers[record.key]
+        for vao_key in list(record.vertex_arrays):
+            self._drop_vertex_array(vao_key)
+        record.buffer.release()
+
+    def _free_doomed(self) -> None:
+        while self._doomed:
+            doomed = self._doomed.popleft()
+            if isinstance(doomed, GLTarget):
+                self._release_target(doomed)
+            else:
+                self._free(doomed)
+
+    def _drop_vertex_array(self, vao_key: tuple[Any, ...]) -> None:
+        vao, records = self._vaos.pop(vao_key)
+        for record in records:
+            record.vertex_arrays.discard(vao_key)
+        vao.release()
 
     def _vertex_array(
         self,
@@ -316,35 +394,48 @@ class GLBackend:
         buffer: moderngl.Buffer,
         offset: int,
         index_buffer: tuple[moderngl.Buffer, int] | None,
+        records: tuple[GLBuffer, ...],
     ) -> moderngl.VertexArray:
         index_id = id(index_buffer[0]) if index_buffer is not None else 0
         vao_key = (id(cached.program), id(buffer), offset, call.layout.fvf, call.stride, index_id)
-        vao = self._vaos.get(vao_key)
-        if vao is not None:
-            return vao
-        layout = call.layout
+        found = self._vaos.get(vao_key)
+        if found is not None:
+            return found[0]
+        if len(self._vaos) >= MAX_VERTEX_ARRAYS:
+            self._drop_vertex_array(next(iter(self._vaos)))
         if index_buffer is not None:
             vao = self.ctx.vertex_array(
                 cached.program, [], index_buffer=index_buffer[0], index_element_size=index_buffer[1]
             )
         else:
             vao = self.ctx.vertex_array(cached.program, [])
-        bind_vertex_attributes(vao, cached.attributes, layout, buffer, offset, call.stride)
-        self._vaos[vao_key] = vao
+        bind_vertex_attributes(vao, cached.attributes, call.layout, buffer, offset, call.stride)
+        self._vaos[vao_key] = (vao, records)
+        for record in records:
+            record.vertex_arrays.add(vao_key)
         return vao
 
     def draw(self, target: GLTarget, call: DrawCall) -> None:
+        with self.gl:
+            if self._doomed:
+                self._free_doomed()
+            self._draw(target, call)
+
+    def _draw(self, target: GLTarget, call: DrawCall) -> None:
         self._use(target)
-        cached = self.program(call.key)
+        cached = self._program(call.key)
         self._upload(cached, call.constants)
         self._apply_raster(call.raster)
         needed, topology = vertex_indices(call.primitive_type, call.primitive_count)
         size = call.vertex_count * call.stride
-        buffer, offset = self._vertex_buffer(call, size)
+        buffer, vertex_record, offset = self._vertex_buffer(call, size)
+        records: tuple[GLBuffer, ...] = (vertex_record,) if vertex_record is not None else ()
         index_buffer: tuple[moderngl.Buffer, int] | None = None
         first = 0
         if call.index_source is not None:
-            index_buffer = self._index_buffer(call.index_source)
+            index_record = self._gl_buffer(call.index_source, call.index_source.version)  # type: ignore[attr-defined]
+            index_buffer = (index_record.buffer, call.index_source.dtype.itemsize)  # type: ignore[attr-defined]
+            records += (index_record,)
             first = call.index_start
         elif call.indices is not None:
             indices = np.ascontiguousarray(call.indices, dtype=np.uint32)
@@ -352,31 +443,75 @@ class GLBackend:
                 self._index_stream.orphan(max(indices.nbytes, 2 * self._index_stream.size))
             self._index_stream.write(indices)
             index_buffer = (self._index_stream, 4)
-        vao = self._vertex_array(cached, call, buffer, offset, index_buffer)
+        vao = self._vertex_array(cached, call, buffer, offset, index_buffer, records)
         vao.render(_MODES[topology], vertices=needed, first=first)
 
-    def _index_buffer(self, source: Any) -> tuple[moderngl.Buffer, int]:
-        """The GL copy of an IDirect3DIndexBuffer9, uploaded again only after an Unlock."""
-        cached = self._buffers.get(id(source))
-        if cached is None or cached[0] is not source or cached[1] != source.version:
-            if cached is not None:
-                cached[2].release()
-            buffer = self.ctx.buffer(source.data)
-            cached = (source, source.version, buffer)
-            self._buffers[id(source)] = cached
-        return cached[2], source.dtype.itemsize
+    def free_with(self, owner: object, target: GLTarget) -> None:
+        """Frees ``target``'s GL objects when ``owner`` is garbage-collected before release_target."""
+        target.finalizer = weakref.finalize(owner, self._doomed.append, target)
+        target.finalizer.atexit = False
 
     def release_target(self, target: GLTarget) -> None:
+        """Frees a released device's framebuffer and its two renderbuffers."""
+        if target.finalizer is not None:
+            target.finalizer.detach()
+        if self.gl.abandoned is not None:
+            return  # a forked child's copy of the parent's objects: nothing to free here
+        with self.gl:
+            self._release_target(target)
+            self._free_doomed()
+
+    def _release_target(self, target: GLTarget) -> None:
         if self._target is target:
             self._target = None
+            self._raster = None
         if self.ctx.fbo is target.fbo:
-            # The context is shared by every device: leave it bound to a live framebuffer, so code
-            # that restores the current one does not meet a released object.
-            parking = _PARKING.get(id(self.ctx))
-            if parking is None:
-                parking = _PARKING[id(self.ctx)] = self.ctx.framebuffer([self.ctx.renderbuffer((1, 1))])
-            parking.use()
-        target.fbo.release()
+            # Leave the context bound to a live framebuffer, so code that restores the current one does
+            # not meet a released object.
+            self.scratch_framebuffer().use()
+        for obj in (target.fbo, target.color, target.depth):
+            obj.release()
+
+    def scratch_framebuffer(self) -> moderngl.Framebuffer:
+        """A 1x1 framebuffer of the backend's own, for work that draws no pixels (made once)."""
+        with self.gl:
+            if self._scratch is None:
+                self._scratch = self.ctx.framebuffer([self.ctx.renderbuffer((1, 1))])
+            return self._scratch
+
+    # --- beyond D3D9 ----------------------------------------------------------------------------
+    def gl_objects(self, margin: int = 1024) -> dict[str, int]:
+        """How many buffers, renderbuffers, framebuffers, vertex arrays and programs GL holds alive in
+        this context, after freeing the GL copies of garbage-collected buffers. GL is asked (glIs*) of every
+        name up to the one it hands out next, or ``margin`` past the highest live one where names are
+        reused. For soak tests: the counts stay flat when nothing leaks."""
+        with self.gl:
+            self._free_doomed()
+            counts = {}
+            for kind, alive in self.functions.is_object.items():
+                bound = self.functions.next_name(kind)
+                count, name, last = 0, 1, 0
+                while name <= max(bound, last + margin):
+                    if alive(name):
+                        count, last = count + 1, name
+                    name += 1
+                counts[kind] = count
+            return counts
+
+def shared_backend(kind: str | None = None) -> GLBackend:
+    """The GL backend of the process's GL context (one per context: devices share its program cache)."""
+    context = shared_context(kind)
+    with context:
+        if context.backend is None:
+            context.backend = GLBackend(context)
+        backend: GLBackend = context.backend
+        return backend
+
+
+def _watched(source: Any, doomed: deque[GLBuffer], record: GLBuffer) -> weakref.ref[Any]:
+    """A weak reference to ``source`` that queues ``record`` for freeing when ``source`` is collected
+    (only queues: a collection may run on any thread, in the middle of any GL call)."""
+    return weakref.ref(source, lambda _ref: doomed.append(record))
 
 
 def bind_vertex_attributes(

@@ -60,15 +60,15 @@ class GLVertexProbe:
     """Runs the GL vertex stage of recorded draws with transform feedback and returns its float outputs."""
 
     def __init__(self, backend: GLBackend) -> None:
+        self.backend = backend
         self.ctx = backend.ctx
         self.programs: dict[tuple[ShaderKey, bool], CaptureProgram] = {}
-        # transform feedback draws no pixels, but a framebuffer must be bound: one of its own
-        self.scratch = self.ctx.framebuffer([self.ctx.renderbuffer((1, 1))])
 
     def program(self, key: ShaderKey, saturated: bool) -> CaptureProgram:
         cached = self.programs.get((key, saturated))
         if cached is None:
-            cached = self.programs[(key, saturated)] = CaptureProgram(self.ctx, key, saturated)
+            with self.backend.gl:
+                cached = self.programs[(key, saturated)] = CaptureProgram(self.ctx, key, saturated)
         return cached
 
     def outputs(self, call: DrawCall, saturated: bool = True) -> dict[str, np.ndarray]:
@@ -76,31 +76,32 @@ class GLVertexProbe:
 
         ``saturated=False``: the colours before the vertex stage's final clamp.
         """
-        capture = self.program(call.key, saturated)
-        capture.upload(call)
-        count = call.vertex_count
-        vertices = self.ctx.buffer(_vertex_bytes(call))
-        out = self.ctx.buffer(reserve=max(count, 1) * capture.floats * 4)
-        vao = self.ctx.vertex_array(capture.program, [])
-        try:
-            bind_vertex_attributes(vao, capture.attributes, call.layout, vertices, 0, call.stride)
-            self._transform(vao, out, count)
-            values = np.frombuffer(out.read(), dtype=np.float32).reshape(max(count, 1), capture.floats)
-        finally:
-            vao.release()
-            vertices.release()
-            out.release()
+        with self.backend.gl:  # the backend's context, current on this thread, its lock held
+            capture = self.program(call.key, saturated)
+            capture.upload(call)
+            count = call.vertex_count
+            vertices = self.ctx.buffer(_vertex_bytes(call))
+            out = self.ctx.buffer(reserve=max(count, 1) * capture.floats * 4)
+            vao = self.ctx.vertex_array(capture.program, [])
+            try:
+                bind_vertex_attributes(vao, capture.attributes, call.layout, vertices, 0, call.stride)
+                self._transform(vao, out, count)
+                values = np.frombuffer(out.read(), dtype=np.float32).reshape(max(count, 1), capture.floats)
+            finally:
+                vao.release()
+                vertices.release()
+                out.release()
         return capture.results(values[:count])
 
     def _transform(self, vao: moderngl.VertexArray, out: moderngl.Buffer, count: int) -> None:
+        # transform feedback draws no pixels, but a framebuffer must be bound: the backend's scratch one
         previous: Any = self.ctx.fbo
-        self.scratch.use()
+        self.backend.scratch_framebuffer().use()
         try:
             vao.transform(out, mode=moderngl.POINTS, vertices=count)
         finally:
             if previous is not None:
                 previous.use()
-
 
 def _vertex_bytes(call: DrawCall) -> bytes:
     """The draw's vertex data, zero-padded to whole vertices (never an empty buffer)."""

@@ -1,0 +1,139 @@
+"""Threads: devices render from any thread. Two threads drawing different scenes at once, their calls
+interleaved draw by draw, give the images each scene gives alone; a device made on one thread renders on
+another."""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+from helpers import make_device
+
+from d3d9emu import (
+    D3DBACKBUFFER_TYPE_MONO,
+    D3DCLEAR_TARGET,
+    D3DCLEAR_ZBUFFER,
+    D3DCMP_GREATER,
+    D3DCOLOR_XRGB,
+    D3DCULL_CW,
+    D3DFILL_SOLID,
+    D3DFILL_WIREFRAME,
+    D3DLIGHT9,
+    D3DLIGHT_DIRECTIONAL,
+    D3DLIGHT_POINT,
+    D3DMATERIAL9,
+    D3DRS_AMBIENT,
+    D3DRS_CULLMODE,
+    D3DRS_FILLMODE,
+    D3DRS_ZFUNC,
+    D3DTS_PROJECTION,
+    D3DTS_VIEW,
+    D3DTS_WORLD,
+    D3DX_PI,
+    D3DXCOLOR,
+    D3DXVECTOR3,
+    D3DXCreateBox,
+    D3DXCreateSphere,
+    D3DXMatrixLookAtLH,
+    D3DXMatrixPerspectiveFovLH,
+    D3DXMatrixTranslation,
+    IDirect3DDevice9,
+)
+
+DRAWS = 16
+TIMEOUT_S = 60  # a deadlock fails the test instead of hanging it
+
+
+def _camera(device: IDirect3DDevice9, aspect: float) -> None:
+    device.SetTransform(D3DTS_VIEW, D3DXMatrixLookAtLH(D3DXVECTOR3(0, 3, -6), D3DXVECTOR3(0, 0, 0),
+                                                       D3DXVECTOR3(0, 1, 0)))
+    device.SetTransform(D3DTS_PROJECTION, D3DXMatrixPerspectiveFovLH(D3DX_PI / 4, aspect, 1.0, 100.0))
+
+
+def _material(r: float, g: float, b: float) -> D3DMATERIAL9:
+    material = D3DMATERIAL9()
+    material.Diffuse = material.Ambient = D3DXCOLOR(r, g, b, 1.0)
+    return material
+
+
+def spheres(step: Callable[[], None], device: IDirect3DDevice9 | None = None) -> np.ndarray:
+    """48x48: spheres in a row under a directional light, each in its own material."""
+    device = device or make_device(48, 48)
+    light = D3DLIGHT9(Type=D3DLIGHT_DIRECTIONAL, Diffuse=D3DXCOLOR(1, 1, 1, 1),
+                      Direction=D3DXVECTOR3(1, -1, 1))
+    device.SetLight(0, light)
+    device.LightEnable(0, True)
+    device.SetRenderState(D3DRS_AMBIENT, D3DCOLOR_XRGB(30, 30, 30))
+    _camera(device, 1.0)
+    sphere = D3DXCreateSphere(device, 0.6, 16, 8, None)
+    device.Clear(0, None, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, D3DCOLOR_XRGB(0, 0, 64), 1.0, 0)
+    device.BeginScene()
+    for i in range(DRAWS):
+        device.SetMaterial(_material(i / DRAWS, 1 - i / DRAWS, 0.5))
+        device.SetTransform(D3DTS_WORLD, D3DXMatrixTranslation(i / 4 - 2, (i % 3) - 1, i % 2))
+        sphere.DrawSubset(0)
+        step()
+    device.EndScene()
+    return device.GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO).to_array()
+
+
+def boxes(step: Callable[[], None]) -> np.ndarray:
+    """40x32: wireframe and solid boxes under a point light, front faces culled, depth test GREATER after
+    a clear to 0: the same shader as ``spheres`` for the directional draws, other raster states."""
+    device = make_device(40, 32)
+    point = D3DLIGHT9(Type=D3DLIGHT_POINT, Diffuse=D3DXCOLOR(1, 0.8, 0.6, 1), Range=100, Attenuation0=1,
+                      Position=D3DXVECTOR3(0, 2, -2))
+    device.SetLight(0, point)
+    device.LightEnable(0, True)
+    device.SetRenderState(D3DRS_CULLMODE, D3DCULL_CW)
+    device.SetRenderState(D3DRS_ZFUNC, D3DCMP_GREATER)
+    _camera(device, 40 / 32)
+    box = D3DXCreateBox(device, 0.8, 0.5, 0.7, None)
+    device.Clear(0, None, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, D3DCOLOR_XRGB(40, 0, 0), 0.0, 0)
+    device.BeginScene()
+    for i in range(DRAWS):
+        device.SetRenderState(D3DRS_FILLMODE, D3DFILL_WIREFRAME if i % 3 == 0 else D3DFILL_SOLID)
+        device.SetMaterial(_material(0.3, i / DRAWS, 1 - i / DRAWS))
+        device.SetTransform(D3DTS_WORLD, D3DXMatrixTranslation(2 - i / 4, i % 2, (i % 4) - 1))
+        box.DrawSubset(0)
+        step()
+    device.EndScene()
+    return device.GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO).to_array()
+
+
+def _alone() -> None:
+    pass
+
+
+def test_two_threads_rendering_at_once_give_the_serial_images() -> None:
+    serial = [spheres(_alone), boxes(_alone)]
+    # after every draw both threads meet: their calls alternate, draw by draw, on the one GL context
+    barrier = threading.Barrier(2, timeout=TIMEOUT_S)
+    with ThreadPoolExecutor(2) as pool:
+        running = [pool.submit(scene, barrier.wait) for scene in (spheres, boxes)]
+        together = [future.result(timeout=TIMEOUT_S) for future in running]
+    assert serial[0][:, :, :3].any() and serial[1][:, :, :3].any()
+    assert not np.array_equal(serial[0][:32, :40], serial[1])
+    for alone, concurrent in zip(serial, together, strict=True):
+        np.testing.assert_array_equal(concurrent, alone)
+
+
+def test_a_device_made_on_one_thread_renders_on_another() -> None:
+    expected = spheres(_alone)
+    device = make_device(48, 48)
+    with ThreadPoolExecutor(1) as pool:
+        image = pool.submit(spheres, _alone, device).result(timeout=TIMEOUT_S)
+    np.testing.assert_array_equal(image, expected)
+    # and back on this thread
+    np.testing.assert_array_equal(device.GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO).to_array(), expected)
+
+
+def test_many_threads_making_devices_at_once_render_alike() -> None:
+    expected = spheres(_alone)
+    barrier = threading.Barrier(4, timeout=TIMEOUT_S)
+    with ThreadPoolExecutor(4) as pool:
+        images = [f.result(timeout=TIMEOUT_S) for f in [pool.submit(spheres, barrier.wait) for _ in range(4)]]
+    for image in images:
+        np.testing.assert_array_equal(image, expected)
