@@ -84,8 +84,93 @@ static HRESULT surface(UINT w, UINT h) {
   return hr;
 }
 
+/* An FNV-1a hash of the 64x64 render target's RGB: equal images give equal hashes. Ends the scene to read
+ * back, then clears to black and begins a new one. */
+static DWORD image_hash(void) {
+  IDirect3DSurface9 *rt = NULL, *copy = NULL;
+  D3DLOCKED_RECT lr;
+  DWORD hash = 2166136261u;
+  int x, y;
+  IDirect3DDevice9_EndScene(dev);
+  IDirect3DDevice9_GetRenderTarget(dev, 0, &rt);
+  IDirect3DDevice9_CreateOffscreenPlainSurface(dev, 64, 64, D3DFMT_X8R8G8B8, D3DPOOL_SYSTEMMEM, &copy, NULL);
+  if (rt && copy && SUCCEEDED(IDirect3DDevice9_GetRenderTargetData(dev, rt, copy))
+      && SUCCEEDED(IDirect3DSurface9_LockRect(copy, &lr, NULL, D3DLOCK_READONLY))) {
+    for (y = 0; y < 64; ++y)
+      for (x = 0; x < 64; ++x) {
+        hash ^= ((DWORD *)((BYTE *)lr.pBits + y * lr.Pitch))[x] & 0x00ffffff;
+        hash *= 16777619u;
+      }
+    IDirect3DSurface9_UnlockRect(copy);
+  }
+  if (copy) IDirect3DSurface9_Release(copy);
+  if (rt) IDirect3DSurface9_Release(rt);
+  IDirect3DDevice9_Clear(dev, 0, NULL, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0xff000000, 1.0f, 0);
+  IDirect3DDevice9_BeginScene(dev);
+  return hash;
+}
+
+/* D3D_OK when the image drawn since the last hash equals `expected` and differs from an empty one. */
+static HRESULT renders(DWORD expected, DWORD empty) {
+  DWORD got = image_hash();
+  return got == expected && got != empty ? D3D_OK : E_FAIL;
+}
+
+/* D3D_OK when nothing was drawn since the last hash. */
+static HRESULT renders_nothing(DWORD empty) {
+  return image_hash() == empty ? D3D_OK : E_FAIL;
+}
+
+static IDirect3DVertexBuffer9 *bound_stream(void) {
+  IDirect3DVertexBuffer9 *vb = NULL;
+  UINT offset, stride;
+  IDirect3DDevice9_GetStreamSource(dev, 0, &vb, &offset, &stride);
+  if (vb) IDirect3DVertexBuffer9_Release(vb);
+  return vb;
+}
+
+static IDirect3DIndexBuffer9 *bound_indices(void) {
+  IDirect3DIndexBuffer9 *ib = NULL;
+  IDirect3DDevice9_GetIndices(dev, &ib);
+  if (ib) IDirect3DIndexBuffer9_Release(ib);
+  return ib;
+}
+
+static DWORD fvf_now(void) {
+  DWORD fvf = 0xdeadbeef;
+  IDirect3DDevice9_GetFVF(dev, &fvf);
+  return fvf;
+}
+
+static void set_indices(IDirect3DIndexBuffer9 *ib, const WORD *indices) {
+  void *p;
+  IDirect3DIndexBuffer9_Lock(ib, 0, 0, &p, 0);
+  memcpy(p, indices, 6 * sizeof(WORD));
+  IDirect3DIndexBuffer9_Unlock(ib);
+}
+
 /* Four vertices XYZ|NORMAL (24 bytes), a screen-filling quad. */
 static const float quad[4][6] = {
+  {-1, -1, 0.5f, 0, 0, -1}, {-1, 1, 0.5f, 0, 0, -1}, {1, -1, 0.5f, 0, 0, -1}, {1, 1, 0.5f, 0, 0, -1}};
+
+/* DrawPrimitiveUP (or DrawPrimitive, stream 0 unset) of `count` primitives on a new device that never had
+ * SetFVF. */
+static HRESULT fresh_device_draw(UINT count, BOOL up) {
+  D3DPRESENT_PARAMETERS pp = params(64, 64);
+  IDirect3DDevice9 *d = NULL;
+  HRESULT hr = IDirect3D9_CreateDevice(d3d, 0, D3DDEVTYPE_HAL, window, D3DCREATE_SOFTWARE_VERTEXPROCESSING, &pp, &d);
+  if (FAILED(hr)) return hr;
+  IDirect3DDevice9_BeginScene(d);
+  hr = up ? IDirect3DDevice9_DrawPrimitiveUP(d, D3DPT_TRIANGLESTRIP, count, quad, 24)
+          : IDirect3DDevice9_DrawPrimitive(d, D3DPT_TRIANGLESTRIP, 0, count);
+  IDirect3DDevice9_EndScene(d);
+  IDirect3DDevice9_Release(d);
+  return hr;
+}
+
+/* The quad twice: eight vertices, the second four a copy of the first. */
+static const float quad8[8][6] = {
+  {-1, -1, 0.5f, 0, 0, -1}, {-1, 1, 0.5f, 0, 0, -1}, {1, -1, 0.5f, 0, 0, -1}, {1, 1, 0.5f, 0, 0, -1},
   {-1, -1, 0.5f, 0, 0, -1}, {-1, 1, 0.5f, 0, 0, -1}, {1, -1, 0.5f, 0, 0, -1}, {1, 1, 0.5f, 0, 0, -1}};
 
 int main(int argc, char **argv) {
@@ -94,7 +179,8 @@ int main(int argc, char **argv) {
   IDirect3DIndexBuffer9 *ib = NULL;
   void *p;
   WORD ok_indices[6] = {0, 1, 2, 2, 1, 3}, far_indices[6] = {0, 1, 7, 2, 1, 3};
-  DWORD rs;
+  WORD shifted_indices[6] = {1, 2, 3, 3, 2, 4}, high_indices[6] = {4, 5, 6, 6, 5, 7};
+  DWORD rs, empty, quad_image;
   first = argc > 1 ? atoi(argv[1]) : 0;
   memset(&wc, 0, sizeof(wc));
   wc.lpfnWndProc = DefWindowProcA;
@@ -230,10 +316,136 @@ int main(int argc, char **argv) {
   CHECK("clear_count_without_rects", IDirect3DDevice9_Clear(dev, 1, NULL, D3DCLEAR_TARGET, 0, 1.0f, 0));
   CHECK("light_enable_huge_index", IDirect3DDevice9_LightEnable(dev, 0xFFFFFFFFu, TRUE));
 
+  /* --- issue 10: what draws and viewports D3D9 accepts, and what they render (64x64, lighting off:
+   * the quad is white on black). `*_renders*` checks compare the image with the reference one. --- */
+  IDirect3DDevice9_SetRenderState(dev, D3DRS_LIGHTING, FALSE);
+  IDirect3DDevice9_SetRenderState(dev, D3DRS_CULLMODE, D3DCULL_NONE);
+  IDirect3DDevice9_SetFVF(dev, D3DFVF_XYZ | D3DFVF_NORMAL);
+  IDirect3DDevice9_SetStreamSource(dev, 0, vb, 0, 24);
+  set_indices(ib, ok_indices);
+  IDirect3DDevice9_SetIndices(dev, ib);
+  IDirect3DDevice9_BeginScene(dev);
+  empty = image_hash();
+  IDirect3DDevice9_DrawIndexedPrimitive(dev, D3DPT_TRIANGLELIST, 0, 0, 4, 0, 2);
+  quad_image = image_hash();
+  /* negative BaseVertexIndex with base + index >= 0 */
+  set_indices(ib, shifted_indices);
+  CHECK("dip_base_negative_in_range", IDirect3DDevice9_DrawIndexedPrimitive(dev, D3DPT_TRIANGLELIST, -1, 1, 4, 0, 2));
+  CHECK("dip_base_negative_renders_as_base_0", renders(quad_image, empty));
+  CHECK("dip_base_negative_min_0", IDirect3DDevice9_DrawIndexedPrimitive(dev, D3DPT_TRIANGLELIST, -1, 0, 5, 0, 2));
+  CHECK("dip_base_negative_min_0_renders", renders(quad_image, empty));
+  set_indices(ib, ok_indices);
+  /* indices outside MinVertexIndex .. MinVertexIndex + NumVertices - 1 */
+  CHECK("dip_numvertices_0_renders", (IDirect3DDevice9_DrawIndexedPrimitive(dev, D3DPT_TRIANGLELIST, 0, 0, 0, 0, 2),
+                                      renders(quad_image, empty)));
+  CHECK("dip_min_index_2_renders", (IDirect3DDevice9_DrawIndexedPrimitive(dev, D3DPT_TRIANGLELIST, 0, 2, 2, 0, 2),
+                                    renders(quad_image, empty)));
+  CHECK("dipup_index_beyond_numvertices_in_data", IDirect3DDevice9_DrawIndexedPrimitiveUP(dev, D3DPT_TRIANGLELIST,
+        0, 4, 2, high_indices, D3DFMT_INDEX16, quad8, 24));
+  CHECK("dipup_index_beyond_numvertices_renders", renders(quad_image, empty));
+  CHECK("dipup_numvertices_8_renders", (IDirect3DDevice9_DrawIndexedPrimitiveUP(dev, D3DPT_TRIANGLELIST, 0, 8, 2,
+        high_indices, D3DFMT_INDEX16, quad8, 24), renders(quad_image, empty)));
+  CHECK("dipup_min_index_4", IDirect3DDevice9_DrawIndexedPrimitiveUP(dev, D3DPT_TRIANGLELIST, 4, 4, 2,
+        high_indices, D3DFMT_INDEX16, quad8, 24));
+  CHECK("dipup_min_index_4_renders", renders(quad_image, empty));
+  IDirect3DDevice9_SetStreamSource(dev, 0, vb, 0, 24);
+  IDirect3DDevice9_SetIndices(dev, ib);
+  /* zero-primitive draws of every form */
+  CHECK("dp_count_0_start_beyond_vb", IDirect3DDevice9_DrawPrimitive(dev, D3DPT_TRIANGLELIST, 1000, 0));
+  CHECK("dip_count_0", IDirect3DDevice9_DrawIndexedPrimitive(dev, D3DPT_TRIANGLELIST, 0, 0, 4, 0, 0));
+  CHECK("dip_count_0_numvertices_0", IDirect3DDevice9_DrawIndexedPrimitive(dev, D3DPT_TRIANGLELIST, 0, 0, 0, 0, 0));
+  CHECK("dip_count_0_start_beyond_ib", IDirect3DDevice9_DrawIndexedPrimitive(dev, D3DPT_TRIANGLELIST, 0, 0, 4, 100, 0));
+  CHECK("dip_count_0_base_beyond_vb", IDirect3DDevice9_DrawIndexedPrimitive(dev, D3DPT_TRIANGLELIST, 1000, 0, 4, 0, 0));
+  CHECK("dpup_count_0_stride_0", IDirect3DDevice9_DrawPrimitiveUP(dev, D3DPT_TRIANGLELIST, 0, quad, 0));
+  CHECK("dipup_count_0", IDirect3DDevice9_DrawIndexedPrimitiveUP(dev, D3DPT_TRIANGLELIST, 0, 4, 0, ok_indices,
+        D3DFMT_INDEX16, quad, 24));
+  CHECK("dipup_count_0_numvertices_0", IDirect3DDevice9_DrawIndexedPrimitiveUP(dev, D3DPT_TRIANGLELIST, 0, 0, 0,
+        ok_indices, D3DFMT_INDEX16, quad, 24));
+  CHECK("dipup_count_0_stride_0", IDirect3DDevice9_DrawIndexedPrimitiveUP(dev, D3DPT_TRIANGLELIST, 0, 4, 0,
+        ok_indices, D3DFMT_INDEX16, quad, 0));
+  CHECK("dipup_count_0_format_a8r8g8b8", IDirect3DDevice9_DrawIndexedPrimitiveUP(dev, D3DPT_TRIANGLELIST, 0, 4, 0,
+        ok_indices, D3DFMT_A8R8G8B8, quad, 24));
+  CHECK("count_0_draws_render_nothing", renders_nothing(empty));
+  CHECK("count_0_up_draws_keep_stream_0", bound_stream() == vb ? D3D_OK : E_FAIL);
+  CHECK("count_0_up_draws_keep_indices", bound_indices() == ib ? D3D_OK : E_FAIL);
+  IDirect3DDevice9_SetStreamSource(dev, 0, NULL, 0, 0);
+  CHECK("dp_count_0_no_stream", IDirect3DDevice9_DrawPrimitive(dev, D3DPT_TRIANGLELIST, 0, 0));
+  IDirect3DDevice9_SetStreamSource(dev, 0, vb, 0, 24);
+  IDirect3DDevice9_SetIndices(dev, NULL);
+  CHECK("dip_count_0_no_indices", IDirect3DDevice9_DrawIndexedPrimitive(dev, D3DPT_TRIANGLELIST, 0, 0, 4, 0, 0));
+  IDirect3DDevice9_SetIndices(dev, ib);
+  IDirect3DDevice9_SetFVF(dev, 0);
+  CHECK("dp_count_0_fvf_0", IDirect3DDevice9_DrawPrimitive(dev, D3DPT_TRIANGLELIST, 0, 0));
+  CHECK("dip_count_0_fvf_0", IDirect3DDevice9_DrawIndexedPrimitive(dev, D3DPT_TRIANGLELIST, 0, 0, 4, 0, 0));
+  CHECK("dpup_count_0_fvf_0", IDirect3DDevice9_DrawPrimitiveUP(dev, D3DPT_TRIANGLELIST, 0, quad, 24));
+  CHECK("dipup_count_0_fvf_0", IDirect3DDevice9_DrawIndexedPrimitiveUP(dev, D3DPT_TRIANGLELIST, 0, 4, 0, ok_indices,
+        D3DFMT_INDEX16, quad, 24));
+  /* the FVF: 0, and bits no FVF defines */
+  CHECK("get_fvf_after_set_fvf_0_is_the_previous", fvf_now() == (D3DFVF_XYZ | D3DFVF_NORMAL) ? D3D_OK : E_FAIL);
+  CHECK("dpup_fvf_0", IDirect3DDevice9_DrawPrimitiveUP(dev, D3DPT_TRIANGLESTRIP, 2, quad, 24));
+  CHECK("dipup_fvf_0", IDirect3DDevice9_DrawIndexedPrimitiveUP(dev, D3DPT_TRIANGLELIST, 0, 4, 2, ok_indices,
+        D3DFMT_INDEX16, quad, 24));
+  CHECK("fvf_0_draws_render_the_previous_fvf", renders(quad_image, empty));
+  CHECK("fresh_device_dpup_without_fvf", fresh_device_draw(2, TRUE));
+  CHECK("fresh_device_dpup_count_0_without_fvf", fresh_device_draw(0, TRUE));
+  CHECK("fresh_device_dp_count_0_without_fvf", fresh_device_draw(0, FALSE));
+  IDirect3DDevice9_SetFVF(dev, D3DFVF_XYZ | D3DFVF_NORMAL | 0x8000);
+  CHECK("dpup_fvf_unknown_bit_0x8000", IDirect3DDevice9_DrawPrimitiveUP(dev, D3DPT_TRIANGLESTRIP, 2, quad, 24));
+  CHECK("dpup_fvf_unknown_bit_0x8000_renders", renders(quad_image, empty));
+  IDirect3DDevice9_SetFVF(dev, D3DFVF_XYZ | D3DFVF_NORMAL | 0x80000000);
+  CHECK("dpup_fvf_texformat_bits", IDirect3DDevice9_DrawPrimitiveUP(dev, D3DPT_TRIANGLESTRIP, 2, quad, 24));
+  CHECK("dpup_fvf_texformat_bits_renders", renders(quad_image, empty));
+  IDirect3DDevice9_SetFVF(dev, 0xFFFFFFFFu);
+  CHECK("dpup_fvf_all_bits", IDirect3DDevice9_DrawPrimitiveUP(dev, D3DPT_TRIANGLESTRIP, 2, quad8, 24));
+  image_hash();
+  /* strides: below the FVF size (vertices overlap), and huge */
+  IDirect3DDevice9_SetFVF(dev, D3DFVF_XYZ | D3DFVF_NORMAL);
+  CHECK("dpup_stride_12_renders_as_repacked", (IDirect3DDevice9_DrawPrimitiveUP(dev, D3DPT_TRIANGLESTRIP, 1, quad, 12),
+                                               image_hash() == empty ? E_FAIL : D3D_OK));
+  CHECK("dpup_stride_huge_one_point", IDirect3DDevice9_DrawPrimitiveUP(dev, D3DPT_POINTLIST, 1, quad, 0x7FFFFFFFu));
+  CHECK("dpup_stride_max_one_point", IDirect3DDevice9_DrawPrimitiveUP(dev, D3DPT_POINTLIST, 1, quad, 0xFFFFFFFFu));
+  CHECK("dpup_stride_4096_one_point", IDirect3DDevice9_DrawPrimitiveUP(dev, D3DPT_POINTLIST, 1, quad, 4096));
+  image_hash();
+  IDirect3DDevice9_SetStreamSource(dev, 0, vb, 0, 12);
+  CHECK("dp_stride_12_renders", (IDirect3DDevice9_DrawPrimitive(dev, D3DPT_TRIANGLESTRIP, 0, 1),
+                                 image_hash() == empty ? E_FAIL : D3D_OK));
+  IDirect3DDevice9_SetStreamSource(dev, 0, vb, 0, 0);
+  CHECK("dp_stride_0_triangles_render_nothing", (IDirect3DDevice9_DrawPrimitive(dev, D3DPT_TRIANGLESTRIP, 0, 2),
+                                                 renders_nothing(empty)));
+  IDirect3DDevice9_SetStreamSource(dev, 0, vb, 0, 24);
+  IDirect3DDevice9_EndScene(dev);
+
+  /* --- viewports beyond the target or of size 0, and what draws and clears in them do --- */
+  CHECK("vp_height_0", viewport(0, 0, 64, 0, 0.0f, 1.0f));
+  CHECK("vp_x_at_right_edge_width_0", viewport(64, 0, 0, 64, 0.0f, 1.0f));
+  CHECK("vp_beyond_target_y", viewport(0, 32, 64, 64, 0.0f, 1.0f));
+  CHECK("vp_x_beyond_target", viewport(65, 0, 1, 1, 0.0f, 1.0f));
+  CHECK("vp_huge", viewport(0, 0, 10000, 10000, 0.0f, 1.0f));
+  CHECK("vp_wraps", viewport(0xFFFFFFF0u, 0, 32, 64, 0.0f, 1.0f));
+  IDirect3DDevice9_BeginScene(dev);
+  viewport(0, 0, 0, 64, 0.0f, 1.0f);
+  IDirect3DDevice9_DrawPrimitiveUP(dev, D3DPT_TRIANGLESTRIP, 2, quad, 24);
+  CHECK("vp_width_0_draw_renders_nothing", (viewport(0, 0, 64, 64, 0.0f, 1.0f), renders_nothing(empty)));
+  viewport(0, 0, 0, 64, 0.0f, 1.0f);
+  IDirect3DDevice9_Clear(dev, 0, NULL, D3DCLEAR_TARGET, 0xffffffff, 1.0f, 0);
+  CHECK("vp_width_0_clear_clears_nothing", (viewport(0, 0, 64, 64, 0.0f, 1.0f), renders_nothing(empty)));
+  IDirect3DDevice9_EndScene(dev);
+  viewport(0, 0, 64, 64, 0.0f, 1.0f);
+
+  /* --- Clear with flag bits D3DCLEAR does not define --- */
+  CHECK("clear_flags_unknown_bit", IDirect3DDevice9_Clear(dev, 0, NULL, D3DCLEAR_TARGET | 0x10, 0, 1.0f, 0));
+  CHECK("clear_flags_only_unknown_bits", IDirect3DDevice9_Clear(dev, 0, NULL, 0xFFFFFFF0u, 0, 1.0f, 0));
+  CHECK("clear_flags_all_bits", IDirect3DDevice9_Clear(dev, 0, NULL, 0xFFFFFFFFu, 0, 1.0f, 0));
+
   /* --- NULL pointers, last: Wine dereferences them (Windows' runtime returns D3DERR_INVALIDCALL) --- */
   CHECK("dpup_null_data", IDirect3DDevice9_DrawPrimitiveUP(dev, D3DPT_TRIANGLESTRIP, 2, NULL, 24));
   CHECK("dipup_null_indices", IDirect3DDevice9_DrawIndexedPrimitiveUP(dev, D3DPT_TRIANGLELIST, 0, 4, 2, NULL, D3DFMT_INDEX16, quad, 24));
   CHECK("material_null", IDirect3DDevice9_SetMaterial(dev, NULL));
+  IDirect3DDevice9_BeginScene(dev);
+  CHECK("dpup_count_0_null_data", IDirect3DDevice9_DrawPrimitiveUP(dev, D3DPT_TRIANGLELIST, 0, NULL, 24));
+  CHECK("dipup_count_0_null_data", IDirect3DDevice9_DrawIndexedPrimitiveUP(dev, D3DPT_TRIANGLELIST, 0, 0, 0, NULL,
+        D3DFMT_INDEX16, NULL, 24));
+  IDirect3DDevice9_EndScene(dev);
   IDirect3DVertexBuffer9_Release(vb);
   IDirect3DIndexBuffer9_Release(ib);
   IDirect3DDevice9_Release(dev);
