@@ -4,9 +4,11 @@ It shares with the GL backend only the draw call (shader key, prepared constants
 vertex bytes); the equations, clipping and rasterisation are its own, so a disagreement between the
 two backends exposes a bug in one of them.
 
-A draw takes these steps: ``primitives.assemble`` (the vertex stage, primitive assembly, flat
-shading), ``rasterise.rasterise`` (clipping, viewport, culling, fill mode, coverage, interpolation),
-``pixel.shade`` and ``pixel.alpha_passes`` (the pixel stage), ``output.merge`` (depth, blending, masks).
+A draw takes these steps, a chunk of primitives at a time: ``primitives.primitive_chunks`` (the vertex
+stage, primitive assembly, flat shading), ``rasterise.rasterise`` (clipping, viewport, culling, fill
+mode, coverage, interpolation), ``pixel.shade`` and ``pixel.alpha_passes`` (the pixel stage),
+``output.merge`` (depth, blending, masks), each batch of fragments merged as it comes. ``memory`` refuses
+a target or a draw larger than the memory available, with D3DError(E_OUTOFMEMORY).
 
 Rules followed here and not spelled out elsewhere:
 
@@ -26,10 +28,11 @@ import numpy as np
 
 from ...color import d3dcolor_to_floats
 from ...ffp.drawcall import DrawCall
+from .memory import allocating, reserve
 from .output import Batch, ReferenceTarget, merge, quantize_depth, to_unorm8
 from .pixel import alpha_passes, shade, used_columns, viewport_depth
-from .primitives import assemble
-from .raster import Scissor
+from .primitives import ATTRIBUTES, CLIP_COLUMNS, draws_nothing, primitive_chunks
+from .raster import CHUNK, Scissor
 from .rasterise import Fragments, rasterise
 
 
@@ -62,7 +65,11 @@ class ReferenceBackend:
         return self._next_primitive
 
     def create_target(self, width: int, height: int) -> ReferenceTarget:
-        return ReferenceTarget.create(width, height)
+        what = f"a {width}x{height} reference render target (RGBA8, float64 depth, int64 primitive ids)"
+        nbytes = width * height * ReferenceTarget.BYTES_PER_PIXEL
+        reserve(nbytes, what)
+        with allocating(what, nbytes):
+            return ReferenceTarget.create(width, height)
 
     def clear(
         self,
@@ -86,6 +93,12 @@ class ReferenceBackend:
     def read_color(self, target: ReferenceTarget) -> np.ndarray:
         return target.color.copy()
 
+    def read_bgra_into(self, target: ReferenceTarget, out: np.ndarray) -> None:
+        """The target's pixels as B, G, R, A bytes into ``out`` (no copy of the whole target on the way)."""
+        bgra = out.reshape(target.height, target.width, 4)
+        for channel, source in enumerate((2, 1, 0, 3)):
+            bgra[:, :, channel] = target.color[:, :, source]
+
     def cache_info(self) -> dict[str, int]:
         return {"programs": 0, "hits": 0, "misses": 0, "compilations": 0}
 
@@ -93,14 +106,39 @@ class ReferenceBackend:
         pass
 
     def draw(self, target: ReferenceTarget, call: DrawCall) -> None:
-        primitives = assemble(call)
-        if primitives is None:
+        """Draws ``call`` PRIMITIVES_PER_CHUNK primitives at a time, merging each batch of fragments as it
+        comes: memory stays bounded, and the result is the one-by-one result (merge keeps draw order)."""
+        if draws_nothing(call):
             return
+        what = f"a reference draw of {call.primitive_count} primitives"
+        nbytes = draw_bytes(call, target)
+        reserve(nbytes, what)
         first_id = self._next_primitive
-        self._next_primitive += primitives.indices.shape[0]
+        self._next_primitive += call.primitive_count
         scissor = Scissor.of(call.raster.viewport, target.width, target.height)
-        fragments = rasterise(primitives.vertices, call.raster, scissor, used_columns(call.key))
-        batches = [shaded(call, batch, first_id, target.width) for batch in fragments]
-        kept = [batch for batch in batches if batch is not None]
-        if kept:
-            merge(target, call.raster, *(np.concatenate([batch[i] for batch in kept]) for i in range(4)))
+        if scissor.x1 <= scissor.x0 or scissor.y1 <= scissor.y0:
+            return  # a viewport 0 wide or high: no pixel to draw (and no division by its size)
+        columns = used_columns(call.key)
+        with allocating(what, nbytes):
+            for first, rows in primitive_chunks(call, PRIMITIVES_PER_CHUNK):
+                for fragments in rasterise(rows, call.raster, scissor, columns):
+                    batch = shaded(call, fragments, first_id + first, target.width)
+                    if batch is not None:
+                        merge(target, call.raster, *batch)
+
+
+# Primitives through the vertex stage, clipping and rasterisation at a time (with CHUNK candidate pixels per
+# batch of fragments, this bounds a draw's memory).
+PRIMITIVES_PER_CHUNK = 1 << 14
+# Peak bytes per primitive of a chunk (its rows, clipping's polygons, the vertex stage) and per candidate
+# pixel of a batch (coverage, interpolated attributes, shading, merging), from above: measured with
+# tracemalloc, about 3.5 KB a small unlit triangle and 1.1 KB a candidate pixel lit per pixel.
+BYTES_PER_PRIMITIVE = 8 * (CLIP_COLUMNS + ATTRIBUTES) * 3 * 12
+BYTES_PER_FRAGMENT = 8 * ATTRIBUTES * 8
+
+
+def draw_bytes(call: DrawCall, target: ReferenceTarget) -> int:
+    """The memory ``draw`` takes at most for ``call`` on ``target`` (an estimate from above)."""
+    primitives = min(call.primitive_count, PRIMITIVES_PER_CHUNK)
+    fragments = min(CHUNK, target.width * target.height * max(primitives, 1))
+    return primitives * BYTES_PER_PRIMITIVE + fragments * BYTES_PER_FRAGMENT

@@ -48,6 +48,8 @@ class ReferenceTarget:
     depth: np.ndarray  # (H, W) float64
     primitive: np.ndarray  # (H, W) int64: id of the primitive last written (-1 after a colour clear)
 
+    BYTES_PER_PIXEL = 4 + 8 + 8  # RGBA8 colour, float64 depth, int64 primitive id
+
     @staticmethod
     def create(width: int, height: int) -> ReferenceTarget:
         return ReferenceTarget(

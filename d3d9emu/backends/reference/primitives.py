@@ -6,6 +6,7 @@ first attribute). Clipping and interpolation treat every attribute column alike.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -55,27 +56,31 @@ def vertex_rows(out: VertexOutput) -> np.ndarray:
     return rows
 
 
-def primitive_indices(primitive_type: int, count: int, indices: np.ndarray) -> np.ndarray:
-    """(P, k) vertex indices per primitive, the provoking (flat-shading) vertex first."""
+def primitive_slots(primitive_type: int, first: int, count: int) -> np.ndarray:
+    """(count, k) positions in the draw's vertex (or index) sequence of primitives first .. first + count - 1,
+    the provoking (flat-shading) vertex first."""
+    i = np.arange(first, first + count, dtype=np.int64)
     if primitive_type == D3DPT_POINTLIST:
-        return indices[:count, None]
+        return i[:, None]
     if primitive_type == D3DPT_LINELIST:
-        return indices[: 2 * count].reshape(-1, 2)
+        return np.stack([2 * i, 2 * i + 1], axis=1)
     if primitive_type == D3DPT_LINESTRIP:
-        return np.stack([indices[:count], indices[1 : count + 1]], axis=1)
+        return np.stack([i, i + 1], axis=1)
     if primitive_type == D3DPT_TRIANGLELIST:
-        return indices[: 3 * count].reshape(-1, 3)
-    i = np.arange(count)
+        return np.stack([3 * i, 3 * i + 1, 3 * i + 2], axis=1)
     if primitive_type == D3DPT_TRIANGLESTRIP:
         # D3D9: odd strip triangles are wound the other way; the first vertex of triangle i is vertex i
         # (D3DSHADEMODE reference page: flat strip triangles take vertex i).
         odd = (i % 2).astype(bool)
-        second = np.where(odd, i + 2, i + 1)
-        third = np.where(odd, i + 1, i + 2)
-        return np.stack([indices[i], indices[second], indices[third]], axis=1)
+        return np.stack([i, np.where(odd, i + 2, i + 1), np.where(odd, i + 1, i + 2)], axis=1)
     # D3D9: fan triangle i is (0, i+1, i+2) and flat shading takes vertex i+1; the rotation keeps the
     # winding (D3DSHADEMODE reference page).
-    return np.stack([indices[i + 1], indices[i + 2], np.repeat(indices[0], count)], axis=1)
+    return np.stack([i + 1, i + 2, np.zeros_like(i)], axis=1)
+
+
+def primitive_indices(primitive_type: int, count: int, indices: np.ndarray) -> np.ndarray:
+    """(P, k) vertex indices per primitive, the provoking (flat-shading) vertex first."""
+    return indices[primitive_slots(primitive_type, 0, count)]
 
 
 @dataclass
@@ -87,25 +92,66 @@ class Primitives:
     vertices: np.ndarray  # (P, k, CLIP_COLUMNS + ATTRIBUTES) their rows, flat shading applied
 
 
-def assemble(call: DrawCall) -> Primitives | None:
-    """Runs the vertex stage on ``call`` and groups its vertices into primitives; None if it draws nothing."""
-    needed, _ = vertex_indices(call.primitive_type, call.primitive_count)
-    if call.vertex_count <= 0 or needed <= 0:
-        return None
+def _vertex_stage(call: DrawCall, used: np.ndarray | None = None) -> VertexOutput:
+    """The vertex stage's output for every vertex of ``call``, or for the vertices ``used`` only."""
+    data, stride, count = call.vertices, call.stride, call.vertex_count
+    if used is not None:
+        data, stride, count = _gathered(call, used), call.layout.size, used.size
     # D3D9 accepts NaN and Inf inputs; the guards downstream keep them to their own primitives
     with np.errstate(invalid="ignore", over="ignore"):
-        out = process_vertices(
-            call.key, call.constants, call.layout, call.vertices, call.stride, call.vertex_count
-        )
+        return process_vertices(call.key, call.constants, call.layout, data, stride, count)
+
+
+def _gathered(call: DrawCall, used: np.ndarray) -> np.ndarray:
+    """The bytes of the vertices ``used`` of ``call``, next to each other (missing bytes read as zero)."""
+    size = call.layout.size
+    raw = np.asarray(call.vertices, dtype=np.uint8).reshape(-1)
+    needed = (call.vertex_count - 1) * call.stride + size
+    if raw.size < needed:
+        raw = np.concatenate([raw, np.zeros(needed - raw.size, dtype=np.uint8)])
+    rows = np.lib.stride_tricks.as_strided(raw, (call.vertex_count, size), (call.stride, 1), writeable=False)
+    return np.ascontiguousarray(rows[used]).reshape(-1)
+
+
+def _rows(call: DrawCall, out: VertexOutput, indices: np.ndarray) -> np.ndarray:
+    """(P, k, C) rows of the primitives whose vertices are ``indices`` (P, k) into ``out``."""
+    vertices = vertex_rows(out)[indices]
+    if call.key.flat and indices.shape[1] > 1:
+        # D3D9: flat shading takes colour and specular from the first vertex; the specular alpha
+        # (the fog factor) stays interpolated (D3DSHADEMODE reference page).
+        vertices[:, 1:, FLAT_COLUMNS] = vertices[:, :1, FLAT_COLUMNS]
+    return vertices
+
+
+def draws_nothing(call: DrawCall) -> bool:
+    """Whether ``call`` has no vertex or no primitive to draw."""
+    return call.vertex_count <= 0 or vertex_indices(call.primitive_type, call.primitive_count)[0] <= 0
+
+
+def assemble(call: DrawCall) -> Primitives | None:
+    """Runs the vertex stage on ``call`` and groups its vertices into primitives; None if it draws nothing."""
+    if draws_nothing(call):
+        return None
+    out = _vertex_stage(call)
+    needed, _ = vertex_indices(call.primitive_type, call.primitive_count)
     if call.indices is not None:
         drawn = np.asarray(call.indices[:needed], dtype=np.int64)
     else:
         drawn = np.arange(needed, dtype=np.int64)
     drawn = np.clip(drawn, 0, call.vertex_count - 1)
     indices = primitive_indices(call.primitive_type, call.primitive_count, drawn)
-    vertices = vertex_rows(out)[indices]  # (P, k, C)
-    if call.key.flat and indices.shape[1] > 1:
-        # D3D9: flat shading takes colour and specular from the first vertex; the specular alpha
-        # (the fog factor) stays interpolated (D3DSHADEMODE reference page).
-        vertices[:, 1:, FLAT_COLUMNS] = vertices[:, :1, FLAT_COLUMNS]
-    return Primitives(out, indices, vertices)
+    return Primitives(out, indices, _rows(call, out, indices))
+
+
+def primitive_chunks(call: DrawCall, size: int) -> Iterator[tuple[int, np.ndarray]]:
+    """(index of the first primitive, the (P, k, C) rows ``assemble`` gives them) for the primitives of
+    ``call``, ``size`` at a time; the vertex stage runs on just the vertices each chunk reads, so memory
+    stays bounded however large the draw."""
+    if draws_nothing(call):
+        return
+    for first in range(0, call.primitive_count, size):
+        slots = primitive_slots(call.primitive_type, first, min(size, call.primitive_count - first))
+        named = slots if call.indices is None else call.indices[slots].astype(np.int64)
+        named = np.clip(named, 0, call.vertex_count - 1)
+        used, inverse = np.unique(named.reshape(-1), return_inverse=True)
+        yield first, _rows(call, _vertex_stage(call, used), inverse.reshape(named.shape))

@@ -17,6 +17,7 @@ from ...ffp.drawcall import RasterState
 from .clip import clip_lines, clip_points, clip_triangles
 from .primitives import CLIP_COLUMNS
 from .raster import (
+    CHUNK,
     Scissor,
     front_kept,
     line_fragments,
@@ -151,13 +152,27 @@ def _lines(
     kept = on_screen(sx, sy)
     if not kept.all():
         segments, primitive, sx, sy, z, inv_w = (a[kept] for a in (segments, primitive, sx, sy, z, inv_w))
-    frag = line_fragments(sx, sy, scissor)
-    s, t = frag.segment, frag.t
-    depth = z[s, 0] + t * (z[s, 1] - z[s, 0])
-    q = np.stack([(1.0 - t) * inv_w[s, 0], t * inv_w[s, 1]], axis=1)
-    values = segments[:, :, CLIP_COLUMNS + columns][s]
     n_attributes = segments.shape[2] - CLIP_COLUMNS
-    yield _perspective_correct(primitive[s], frag.x, frag.y, depth, q, values, columns, n_attributes)
+    for group in _segment_groups(sx, sy):
+        frag = line_fragments(sx[group], sy[group], scissor)
+        s, t = frag.segment + group.start, frag.t
+        depth = z[s, 0] + t * (z[s, 1] - z[s, 0])
+        q = np.stack([(1.0 - t) * inv_w[s, 0], t * inv_w[s, 1]], axis=1)
+        values = segments[:, :, CLIP_COLUMNS + columns][s]
+        yield _perspective_correct(primitive[s], frag.x, frag.y, depth, q, values, columns, n_attributes)
+
+
+def _segment_groups(sx: np.ndarray, sy: np.ndarray) -> Iterator[slice]:
+    """Consecutive (S, 2) screen segments in groups of about CHUNK pixels (a long one alone), so that the
+    fragments of a batch stay bounded like a triangle batch's."""
+    pixels = np.maximum(np.abs(sx[:, 1] - sx[:, 0]), np.abs(sy[:, 1] - sy[:, 0])) + 2.0
+    ends = np.cumsum(pixels)
+    start = 0
+    while start < sx.shape[0]:
+        base = ends[start - 1] if start else 0.0
+        stop = max(int(np.searchsorted(ends, base + CHUNK, side="right")), start + 1)
+        yield slice(start, stop)
+        start = stop
 
 
 def on_screen(sx: np.ndarray, sy: np.ndarray) -> np.ndarray:
