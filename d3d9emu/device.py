@@ -77,6 +77,7 @@ from .constants import (
     D3DZB_FALSE,
     D3DZB_TRUE,
     E_INVALIDARG,
+    E_OUTOFMEMORY,
     HRESULT,
 )
 from .d3dx.math import matrix_from_array
@@ -85,7 +86,7 @@ from .errors import D3DError
 from .ffp.constants import ConstantsCache
 from .ffp.drawcall import Backend, DrawCall, RasterState, vertex_indices
 from .ffp.key import ShaderKey, shader_key
-from .fvf import PositionKind, decode_fvf, fvf_is_valid
+from .fvf import PositionKind, VertexLayout, decode_fvf, fvf_is_valid
 from .interface import CallFailure, D3DObject, as_hresult, d3d_method, fail, name_failure
 from .resources import (
     IDirect3DIndexBuffer9,
@@ -151,6 +152,8 @@ class EmulatorWarning(UserWarning):
 MAX_TARGET_SIZE = 16384
 # Larger buffers are refused before any memory is taken (Wine fails 0xFFFFFFF0 bytes the same way).
 MAX_BUFFER_LENGTH = 0x7FFFFFFF
+# The widest vertex stride every backend binds (OpenGL 4.4's minimum GL_MAX_VERTEX_ATTRIB_STRIDE).
+MAX_BOUND_STRIDE = 2048
 
 
 def _buffer_length_and_pool(Length: Any, Pool: Any) -> tuple[int, int]:
@@ -201,6 +204,19 @@ def _clear_rects(pRects: Any, count: int) -> list[tuple[int, int, int, int]]:
     else:
         raise fail(f"pRects must be a D3DRECT, 4 integers or a list of them, got {type(pRects).__name__}")
     return [_clear_rect(f"pRects[{i}]", item) for i, item in enumerate(items)]
+
+
+def _packed_vertices(vertices: np.ndarray, stride: int, count: int, size: int) -> np.ndarray:
+    """The ``count`` vertices of ``size`` bytes that lie every ``stride`` bytes of ``vertices``, copied next
+    to each other (the caller checked that the bytes exist)."""
+    if count * size > MAX_BUFFER_LENGTH:
+        raise fail(
+            f"the vertices take {count} x {size} = {count * size} bytes; a draw may take at most "
+            f"{MAX_BUFFER_LENGTH}",
+            D3DERR_OUTOFVIDEOMEMORY,
+        )
+    rows = np.lib.stride_tricks.as_strided(vertices, (count, size), (stride, 1), writeable=False)
+    return np.ascontiguousarray(rows).reshape(-1)
 
 
 class _BackendSeam:
@@ -455,11 +471,15 @@ class IDirect3DDevice9(D3DObject):
         of_type("pViewport", pViewport, D3DVIEWPORT9)
         vp = pViewport
         width, height = self._state.width, self._state.height
+        # D3D9: D3DERR_INVALIDCALL "if pViewport describes a region that cannot exist within the render
+        # target surface" (SetViewport reference page; Wine accepts: vp_beyond_target). An empty region, 0
+        # wide or high, exists within it: accepted, and draws and clears nothing (vp_width_0, vp_height_0,
+        # vp_width_0_draw_renders_nothing, vp_width_0_clear_clears_nothing).
         if (
             vp.X < 0
             or vp.Y < 0
-            or vp.Width <= 0
-            or vp.Height <= 0
+            or vp.Width < 0
+            or vp.Height < 0
             or vp.X + vp.Width > width
             or vp.Y + vp.Height > height
         ):
@@ -691,8 +711,8 @@ class IDirect3DDevice9(D3DObject):
         height = dword("Height", Height)
         fmt = dword("Format", Format)
         pool = dword("Pool", Pool)
-        if width == 0 or height == 0 or width > 16384 or height > 16384:
-            raise fail(f"size {width}x{height} must be 1..16384 on each side")
+        if width == 0 or height == 0 or width > MAX_TARGET_SIZE or height > MAX_TARGET_SIZE:
+            raise fail(f"size {width}x{height} must be 1..{MAX_TARGET_SIZE} on each side")
         if fmt not in (D3DFMT_X8R8G8B8, D3DFMT_A8R8G8B8):
             raise fail(
                 f"Format {fmt} is not D3DFMT_X8R8G8B8 (22) or D3DFMT_A8R8G8B8 (21)",
@@ -700,7 +720,12 @@ class IDirect3DDevice9(D3DObject):
             )
         if pool == D3DPOOL_MANAGED or pool > D3DPOOL_SCRATCH:
             raise fail(f"Pool {pool} must be DEFAULT, SYSTEMMEM or SCRATCH")
-        return IDirect3DSurface9(self, self._seam, width, height, fmt, pool)
+        try:
+            return IDirect3DSurface9(self, self._seam, width, height, fmt, pool)
+        except MemoryError:
+            # Host memory exhausted: E_OUTOFMEMORY naming the size, as for the reference backend's targets.
+            needed = width * height * 4
+            raise fail(f"a {width}x{height} surface needs {needed} bytes", E_OUTOFMEMORY) from None
 
     @d3d_method
     def GetRenderTargetData(
@@ -735,14 +760,23 @@ class IDirect3DDevice9(D3DObject):
         return self._d3d
 
     # --- drawing --------------------------------------------------------------------------------
-    def _check_draw(self, PrimitiveType: Any, PrimitiveCount: Any) -> tuple[int, int, int]:
+    def _check_draw(self, PrimitiveType: Any, PrimitiveCount: Any) -> tuple[int, int]:
+        """PrimitiveType and PrimitiveCount of a draw inside a scene, as given."""
         self.check_alive()
         if not self._in_scene:
             raise fail("drawing outside BeginScene/EndScene")
-        primitive_type = dword("PrimitiveType", PrimitiveType)
-        count = dword("PrimitiveCount", PrimitiveCount)
+        return dword("PrimitiveType", PrimitiveType), dword("PrimitiveCount", PrimitiveCount)
+
+    def _layout(self) -> VertexLayout:
+        """The layout of the FVF set; a draw without one is D3DERR_INVALIDCALL."""
+        # D3D9: a device that never had an FVF rejects draws of one or more primitives (dp_fvf_0,
+        # fresh_device_dpup_without_fvf) and DrawPrimitive even of none (fresh_device_dp_count_0_without_fvf).
         if self._state.fvf == 0:
             raise fail("no FVF is set (SetFVF)")
+        return decode_fvf(self._state.fvf)
+
+    def _primitives(self, primitive_type: int, count: int) -> tuple[int, int]:
+        """(primitives drawn, vertices they read) of ``count`` primitives of ``primitive_type``."""
         if primitive_type not in D3DPRIMITIVETYPE._value2member_map_:
             # D3D9: a PrimitiveType outside 1..6 draws nothing and returns D3D_OK (oracle scene
             # validation).
@@ -752,9 +786,8 @@ class IDirect3DDevice9(D3DObject):
                 "D3D9 draws nothing and returns D3D_OK",
                 stacklevel=5,
             )
-            return primitive_type, 0, 0
-        needed, _ = vertex_indices(primitive_type, count)
-        return primitive_type, count, needed
+            return 0, 0
+        return count, vertex_indices(primitive_type, count)[0]
 
     def _prepare(self) -> Prepared:
         """The key, constants and raster state of a draw now; each recomputed only when its inputs changed."""
@@ -790,6 +823,15 @@ class IDirect3DDevice9(D3DObject):
         if count == 0 or layout.position_kind is PositionKind.NONE:
             # D3D9: an FVF without a position draws nothing (oracle scene odd_fvf_draws).
             return
+        if self._state.viewport.Width == 0 or self._state.viewport.Height == 0:
+            # D3D9: nor does a viewport 0 wide or high (vp_width_0_draw_renders_nothing); the backends never
+            # see one (its pixel size would divide by 0).
+            return
+        if stride < layout.size or stride > MAX_BOUND_STRIDE:
+            # Overlapping vertices (stride below the FVF's size, 0 included) and strides wider than a
+            # backend binds reach the backend as whole vertices side by side; they read the same bytes.
+            vertices, stride = _packed_vertices(vertices, stride, vertex_count, layout.size), layout.size
+            source, source_offset = None, 0
         prepared = self._prepare()
         call = DrawCall(
             prepared.key,
@@ -813,13 +855,15 @@ class IDirect3DDevice9(D3DObject):
             observer.on_draw(call)
 
     def _stream_vertices(self, first_vertex: int, vertex_count: int) -> tuple[Any, np.ndarray, int, int]:
+        """(buffer, its bytes from ``first_vertex``, stride, byte offset) of stream 0, whose buffer must hold
+        ``vertex_count`` vertices from ``first_vertex``."""
         buffer, offset, stride = self._stream
         if buffer is None:
             raise fail("no vertex buffer is bound to stream 0 (SetStreamSource)")
         buffer.check_alive()
         layout = decode_fvf(self._state.fvf)
-        if stride < layout.size:
-            raise fail(f"stream 0's stride {stride} is smaller than the FVF's {layout.size} bytes")
+        # D3D9: a stride below the FVF's size, 0 included, reads overlapping vertices and draws
+        # (dp_stride_12_renders, dp_stride_0_triangles_render_nothing); only the bytes read must exist.
         start = offset + first_vertex * stride
         end = start + max(vertex_count - 1, 0) * stride + layout.size
         if first_vertex < 0 or end > buffer.data.nbytes:
@@ -832,8 +876,14 @@ class IDirect3DDevice9(D3DObject):
     @d3d_method
     def DrawPrimitive(self, PrimitiveType: int, StartVertex: int, PrimitiveCount: int) -> HRESULT:
         """HRESULT DrawPrimitive(D3DPRIMITIVETYPE PrimitiveType, UINT StartVertex, UINT PrimitiveCount)"""
-        primitive_type, count, needed = self._check_draw(PrimitiveType, PrimitiveCount)
+        primitive_type, given = self._check_draw(PrimitiveType, PrimitiveCount)
         start = dword("StartVertex", StartVertex)
+        self._layout()
+        if given == 0:
+            # D3D9: no primitive reads nothing: D3D_OK whatever stream 0 holds (dp_count_0,
+            # dp_count_0_start_beyond_vb, dp_count_0_no_stream).
+            return D3D_OK
+        count, needed = self._primitives(primitive_type, given)
         buffer, vertices, stride, offset = self._stream_vertices(start, needed)
         self._submit(primitive_type, count, vertices, stride, needed, None, buffer, offset)
         return D3D_OK
@@ -850,14 +900,21 @@ class IDirect3DDevice9(D3DObject):
     ) -> HRESULT:
         """HRESULT DrawIndexedPrimitive(D3DPRIMITIVETYPE PrimitiveType, INT BaseVertexIndex,
         UINT MinVertexIndex, UINT NumVertices, UINT startIndex, UINT primCount)"""
-        primitive_type, count, needed = self._check_draw(PrimitiveType, primCount)
+        primitive_type, given = self._check_draw(PrimitiveType, primCount)
         base = int32("BaseVertexIndex", BaseVertexIndex)
-        min_index = dword("MinVertexIndex", MinVertexIndex)
-        num_vertices = dword("NumVertices", NumVertices)
+        dword("MinVertexIndex", MinVertexIndex)
+        dword("NumVertices", NumVertices)
         start_index = dword("startIndex", startIndex)
+        self._layout()
         if self._indices is None:
+            # D3D9: even of no primitive (dip_no_indices, dip_count_0_no_indices).
             raise fail("no index buffer is set (SetIndices)")
         self._indices.check_alive()
+        if given == 0:
+            # D3D9: no primitive reads nothing (dip_count_0, dip_count_0_numvertices_0,
+            # dip_count_0_start_beyond_ib, dip_count_0_base_beyond_vb).
+            return D3D_OK
+        count, needed = self._primitives(primitive_type, given)
         all_indices = self._indices.indices()
         if start_index + needed > all_indices.size:
             raise fail(
@@ -867,46 +924,65 @@ class IDirect3DDevice9(D3DObject):
         if count == 0:
             return D3D_OK
         lowest, highest = self._indices.index_range(start_index, needed)
-        # D3D9: Wine draws indices outside MinVertexIndex .. MinVertexIndex + NumVertices - 1 (scene
-        # validation_probe, dip_index_beyond_numvertices); software vertex processing only processes
-        # that range, so such indices read unprocessed vertices: rejected, as DrawIndexedPrimitiveUP does.
-        if lowest < min_index or highest >= min_index + num_vertices:
-            raise fail(
-                f"indices {lowest}..{highest} lie outside MinVertexIndex {min_index} .. MinVertexIndex + "
-                f"NumVertices - 1 = {min_index + num_vertices - 1}",
-            )
+        # D3D9: MinVertexIndex and NumVertices only describe the range; an index outside it draws the
+        # vertex it names (dip_numvertices_0_renders, dip_min_index_2_renders, dip_numvertices_beyond_vb),
+        # and BaseVertexIndex may be negative while base + index >= 0 (dip_base_negative_in_range,
+        # dip_base_negative_renders_as_base_0). The vertices named must lie in the buffer.
         if base + lowest < 0:
-            raise fail(f"BaseVertexIndex {base} + index {lowest} is negative")
-        buffer, vertices, stride, offset = self._stream_vertices(
-            base, max(highest + 1, min_index + num_vertices)
-        )
-        self._submit(
-            primitive_type,
-            count,
-            vertices,
-            stride,
-            highest + 1,
-            indices,
-            buffer,
-            offset,
-            self._indices,
-            start_index,
-        )
+            raise fail(f"BaseVertexIndex {base} + index {lowest} is negative: before the vertex buffer")
+        if base >= 0:
+            buffer, vertices, stride, offset = self._stream_vertices(base, highest + 1)
+            self._submit(
+                primitive_type,
+                count,
+                vertices,
+                stride,
+                highest + 1,
+                indices,
+                buffer,
+                offset,
+                self._indices,
+                start_index,
+            )
+            return D3D_OK
+        # The draw's vertex 0 lies before the buffer: it starts at its lowest vertex, the indices follow.
+        buffer, vertices, stride, offset = self._stream_vertices(base + lowest, highest - lowest + 1)
+        rebased = indices.astype(np.int64) - lowest
+        self._submit(primitive_type, count, vertices, stride, highest - lowest + 1, rebased, buffer, offset)
         return D3D_OK
 
-    def _up_vertices(self, data: Any, stride_value: Any, vertex_count: int) -> tuple[np.ndarray, int]:
-        stride = dword("VertexStreamZeroStride", stride_value)
-        layout = decode_fvf(self._state.fvf)
-        if stride == 0 or stride < layout.size:
-            raise fail(f"VertexStreamZeroStride {stride} is smaller than the FVF's {layout.size} bytes")
+    def _up_stride(self, value: Any) -> int:
+        stride = dword("VertexStreamZeroStride", value)
+        # D3D9: "This value may not be 0" (DrawPrimitiveUP and DrawIndexedPrimitiveUP reference pages);
+        # checked before anything else (dpup_stride_0, dpup_count_0_stride_0, dipup_count_0_stride_0).
+        if stride == 0:
+            raise fail("VertexStreamZeroStride 0 is not allowed")
+        return stride
+
+    def _up_vertices(
+        self, data: Any, stride: int, copied: int, read: int, layout: VertexLayout
+    ) -> np.ndarray:
+        """pVertexStreamZeroData, of which D3D9 copies ``copied`` vertices and the draw reads ``read``."""
         vertices = memory("pVertexStreamZeroData", data)
-        needed_bytes = max(vertex_count - 1, 0) * stride + layout.size
+        # D3D9 copies the vertices into a buffer of copied * stride bytes first: beyond what a buffer may
+        # hold that is D3DERR_OUTOFVIDEOMEMORY (dpup_stride_max_one_point; CreateVertexBuffer's limit).
+        if copied * stride > MAX_BUFFER_LENGTH:
+            raise fail(
+                f"the vertices take {copied} x VertexStreamZeroStride {stride} = {copied * stride} bytes; "
+                f"a draw may take at most {MAX_BUFFER_LENGTH}",
+                D3DERR_OUTOFVIDEOMEMORY,
+            )
+        if layout.position_kind is PositionKind.NONE:
+            # D3D9: an FVF without a position draws nothing (oracle scene odd_fvf_draws): no vertex is read,
+            # however large the FVF's vertex (dpup_fvf_all_bits).
+            read = 0
+        needed_bytes = (read - 1) * stride + layout.size if read else 0
         if vertices.nbytes < needed_bytes:
             raise fail(
-                f"pVertexStreamZeroData holds {vertices.nbytes} bytes; {vertex_count} vertices "
+                f"pVertexStreamZeroData holds {vertices.nbytes} bytes; {read} vertices "
                 f"of stride {stride} need {needed_bytes}",
             )
-        return vertices, stride
+        return vertices
 
     def _after_up(self) -> None:
         # D3D9: the *UP draws leave stream 0 and the index buffer unset (DrawPrimitiveUP reference page).
@@ -919,8 +995,16 @@ class IDirect3DDevice9(D3DObject):
     ) -> HRESULT:
         """HRESULT DrawPrimitiveUP(D3DPRIMITIVETYPE PrimitiveType, UINT PrimitiveCount,
         const void *pVertexStreamZeroData, UINT VertexStreamZeroStride)"""
-        primitive_type, count, needed = self._check_draw(PrimitiveType, PrimitiveCount)
-        vertices, stride = self._up_vertices(pVertexStreamZeroData, VertexStreamZeroStride, needed)
+        primitive_type, given = self._check_draw(PrimitiveType, PrimitiveCount)
+        stride = self._up_stride(VertexStreamZeroStride)
+        if given == 0:
+            # D3D9: no primitive reads no data, needs no FVF and leaves stream 0 and the indices bound
+            # (dpup_count_0, dpup_count_0_null_data, fresh_device_dpup_count_0_without_fvf,
+            # count_0_up_draws_keep_stream_0).
+            return D3D_OK
+        layout = self._layout()
+        count, needed = self._primitives(primitive_type, given)
+        vertices = self._up_vertices(pVertexStreamZeroData, stride, needed, needed, layout)
         self._submit(primitive_type, count, vertices, stride, needed, None)
         self._after_up()
         return D3D_OK
@@ -940,10 +1024,17 @@ class IDirect3DDevice9(D3DObject):
         """HRESULT DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE PrimitiveType, UINT MinVertexIndex,
         UINT NumVertices, UINT PrimitiveCount, const void *pIndexData, D3DFORMAT IndexDataFormat,
         const void *pVertexStreamZeroData, UINT VertexStreamZeroStride)"""
-        primitive_type, count, needed = self._check_draw(PrimitiveType, PrimitiveCount)
+        primitive_type, given = self._check_draw(PrimitiveType, PrimitiveCount)
         min_index = dword("MinVertexIndex", MinVertexIndex)
         num_vertices = dword("NumVertices", NumVertices)
         fmt = dword("IndexDataFormat", IndexDataFormat)
+        stride = self._up_stride(VertexStreamZeroStride)
+        if given == 0:
+            # D3D9: as DrawPrimitiveUP (dipup_count_0, dipup_count_0_numvertices_0,
+            # dipup_count_0_format_a8r8g8b8, dipup_count_0_null_data, count_0_up_draws_keep_indices).
+            return D3D_OK
+        layout = self._layout()
+        count, needed = self._primitives(primitive_type, given)
         if fmt not in (D3DFMT_INDEX16, D3DFMT_INDEX32):
             raise fail(f"IndexDataFormat {fmt} is not D3DFMT_INDEX16 (101) or D3DFMT_INDEX32 (102)")
         index_bytes = memory("pIndexData", pIndexData)
@@ -954,16 +1045,14 @@ class IDirect3DDevice9(D3DObject):
                 f"{count} primitives need {needed}",
             )
         indices = index_bytes[: needed * dtype.itemsize].view(dtype)
-        highest = int(indices.max()) if indices.size else 0
-        if indices.size and (highest >= min_index + num_vertices or int(indices.min()) < min_index):
-            raise fail(
-                f"index {highest} lies outside MinVertexIndex {min_index} .. "
-                f"MinVertexIndex + NumVertices - 1 = {min_index + num_vertices - 1}",
-            )
-        vertices, stride = self._up_vertices(
-            pVertexStreamZeroData, VertexStreamZeroStride, min_index + num_vertices
-        )
-        self._submit(primitive_type, count, vertices, stride, min_index + num_vertices, indices)
+        # D3D9 copies the vertices MinVertexIndex .. MinVertexIndex + NumVertices - 1; an index outside
+        # them is still drawn (dipup_index_beyond_numvertices_in_data), from memory D3D9 did not copy (the
+        # oracle draws stale data: dipup_index_beyond_numvertices_renders). d3d9emu draws the vertex the
+        # index names, which pVertexStreamZeroData must hold.
+        declared = min_index + num_vertices
+        vertex_count = max(declared, int(indices.max()) + 1 if indices.size else 0)
+        vertices = self._up_vertices(pVertexStreamZeroData, stride, declared, vertex_count, layout)
+        self._submit(primitive_type, count, vertices, stride, vertex_count, indices)
         self._after_up()
         return D3D_OK
 

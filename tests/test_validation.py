@@ -4,10 +4,13 @@
 What real D3D9 does with each input was measured on the oracle (Wine's d3d9) with
 tests/golden/validation_probe.c; its HRESULTs are tests/golden/validation_probe.hr, which each test reads
 so that its docstring stays true. Wine validates less than Windows' runtime. Where it returns D3D_OK for
-a call that has no defined result (reading or writing past a buffer, indices outside the declared
-range) d3d9emu rejects the call, because it cannot reproduce undefined memory accesses and the issue
-asks for a clear error; each such case says so. Type errors have no C counterpart (the compiler catches
-them), and using a released object is a use-after-free in C, which the probe cannot run.
+a call that has no defined result (reading or writing past a buffer) d3d9emu rejects the call, because it
+cannot reproduce undefined memory accesses and the issue asks for a clear error; each such case says so.
+Where Windows is not known to reject what Wine accepts (a negative BaseVertexIndex, indices outside
+MinVertexIndex .. MinVertexIndex + NumVertices - 1, strides below the FVF's size, viewports 0 wide,
+zero-primitive draws), d3d9emu accepts it and draws what the oracle draws, on both backends. Type errors
+have no C counterpart (the compiler catches them), and using a released object is a use-after-free in C,
+which the probe cannot run.
 """
 
 from __future__ import annotations
@@ -24,7 +27,10 @@ from d3d9emu import (
     D3D_OK,
     D3D_SDK_VERSION,
     D3DADAPTER_DEFAULT,
+    D3DCLEAR_TARGET,
+    D3DCLEAR_ZBUFFER,
     D3DCREATE_SOFTWARE_VERTEXPROCESSING,
+    D3DCULL_NONE,
     D3DDEVTYPE_HAL,
     D3DERR_INVALIDCALL,
     D3DERR_OUTOFVIDEOMEMORY,
@@ -38,10 +44,15 @@ from d3d9emu import (
     D3DPOOL_MANAGED,
     D3DPOOL_SYSTEMMEM,
     D3DPRESENT_PARAMETERS,
+    D3DPT_POINTLIST,
     D3DPT_TRIANGLELIST,
     D3DPT_TRIANGLESTRIP,
+    D3DRS_CULLMODE,
+    D3DRS_LIGHTING,
     D3DVIEWPORT9,
+    E_FAIL,
     E_INVALIDARG,
+    FALSE,
     D3DError,
     Direct3DCreate9,
 )
@@ -70,8 +81,8 @@ def oracle(check: str) -> int:
 class Scene:
     """The probe's setup: a 96-byte XYZ|NORMAL quad buffer and 6 indices, both bound, inside a scene."""
 
-    def __init__(self, errors: str = "raise") -> None:
-        self.device = make_device(errors=errors, backend="reference")
+    def __init__(self, errors: str = "raise", backend: str = "reference") -> None:
+        self.device = make_device(errors=errors, backend=backend)
         self.vb = self.device.CreateVertexBuffer(96, 0, XYZ_NORMAL, D3DPOOL_MANAGED, None)
         self.vb.Lock(0, 0, 0).view(np.uint8)[:] = QUAD.view(np.uint8).reshape(-1)
         self.vb.Unlock()
@@ -97,6 +108,36 @@ class Scene:
 
 
 Call = Callable[[Scene], Any]
+BACKENDS = ["gl", "reference"]
+
+
+def drawing_scene(backend: str) -> Scene:
+    """The probe's drawing setup (its issue-10 block): lighting off and no culling, so the quad is white."""
+    scene = Scene(backend=backend)
+    scene.device.SetRenderState(D3DRS_LIGHTING, FALSE)
+    scene.device.SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE)
+    return scene
+
+
+def image(scene: Scene) -> np.ndarray:
+    return scene.device.GetRenderTarget(0).to_array()
+
+
+def drawn(scene: Scene, draw: Call) -> np.ndarray:
+    """The image ``draw`` leaves on a black target (D3D_OK asserted), the target cleared again after."""
+    device = scene.device
+    device.Clear(0, None, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0xFF000000, 1.0, 0)
+    assert draw(scene) == D3D_OK
+    result = image(scene)
+    device.Clear(0, None, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0xFF000000, 1.0, 0)
+    return result
+
+
+def quad_image(scene: Scene) -> np.ndarray:
+    """The reference image of the probe: the quad drawn from the buffers with BaseVertexIndex 0."""
+    image = drawn(scene, lambda s: s.device.DrawIndexedPrimitive(TRIANGLELIST, 0, 0, 4, 0, 2))
+    assert image[:, :, :3].any()
+    return image
 
 
 def assert_rejected(
@@ -268,14 +309,14 @@ def test_draw_indexed_primitive_beyond_the_index_buffer_is_rejected() -> None:
 
 
 def test_draw_indexed_primitive_vertices_beyond_the_vertex_buffer_are_rejected() -> None:
-    """NumVertices or BaseVertexIndex reaching past the vertex buffer, or a negative BaseVertexIndex +
-    index: Wine returns D3D_OK (dip_numvertices_beyond_vb, dip_base_beyond_vb, dip_base_negative);
-    undefined, rejected."""
+    """BaseVertexIndex + index past the vertex buffer's end or before its start: Wine returns D3D_OK and
+    reads memory that is not the buffer (dip_base_beyond_vb, dip_base_negative: base -1 + index 0);
+    undefined, rejected. NumVertices past the end reads nothing the indices do not name
+    (dip_numvertices_beyond_vb): accepted, test_indices_outside_the_declared_range_are_drawn."""
     for check in ("dip_numvertices_beyond_vb", "dip_base_beyond_vb", "dip_base_negative"):
         assert oracle(check) == D3D_OK, check
-    assert_rejected(lambda s: s.device.DrawIndexedPrimitive(TRIANGLELIST, 0, 0, 40, 0, 2), "vertex buffer")
     assert_rejected(lambda s: s.device.DrawIndexedPrimitive(TRIANGLELIST, 10, 0, 4, 0, 2), "vertex buffer")
-    assert_rejected(lambda s: s.device.DrawIndexedPrimitive(TRIANGLELIST, -1, 1, 3, 0, 2), "MinVertexIndex")
+    assert_rejected(lambda s: s.device.DrawIndexedPrimitive(TRIANGLELIST, -1, 1, 3, 0, 2), "BaseVertexIndex")
 
 
 def test_up_draws_with_too_little_data_are_rejected() -> None:
@@ -305,6 +346,89 @@ def test_primitive_count_0_draws_nothing() -> None:
     assert scene.snapshot() == before
 
 
+# --- zero primitives ------------------------------------------------------------------------------
+ZERO_PRIMITIVE_DRAWS: list[tuple[str, Call]] = [
+    ("dp_count_0", lambda s: s.device.DrawPrimitive(TRIANGLELIST, 0, 0)),
+    ("dp_count_0_start_beyond_vb", lambda s: s.device.DrawPrimitive(TRIANGLELIST, 1000, 0)),
+    ("dip_count_0", lambda s: s.device.DrawIndexedPrimitive(TRIANGLELIST, 0, 0, 4, 0, 0)),
+    ("dip_count_0_numvertices_0", lambda s: s.device.DrawIndexedPrimitive(TRIANGLELIST, 0, 0, 0, 0, 0)),
+    ("dip_count_0_start_beyond_ib", lambda s: s.device.DrawIndexedPrimitive(TRIANGLELIST, 0, 0, 4, 100, 0)),
+    ("dip_count_0_base_beyond_vb", lambda s: s.device.DrawIndexedPrimitive(TRIANGLELIST, 1000, 0, 4, 0, 0)),
+    ("dpup_count_0", lambda s: s.device.DrawPrimitiveUP(TRIANGLESTRIP, 0, QUAD, 24)),
+    ("dpup_count_0_null_data", lambda s: s.device.DrawPrimitiveUP(TRIANGLELIST, 0, None, 24)),
+    ("dpup_count_0_null_data", lambda s: s.device.DrawPrimitiveUP(TRIANGLELIST, 0, b"", 12)),
+    (
+        "dipup_count_0",
+        lambda s: s.device.DrawIndexedPrimitiveUP(TRIANGLELIST, 0, 4, 0, INDICES, D3DFMT_INDEX16, QUAD, 24),
+    ),
+    (
+        "dipup_count_0_numvertices_0",
+        lambda s: s.device.DrawIndexedPrimitiveUP(TRIANGLELIST, 0, 0, 0, INDICES, D3DFMT_INDEX16, QUAD, 24),
+    ),
+    (
+        "dipup_count_0_format_a8r8g8b8",
+        lambda s: s.device.DrawIndexedPrimitiveUP(TRIANGLELIST, 0, 4, 0, INDICES, D3DFMT_A8R8G8B8, QUAD, 24),
+    ),
+    (
+        "dipup_count_0_null_data",
+        lambda s: s.device.DrawIndexedPrimitiveUP(TRIANGLELIST, 0, 0, 0, None, D3DFMT_INDEX16, None, 24),
+    ),
+]
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+@pytest.mark.parametrize(
+    ("check", "draw"), ZERO_PRIMITIVE_DRAWS, ids=[f"{c}-{i}" for i, (c, _) in enumerate(ZERO_PRIMITIVE_DRAWS)]
+)
+def test_zero_primitive_draws_succeed_and_change_nothing(check: str, draw: Call, backend: str) -> None:
+    """Every Draw* of 0 primitives returns D3D_OK on the oracle whatever the data, the ranges and the index
+    format (the checks named), reads no data and leaves stream 0 and the index buffer bound
+    (count_0_up_draws_keep_stream_0, count_0_up_draws_keep_indices, count_0_draws_render_nothing); so
+    does d3d9emu: "0 vertices of stride 12 need 12 bytes" no more (issue 10, item 9)."""
+    assert oracle(check) == D3D_OK
+    kept = ("count_0_up_draws_keep_stream_0", "count_0_up_draws_keep_indices", "count_0_draws_render_nothing")
+    assert all(oracle(check) == D3D_OK for check in kept)
+    scene = Scene(backend=backend)
+    before = scene.snapshot()
+    assert draw(scene) == D3D_OK
+    assert scene.snapshot() == before
+    assert scene.device.GetStreamSource(0)[0] is scene.vb and scene.device.GetIndices() is scene.ib
+
+
+def test_zero_primitive_draws_keep_the_checks_d3d9_makes_first() -> None:
+    """What the oracle rejects even for 0 primitives: a stride of 0 for the *UP draws (dpup_count_0_stride_0,
+    dipup_count_0_stride_0; documented: "This value may not be 0"), DrawIndexedPrimitive without an index
+    buffer (dip_count_0_no_indices) and DrawPrimitive on a device that never had an FVF
+    (fresh_device_dp_count_0_without_fvf); DrawPrimitiveUP of none needs no FVF
+    (fresh_device_dpup_count_0_without_fvf), DrawPrimitive of none no stream (dp_count_0_no_stream)."""
+    for check in ("dpup_count_0_stride_0", "dipup_count_0_stride_0", "dip_count_0_no_indices"):
+        assert oracle(check) == D3DERR_INVALIDCALL, check
+    assert oracle("fresh_device_dp_count_0_without_fvf") == D3DERR_INVALIDCALL
+    assert oracle("fresh_device_dpup_count_0_without_fvf") == D3D_OK
+    assert oracle("dp_count_0_no_stream") == D3D_OK
+    assert_rejected(lambda s: s.device.DrawPrimitiveUP(TRIANGLELIST, 0, QUAD, 0), "VertexStreamZeroStride 0")
+    assert_rejected(
+        lambda s: s.device.DrawIndexedPrimitiveUP(TRIANGLELIST, 0, 4, 0, INDICES, D3DFMT_INDEX16, QUAD, 0),
+        "VertexStreamZeroStride 0",
+    )
+    assert_rejected(
+        lambda s: s.device.DrawIndexedPrimitive(TRIANGLELIST, 0, 0, 4, 0, 0),
+        "SetIndices",
+        setup=lambda s: s.device.SetIndices(None),
+    )
+    assert_rejected(
+        lambda s: s.device.DrawPrimitive(TRIANGLELIST, 0, 0), "no FVF", setup=lambda s: s.device.SetFVF(0)
+    )
+    scene = Scene()
+    scene.device.SetFVF(0)
+    scene.device.SetStreamSource(0, None, 0, 0)
+    before = scene.snapshot()
+    assert scene.device.DrawPrimitiveUP(TRIANGLELIST, 0, QUAD, 24) == D3D_OK
+    assert scene.snapshot() == before
+    scene.device.SetFVF(XYZ_NORMAL)
+    assert scene.device.DrawPrimitive(TRIANGLELIST, 0, 0) == D3D_OK
+
+
 # --- strides --------------------------------------------------------------------------------------
 def test_up_stride_0_is_rejected() -> None:
     """VertexStreamZeroStride 0: D3DERR_INVALIDCALL on the oracle (dpup_stride_0, dipup_stride_0);
@@ -317,37 +441,55 @@ def test_up_stride_0_is_rejected() -> None:
     )
 
 
-def test_stride_smaller_than_the_fvf_is_rejected() -> None:
-    """A stride of 12 for a 24-byte FVF: Wine returns D3D_OK and reads overlapping vertices
-    (dpup_stride_below_fvf, dp_stride_below_fvf). The issue counts it as bad input (no program means
-    vertices that overlap their neighbours): rejected, naming the stride."""
-    assert oracle("dpup_stride_below_fvf") == D3D_OK and oracle("dp_stride_below_fvf") == D3D_OK
+def overlapped(words: np.ndarray, stride: int, count: int, size: int) -> np.ndarray:
+    """The ``count`` vertices of ``size`` bytes that lie every ``stride`` bytes of ``words``, side by side."""
+    raw = words.view(np.uint8).reshape(-1)
+    return np.concatenate([raw[i * stride : i * stride + size] for i in range(count)])
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_stride_smaller_than_the_fvf_reads_overlapping_vertices(backend: str) -> None:
+    """A stride of 12 for a 24-byte FVF: D3D_OK on the oracle, which draws the overlapping vertices
+    (dpup_stride_below_fvf, dp_stride_below_fvf, dpup_stride_12_renders_as_repacked, dp_stride_12_renders;
+    the golden scene draws_d3d9_accepts shows the pixels); Windows is not known to reject it. d3d9emu draws
+    vertex i from bytes 12 i .. 12 i + 23, as the same vertices laid out whole do."""
+    for check in ("dpup_stride_below_fvf", "dp_stride_below_fvf", "dpup_stride_12_renders_as_repacked"):
+        assert oracle(check) == D3D_OK, check
+    assert oracle("dp_stride_12_renders") == D3D_OK
+    scene = drawing_scene(backend)
+    whole = overlapped(QUAD, 12, 3, 24)
+    expected = drawn(scene, lambda s: s.device.DrawPrimitiveUP(TRIANGLESTRIP, 1, whole, 24))
+    assert expected[:, :, :3].any()
+    overlapping = drawn(scene, lambda s: s.device.DrawPrimitiveUP(TRIANGLESTRIP, 1, QUAD, 12))
+    assert np.array_equal(overlapping, expected)
+    scene.device.SetStreamSource(0, scene.vb, 0, 12)
+    assert np.array_equal(drawn(scene, lambda s: s.device.DrawPrimitive(TRIANGLESTRIP, 0, 1)), expected)
     assert_rejected(
-        lambda s: s.device.DrawPrimitiveUP(TRIANGLESTRIP, 1, QUAD, 12), "VertexStreamZeroStride 12"
+        lambda s: s.device.DrawPrimitiveUP(TRIANGLESTRIP, 1, QUAD.reshape(-1)[:11], 12),
+        "pVertexStreamZeroData",
     )
 
-    assert_rejected(
-        lambda s: s.device.DrawPrimitive(TRIANGLELIST, 0, 1),
-        "stride 12",
-        setup=lambda s: s.device.SetStreamSource(0, s.vb, 0, 12),
-    )
 
-
-def test_set_stream_source_accepts_stride_0_and_the_draw_rejects_it() -> None:
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_stream_stride_0_is_accepted_and_every_vertex_reads_vertex_0(backend: str) -> None:
     """SetStreamSource with stride 0 or an offset past the buffer: D3D_OK on the oracle (ss_stride_0,
-    ss_offset_beyond_vb); followed. Drawing from it: Wine D3D_OK (dp_stride_0, all vertices are vertex 0);
-    rejected as a stride below the FVF."""
+    ss_offset_beyond_vb); followed. Drawing from stride 0: D3D_OK (dp_stride_0), every vertex is vertex 0,
+    so triangles draw nothing (dp_stride_0_triangles_render_nothing) and points one pixel; followed. The
+    *UP draws' stride 0 stays rejected (test_up_stride_0_is_rejected)."""
     assert oracle("ss_stride_0") == D3D_OK and oracle("ss_offset_beyond_vb") == D3D_OK
-    assert oracle("dp_stride_0") == D3D_OK
-    scene = Scene()
-    assert scene.device.SetStreamSource(0, scene.vb, 0, 0) == D3D_OK
+    assert oracle("dp_stride_0") == D3D_OK and oracle("dp_stride_0_triangles_render_nothing") == D3D_OK
+    scene = drawing_scene(backend)
     assert scene.device.SetStreamSource(0, scene.vb, 200, 24) == D3D_OK
-
-    assert_rejected(
-        lambda s: s.device.DrawPrimitive(TRIANGLELIST, 0, 1),
-        "stride 0",
-        setup=lambda s: s.device.SetStreamSource(0, s.vb, 0, 0),
-    )
+    assert scene.device.SetStreamSource(0, scene.vb, 0, 0) == D3D_OK
+    assert not drawn(scene, lambda s: s.device.DrawPrimitive(TRIANGLESTRIP, 0, 2))[:, :, :3].any()
+    centre = scene.device.CreateVertexBuffer(24, 0, XYZ_NORMAL, D3DPOOL_MANAGED, None)
+    centre.Lock(0, 0, 0).view(np.float32)[:] = [0, 0, 0.5, 0, 0, -1]
+    centre.Unlock()
+    scene.device.SetStreamSource(0, centre, 0, 0)
+    points = drawn(scene, lambda s: s.device.DrawPrimitive(D3DPT_POINTLIST, 0, 3))
+    scene.device.SetStreamSource(0, centre, 0, 24)
+    assert np.array_equal(points, drawn(scene, lambda s: s.device.DrawPrimitive(D3DPT_POINTLIST, 0, 1)))
+    assert np.count_nonzero(points[:, :, 0]) == 1
 
 
 def test_draw_without_a_stream_or_indices_is_rejected() -> None:
@@ -368,29 +510,77 @@ def test_draw_without_a_stream_or_indices_is_rejected() -> None:
     )
 
 
-# --- indices beyond NumVertices -------------------------------------------------------------------
-def test_indices_beyond_num_vertices_are_rejected() -> None:
-    """An index 7 with MinVertexIndex 0, NumVertices 4: Wine returns D3D_OK for DrawIndexedPrimitive and
-    DrawIndexedPrimitiveUP (dip_index_beyond_numvertices, dipup_index_beyond_numvertices) and NumVertices
-    0 too (dip_numvertices_0, dipup_numvertices_0). Software vertex processing transforms only the declared
-    range, so such indices read vertices never processed: rejected, naming MinVertexIndex."""
+# --- indices and BaseVertexIndex ------------------------------------------------------------------
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_negative_base_vertex_index_is_drawn(backend: str) -> None:
+    """BaseVertexIndex -1 with indices 1..4, so base + index >= 0: D3D_OK on the oracle, which draws the
+    quad of base 0 and indices 0..3 (dip_base_negative_in_range, dip_base_negative_renders_as_base_0,
+    dip_base_negative_min_0, dip_base_negative_min_0_renders); followed (issue 10, item 5)."""
     for check in (
-        "dip_index_beyond_numvertices",
-        "dipup_index_beyond_numvertices",
-        "dip_numvertices_0",
-        "dipup_numvertices_0",
+        "dip_base_negative_in_range",
+        "dip_base_negative_renders_as_base_0",
+        "dip_base_negative_min_0",
+        "dip_base_negative_min_0_renders",
     ):
         assert oracle(check) == D3D_OK, check
-    far = np.array([0, 1, 7, 2, 1, 3], dtype=np.uint16)
+    scene = drawing_scene(backend)
+    expected = quad_image(scene)
+    scene.ib.Lock(0, 0, 0)[:] = INDICES + 1
+    scene.ib.Unlock()
+    for min_index, num_vertices in ((1, 4), (0, 5)):
+
+        def draw(s: Scene, m: int = min_index, n: int = num_vertices) -> Any:
+            return s.device.DrawIndexedPrimitive(TRIANGLELIST, -1, m, n, 0, 2)
+
+        assert np.array_equal(drawn(scene, draw), expected)
     assert_rejected(
-        lambda s: s.device.DrawIndexedPrimitiveUP(
-            TRIANGLELIST, 0, 4, 2, far, D3DFMT_INDEX16, np.concatenate([QUAD, QUAD]), 24
-        ),
-        "MinVertexIndex",
+        lambda s: s.device.DrawIndexedPrimitive(TRIANGLELIST, -2, 0, 4, 0, 2), "BaseVertexIndex -2"
     )
-    assert_rejected(lambda s: s.device.DrawIndexedPrimitive(TRIANGLELIST, 0, 0, 3, 0, 2), "MinVertexIndex")
-    assert_rejected(lambda s: s.device.DrawIndexedPrimitive(TRIANGLELIST, 0, 0, 0, 0, 2), "MinVertexIndex")
-    assert_rejected(lambda s: s.device.DrawIndexedPrimitive(TRIANGLELIST, 0, 1, 3, 0, 2), "MinVertexIndex")
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_indices_outside_the_declared_range_are_drawn(backend: str) -> None:
+    """Indices outside MinVertexIndex .. MinVertexIndex + NumVertices - 1: D3D_OK on the oracle for
+    DrawIndexedPrimitive and DrawIndexedPrimitiveUP (dip_index_beyond_numvertices, dip_numvertices_0,
+    dip_numvertices_beyond_vb, dipup_index_beyond_numvertices, dipup_index_beyond_numvertices_in_data,
+    dipup_numvertices_0), and the vertices the indices name are drawn from the buffer
+    (dip_numvertices_0_renders, dip_min_index_2_renders). Windows is not known to reject them: followed.
+    DrawIndexedPrimitiveUP copies only the declared range first, so there the oracle draws stale memory
+    (dipup_index_beyond_numvertices_renders fails); d3d9emu draws the vertices named, which the data must
+    hold."""
+    for check in (
+        "dip_index_beyond_numvertices",
+        "dip_numvertices_0",
+        "dip_numvertices_beyond_vb",
+        "dipup_index_beyond_numvertices",
+        "dipup_index_beyond_numvertices_in_data",
+        "dipup_numvertices_0",
+        "dip_numvertices_0_renders",
+        "dip_min_index_2_renders",
+        "dipup_numvertices_8_renders",
+    ):
+        assert oracle(check) == D3D_OK, check
+    assert oracle("dipup_index_beyond_numvertices_renders") == E_FAIL
+    scene = drawing_scene(backend)
+    expected = quad_image(scene)
+    for min_index, num_vertices in ((0, 3), (0, 0), (1, 3), (2, 2), (0, 40)):
+
+        def draw(s: Scene, m: int = min_index, n: int = num_vertices) -> Any:
+            return s.device.DrawIndexedPrimitive(TRIANGLELIST, 0, m, n, 0, 2)
+
+        assert np.array_equal(drawn(scene, draw), expected), (min_index, num_vertices)
+    high = INDICES + 4
+    quad8 = np.concatenate([QUAD, QUAD])
+    for min_index, num_vertices in ((0, 4), (4, 4), (0, 8), (0, 0)):
+
+        def draw_up(s: Scene, m: int = min_index, n: int = num_vertices) -> Any:
+            return s.device.DrawIndexedPrimitiveUP(TRIANGLELIST, m, n, 2, high, D3DFMT_INDEX16, quad8, 24)
+
+        assert np.array_equal(drawn(scene, draw_up), expected), (min_index, num_vertices)
+    assert_rejected(
+        lambda s: s.device.DrawIndexedPrimitiveUP(TRIANGLELIST, 0, 4, 2, high, D3DFMT_INDEX16, QUAD, 24),
+        "pVertexStreamZeroData holds 96 bytes; 8 vertices",
+    )
 
 
 # --- Lock ranges ----------------------------------------------------------------------------------
@@ -628,16 +818,45 @@ def test_offscreen_surface_of_size_0_is_rejected() -> None:
 
 
 def test_viewport_outside_the_render_target_is_rejected() -> None:
-    """A viewport 0 wide or reaching past the 64x64 target: Wine accepts (vp_width_0, vp_beyond_target);
-    Windows' runtime rejects viewports outside the render target (SetViewport reference page), which
-    d3d9emu follows. MinZ > MaxZ and MaxZ 2 are accepted by both (vp_minz_gt_maxz, vp_maxz_2)."""
-    assert oracle("vp_width_0") == D3D_OK and oracle("vp_beyond_target") == D3D_OK
+    """A viewport reaching past the 64x64 target: Wine accepts (vp_beyond_target, vp_beyond_target_y,
+    vp_x_beyond_target, vp_huge, vp_wraps); Windows' runtime documents D3DERR_INVALIDCALL "if pViewport
+    describes a region that cannot exist within the render target surface" (SetViewport reference page),
+    which d3d9emu follows. MinZ > MaxZ and MaxZ 2 are accepted by both (vp_minz_gt_maxz, vp_maxz_2)."""
+    for check in ("vp_beyond_target", "vp_beyond_target_y", "vp_x_beyond_target", "vp_huge", "vp_wraps"):
+        assert oracle(check) == D3D_OK, check
     assert oracle("vp_minz_gt_maxz") == D3D_OK and oracle("vp_maxz_2") == D3D_OK
-    assert_rejected(
-        lambda s: s.device.SetViewport(D3DVIEWPORT9(X=0, Y=0, Width=0, Height=64, MaxZ=1.0)), "viewport"
-    )
-    assert_rejected(
-        lambda s: s.device.SetViewport(D3DVIEWPORT9(X=32, Y=0, Width=64, Height=64, MaxZ=1.0)), "viewport"
-    )
+    for x, y, width, height in ((32, 0, 64, 64), (0, 32, 64, 64), (65, 0, 1, 1), (0, 0, 10000, 10000)):
+        assert_rejected(
+            lambda s, v=(x, y, width, height): s.device.SetViewport(
+                D3DVIEWPORT9(X=v[0], Y=v[1], Width=v[2], Height=v[3], MaxZ=1.0)
+            ),
+            "viewport",
+        )
     scene = Scene()
     assert scene.device.SetViewport(D3DVIEWPORT9(X=0, Y=0, Width=64, Height=64, MinZ=0.9, MaxZ=0.1)) == D3D_OK
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_viewport_of_size_0_is_accepted_and_draws_and_clears_nothing(backend: str) -> None:
+    """A viewport 0 wide or high inside the target, at its right edge too: D3D_OK on the oracle
+    (vp_width_0, vp_height_0, vp_x_at_right_edge_width_0); a draw and a Clear in it change no pixel
+    (vp_width_0_draw_renders_nothing, vp_width_0_clear_clears_nothing). An empty region exists within the
+    target, so the SetViewport reference page's rejection does not apply: followed."""
+    for check in (
+        "vp_width_0",
+        "vp_height_0",
+        "vp_x_at_right_edge_width_0",
+        "vp_width_0_draw_renders_nothing",
+        "vp_width_0_clear_clears_nothing",
+    ):
+        assert oracle(check) == D3D_OK, check
+    scene = drawing_scene(backend)
+    device = scene.device
+    for x, y, width, height in ((0, 0, 0, 64), (0, 0, 64, 0), (64, 0, 0, 64), (0, 64, 64, 0)):
+        viewport = D3DVIEWPORT9(X=x, Y=y, Width=width, Height=height, MaxZ=1.0)
+        assert device.SetViewport(viewport) == D3D_OK
+        assert (device.GetViewport().Width, device.GetViewport().Height) == (width, height)
+        before = image(scene)
+        assert device.DrawPrimitiveUP(TRIANGLESTRIP, 2, QUAD, 24) == D3D_OK
+        assert device.Clear(0, None, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0xFFFFFFFF, 1.0, 0) == D3D_OK
+        assert np.array_equal(image(scene), before)

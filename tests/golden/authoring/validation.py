@@ -8,10 +8,14 @@ import numpy as np
 from d3d9emu.constants import (
     D3DCULL_NONE,
     D3DFMT_INDEX16,
+    D3DFVF_DIFFUSE,
+    D3DFVF_SPECULAR,
+    D3DFVF_XYZ,
     D3DLIGHT_DIRECTIONAL,
     D3DLIGHT_POINT,
     D3DLIGHT_SPOT,
     D3DPT_TRIANGLELIST,
+    D3DPT_TRIANGLESTRIP,
     D3DRS_CULLMODE,
     D3DRS_LIGHTING,
     FALSE,
@@ -77,3 +81,35 @@ def odd_fvf_draws(dev: ScriptDevice) -> None:
         dev.SetFVF(fvf)
         dev.DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, tri, 24)
         dev.dump(label)
+
+
+def _overlapping_strip() -> np.ndarray:
+    """A strip of 2 triangles, XYZ|DIFFUSE|SPECULAR (20 bytes) every 16 bytes: each vertex's specular colour
+    (unused: lighting and specular are off) is the next vertex's x. D3D9 copies 4 x 16 bytes first, so the
+    last vertex's specular is not what is given; it draws nothing here, and the golden stays defined."""
+    positions = [(-0.97, -0.93, 0.5), (-0.63, 0.96, 0.5), (0.61, -0.97, 0.5), (0.93, 0.81, 0.5)]
+    colours = [argb(1, 0, 0), argb(0, 1, 0), argb(0, 0, 1), argb(1, 1, 1)]
+    words = np.zeros(20, dtype="<u4")
+    for i, (position, colour) in enumerate(zip(positions, colours, strict=True)):
+        words[4 * i : 4 * i + 3] = np.array(position, np.float32).view("<u4")
+        words[4 * i + 3] = colour
+    return words
+
+
+@scene(32, 32)
+def draws_d3d9_accepts(dev: ScriptDevice) -> None:
+    """Draws real D3D9 accepts: a stride below the FVF's size (overlapping vertices), unknown FVF bits."""
+    dev.SetRenderState(D3DRS_LIGHTING, FALSE)
+    dev.SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE)
+    clear(dev, 0xFF000040)
+    dev.SetFVF(D3DFVF_XYZ | D3DFVF_DIFFUSE | D3DFVF_SPECULAR)
+    dev.DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, _overlapping_strip(), 16)
+    dev.dump("stride_below_fvf")
+    clear(dev, 0xFF000040)
+    colours = [argb(1, 0, 0), argb(0, 1, 0), argb(0, 0, 1)]
+    for unknown_bits, x in ((0x8000, -1.0), (0x80000000, 0.0)):
+        tri, fvf, stride = pack_vertices([(x, -1, 0.5), (x, 1, 0.5), (x + 1, -1, 0.5)], diffuse=colours)
+        fvf |= unknown_bits
+        dev.SetFVF(fvf)
+        dev.DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, tri, stride)
+    dev.dump("fvf_unknown_bits")
