@@ -469,24 +469,12 @@ class IDirect3DDevice9(D3DObject):
     def SetViewport(self, pViewport: D3DVIEWPORT9) -> HRESULT:
         """HRESULT SetViewport(const D3DVIEWPORT9 *pViewport)"""
         of_type("pViewport", pViewport, D3DVIEWPORT9)
+        # D3D9: any viewport is accepted, one reaching beyond the render target included (Windows in Wine's
+        # visual.c test_viewport, 1280x960 and 8192x8192 on a 640x480 target; the oracle: vp_beyond_target,
+        # vp_huge), although the SetViewport reference page says INVALIDCALL; drawing and clearing stay
+        # inside the target. An empty one (0 wide or high) draws and clears nothing (vp_width_0,
+        # vp_height_0, vp_width_0_draw_renders_nothing, vp_width_0_clear_clears_nothing).
         vp = pViewport
-        width, height = self._state.width, self._state.height
-        # D3D9: D3DERR_INVALIDCALL "if pViewport describes a region that cannot exist within the render
-        # target surface" (SetViewport reference page; Wine accepts: vp_beyond_target). An empty region, 0
-        # wide or high, exists within it: accepted, and draws and clears nothing (vp_width_0, vp_height_0,
-        # vp_width_0_draw_renders_nothing, vp_width_0_clear_clears_nothing).
-        if (
-            vp.X < 0
-            or vp.Y < 0
-            or vp.Width < 0
-            or vp.Height < 0
-            or vp.X + vp.Width > width
-            or vp.Y + vp.Height > height
-        ):
-            raise fail(
-                f"the viewport ({vp.X}, {vp.Y}, {vp.Width}x{vp.Height}) does not fit "
-                f"the {width}x{height} render target",
-            )
         self._state.viewport = rounded_copy(vp, "pViewport")
         self._state.changed(VIEWPORT_FEEDS)
         return D3D_OK

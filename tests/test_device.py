@@ -191,10 +191,10 @@ def test_clear_fills_the_viewport_only(device) -> None:
     assert pixels[15, 8].tolist() == [0, 0, 0, 255] and pixels[16, 18].tolist() == [0, 0, 0, 255]
 
 
-def test_viewport_must_fit_the_render_target(device) -> None:
-    with pytest.raises(D3DError, match="does not fit"):
-        device.SetViewport(D3DVIEWPORT9(X=60, Y=0, Width=10, Height=10, MinZ=0, MaxZ=1))
-    assert device.GetViewport().Width == 64
+def test_viewport_may_reach_beyond_the_render_target(device) -> None:
+    """Windows accepts it (Wine's visual.c test_viewport; tests/test_validation.py has the oracle's word)."""
+    device.SetViewport(D3DVIEWPORT9(X=60, Y=0, Width=10, Height=10, MinZ=0, MaxZ=1))
+    assert (device.GetViewport().X, device.GetViewport().Width) == (60, 10)
 
 
 def test_vertex_buffer_lock_gives_the_fvf_layout(device) -> None:

@@ -817,21 +817,27 @@ def test_offscreen_surface_of_size_0_is_rejected() -> None:
     )
 
 
-def test_viewport_outside_the_render_target_is_rejected() -> None:
-    """A viewport reaching past the 64x64 target: Wine accepts (vp_beyond_target, vp_beyond_target_y,
-    vp_x_beyond_target, vp_huge, vp_wraps); Windows' runtime documents D3DERR_INVALIDCALL "if pViewport
-    describes a region that cannot exist within the render target surface" (SetViewport reference page),
-    which d3d9emu follows. MinZ > MaxZ and MaxZ 2 are accepted by both (vp_minz_gt_maxz, vp_maxz_2)."""
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_viewport_beyond_the_render_target_is_accepted(backend: str) -> None:
+    """A viewport reaching past the 64x64 target: the oracle accepts (vp_beyond_target, vp_beyond_target_y,
+    vp_x_beyond_target, vp_huge, vp_wraps) and so does Windows (Wine's visual.c test_viewport sets
+    1280x960 and 8192x8192 viewports on a 640x480 target and expects D3D_OK), although the SetViewport
+    reference page documents D3DERR_INVALIDCALL. Clearing and drawing in it stay inside the target.
+    MinZ > MaxZ and MaxZ 2 are accepted too (vp_minz_gt_maxz, vp_maxz_2)."""
     for check in ("vp_beyond_target", "vp_beyond_target_y", "vp_x_beyond_target", "vp_huge", "vp_wraps"):
         assert oracle(check) == D3D_OK, check
     assert oracle("vp_minz_gt_maxz") == D3D_OK and oracle("vp_maxz_2") == D3D_OK
+    device = make_device(backend=backend)
     for x, y, width, height in ((32, 0, 64, 64), (0, 32, 64, 64), (65, 0, 1, 1), (0, 0, 10000, 10000)):
-        assert_rejected(
-            lambda s, v=(x, y, width, height): s.device.SetViewport(
-                D3DVIEWPORT9(X=v[0], Y=v[1], Width=v[2], Height=v[3], MaxZ=1.0)
-            ),
-            "viewport",
-        )
+        viewport = D3DVIEWPORT9(X=x, Y=y, Width=width, Height=height, MaxZ=1.0)
+        assert device.SetViewport(viewport) == D3D_OK
+        assert (device.GetViewport().X, device.GetViewport().Width) == (x, width)
+        assert device.Clear(0, None, D3DCLEAR_TARGET, 0xFF00FF00, 1.0, 0) == D3D_OK
+        image = device.GetRenderTarget(0).to_array()
+        inside = image[y : y + height, x : x + width]
+        assert (inside[:, :, 1] == 255).all() and image.shape == (64, 64, 4)
+        device.Clear(0, None, D3DCLEAR_TARGET, 0xFF000000, 1.0, 0)  # clears only the viewport's part
+    device.Release()
     scene = Scene()
     assert scene.device.SetViewport(D3DVIEWPORT9(X=0, Y=0, Width=64, Height=64, MinZ=0.9, MaxZ=0.1)) == D3D_OK
 

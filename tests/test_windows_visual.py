@@ -128,10 +128,6 @@ QUAD_INDICES = indices16([0, 1, 2, 2, 3, 0])
 
 # Windows' results that need changes outside this test's area (see docs/testing.md, "Windows' results
 # from Wine's visual.c"); strict, so each turns into a failure to remove once the emulator follows Windows.
-NEEDS_VIEWPORT_BEYOND_TARGET = pytest.mark.xfail(
-    strict=True,
-    reason="needs SetViewport to accept viewports beyond the render target (device.py)",
-)
 NEEDS_NO_Z_CLIP_WITHOUT_Z_TEST = pytest.mark.xfail(
     strict=True,
     reason="needs pretransformed vertices left unclipped in z when there is no depth test (both backends: "
@@ -555,13 +551,7 @@ VIEWPORT_CASES = {
 }
 
 
-def _viewport_case(name: str) -> object:
-    (x, y, w, h, _, _), _, _ = VIEWPORT_CASES[name]
-    beyond = x + w > WIDTH or y + h > HEIGHT
-    return pytest.param(name, marks=NEEDS_VIEWPORT_BEYOND_TARGET) if beyond else name
-
-
-@pytest.mark.parametrize("case", [_viewport_case(name) for name in VIEWPORT_CASES])
+@pytest.mark.parametrize("case", list(VIEWPORT_CASES))
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_viewport(backend: str, case: str) -> None:
     """visual.c test_viewport: a white quad x in [-1.5, 0.5], y in [-0.5, 0.5] at z = 1 under viewports
