@@ -620,8 +620,10 @@ class IDirect3DDevice9(D3DObject):
         z = float32("Z", Z)
         z = 0.0 if z != z else min(max(z, 0.0), 1.0)  # NaN clears to 0, as GL's clamp gives
         dword("Stencil", Stencil)
-        if flags & ~(D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL):
-            raise fail(f"Flags 0x{flags:X} must combine D3DCLEAR_TARGET, ZBUFFER and STENCIL")
+        # D3D9: bits beyond TARGET, ZBUFFER and STENCIL are ignored (D3D_OK on the oracle: validation probe
+        # clear_flags_unknown_bit, clear_flags_only_unknown_bits, clear_flags_all_bits; no Windows result
+        # or documentation says otherwise).
+        flags &= D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL
         if not flags:
             # D3D9: Flags 0 clears nothing and returns D3D_OK (oracle validation probe clear_flags_0).
             return D3D_OK

@@ -304,13 +304,13 @@ def bad_calls(draw: st.DrawFn) -> tuple[str, tuple[Any, ...]]:
                 ("SetLight", (0, D3DLIGHT9(Type=draw(st.sampled_from([0, 6, 0xFFFFFFFF]))))),
                 ("SetLight", (1, light)),
                 ("SetMaterial", (None,)),
-                ("SetViewport", (D3DVIEWPORT9(X=SIZE, Y=0, Width=SIZE, Height=SIZE, MaxZ=1.0),)),
+                ("SetViewport", (None,)),
                 ("DrawPrimitiveUP", (4, 1, data, 24)),
                 ("DrawPrimitiveUP", (4, 1, data, 0)),
                 ("DrawIndexedPrimitiveUP", (4, 0, 2, 1, np.array([0, 1, 2], np.uint16), 101, data, 24)),
                 ("BeginScene", ()),
                 ("SetRenderState", (22, 1.5)),
-                ("Clear", (0, None, 8, 0, 1.0, 0)),  # a flag outside TARGET | ZBUFFER | STENCIL
+                ("Clear", (1, None, 1, 0, 1.0, 0)),  # Count 1 with pRects NULL
             ]
         )
     )

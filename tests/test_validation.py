@@ -866,3 +866,19 @@ def test_viewport_of_size_0_is_accepted_and_draws_and_clears_nothing(backend: st
         assert device.DrawPrimitiveUP(TRIANGLESTRIP, 2, QUAD, 24) == D3D_OK
         assert device.Clear(0, None, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0xFFFFFFFF, 1.0, 0) == D3D_OK
         assert np.array_equal(image(scene), before)
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_clear_ignores_unknown_flag_bits(backend: str) -> None:
+    """Clear with bits beyond TARGET | ZBUFFER | STENCIL: D3D_OK on the oracle (clear_flags_unknown_bit,
+    clear_flags_only_unknown_bits, clear_flags_all_bits); the known bits clear, the others do nothing."""
+    for check in ("clear_flags_unknown_bit", "clear_flags_only_unknown_bits", "clear_flags_all_bits"):
+        assert oracle(check) == D3D_OK, check
+    device = make_device(backend=backend)
+    assert device.Clear(0, None, D3DCLEAR_TARGET | 0x10, 0xFF204060, 1.0, 0) == D3D_OK
+    assert tuple(device.GetRenderTarget(0).to_array()[3, 3]) == (0x20, 0x40, 0x60, 255)
+    assert device.Clear(0, None, 0xFFFFFFF0, 0xFF000000, 1.0, 0) == D3D_OK
+    assert tuple(device.GetRenderTarget(0).to_array()[3, 3]) == (0x20, 0x40, 0x60, 255)
+    assert device.Clear(0, None, 0xFFFFFFFF, 0xFF0000FF, 0.5, 0) == D3D_OK
+    assert tuple(device.GetRenderTarget(0).to_array()[3, 3]) == (0, 0, 255, 255)
+    device.Release()
