@@ -82,7 +82,7 @@ class GLBuffer:
     """The GL copy of a D3D vertex or index buffer, held by a weak reference to the D3D buffer (the
     backend keeps no D3D object alive: a garbage-collected buffer frees its GL buffer)."""
 
-    key: int  # id() of the D3D buffer
+    key: int  # identity(D3D buffer)
     source: weakref.ref[Any]
     version: int
     buffer: moderngl.Buffer
@@ -129,6 +129,8 @@ class GLBackend:
         self._raster: RasterState | None = None
         self._target: GLTarget | None = None
         self._scratch: moderngl.Framebuffer | None = None
+        self._last_key: ShaderKey | None = None
+        self._last_program: CachedProgram | None = None
         with self.gl:
             self.functions = GLFunctions(self.gl)
             self._stream = self.ctx.buffer(reserve=1 << 16, dynamic=True)
@@ -144,9 +146,13 @@ class GLBackend:
             return self._program(key)
 
     def _program(self, key: ShaderKey) -> CachedProgram:
+        if key is self._last_key:  # the device hands the same key object while its inputs are unchanged
+            self.hits += 1
+            return self._last_program  # type: ignore[return-value]
         cached = self.programs.get(key)
         if cached is not None:
             self.hits += 1
+            self._last_key, self._last_program = key, cached
             return cached
         self.misses += 1
         vs, fs = vertex_stage(key).text, fragment_stage(key).text
@@ -170,6 +176,7 @@ class GLBackend:
         cached = CachedProgram(program, vs, fs, attributes=attributes, uniforms=uniforms, by_part=by_part,
                                part_tokens=[None] * len(PARTS))
         self.programs[key] = cached
+        self._last_key, self._last_program = key, cached
         return cached
 
     def cache_info(self) -> dict[str, int]:
@@ -336,12 +343,12 @@ class GLBackend:
 
     def _gl_buffer(self, source: Any, version: int) -> GLBuffer:
         """The GL copy of a D3D buffer, uploaded again when its version moved (after an Unlock)."""
-        record = self._buffers.get(id(source))
+        record = self._buffers.get(identity(source))
         if record is not None and record.source() is not source:
             self._free(record)  # its D3D buffer died and another one took its id
             record = None
         if record is None:
-            record = GLBuffer(id(source), weakref.ref(source), version, self.ctx.buffer(source.data))
+            record = GLBuffer(identity(source), weakref.ref(source), version, self.ctx.buffer(source.data))
             record.source = _watched(source, self._doomed, record)
             self._buffers[record.key] = record
         elif record.version != version:
@@ -358,7 +365,7 @@ class GLBackend:
         if self.gl.abandoned is not None:
             return
         with self.gl:
-            record = self._buffers.get(id(source))
+            record = self._buffers.get(identity(source))
             if record is not None and record.source() is source:
                 self._free(record)
             self._free_doomed()
@@ -394,10 +401,10 @@ class GLBackend:
         buffer: moderngl.Buffer,
         offset: int,
         index_buffer: tuple[moderngl.Buffer, int] | None,
-        records: tuple[GLBuffer, ...],
+        sources: tuple[GLBuffer | None, GLBuffer | None],
     ) -> moderngl.VertexArray:
-        index_id = id(index_buffer[0]) if index_buffer is not None else 0
-        vao_key = (id(cached.program), id(buffer), offset, call.layout.fvf, call.stride, index_id)
+        index = index_buffer[0] if index_buffer is not None else None
+        vao_key = (cached.program, buffer, offset, call.layout.fvf, call.stride, index)
         found = self._vaos.get(vao_key)
         if found is not None:
             return found[0]
@@ -410,6 +417,7 @@ class GLBackend:
         else:
             vao = self.ctx.vertex_array(cached.program, [])
         bind_vertex_attributes(vao, cached.attributes, call.layout, buffer, offset, call.stride)
+        records = tuple(record for record in sources if record is not None)  # the GL buffers it reads
         self._vaos[vao_key] = (vao, records)
         for record in records:
             record.vertex_arrays.add(vao_key)
@@ -429,13 +437,12 @@ class GLBackend:
         needed, topology = vertex_indices(call.primitive_type, call.primitive_count)
         size = call.vertex_count * call.stride
         buffer, vertex_record, offset = self._vertex_buffer(call, size)
-        records: tuple[GLBuffer, ...] = (vertex_record,) if vertex_record is not None else ()
         index_buffer: tuple[moderngl.Buffer, int] | None = None
+        index_record = None
         first = 0
         if call.index_source is not None:
             index_record = self._gl_buffer(call.index_source, call.index_source.version)  # type: ignore[attr-defined]
             index_buffer = (index_record.buffer, call.index_source.dtype.itemsize)  # type: ignore[attr-defined]
-            records += (index_record,)
             first = call.index_start
         elif call.indices is not None:
             indices = np.ascontiguousarray(call.indices, dtype=np.uint32)
@@ -443,7 +450,7 @@ class GLBackend:
                 self._index_stream.orphan(max(indices.nbytes, 2 * self._index_stream.size))
             self._index_stream.write(indices)
             index_buffer = (self._index_stream, 4)
-        vao = self._vertex_array(cached, call, buffer, offset, index_buffer, records)
+        vao = self._vertex_array(cached, call, buffer, offset, index_buffer, (vertex_record, index_record))
         vao.render(_MODES[topology], vertices=needed, first=first)
 
     def free_with(self, owner: object, target: GLTarget) -> None:
@@ -506,6 +513,12 @@ def shared_backend(kind: str | None = None) -> GLBackend:
             context.backend = GLBackend(context)
         backend: GLBackend = context.backend
         return backend
+
+
+def identity(obj: object) -> int:
+    """What id() gives (distinct for live objects; the callers check the object itself too), without the
+    audit event id() raises on every call."""
+    return object.__hash__(obj)
 
 
 def _watched(source: Any, doomed: deque[GLBuffer], record: GLBuffer) -> weakref.ref[Any]:

@@ -1,10 +1,15 @@
 """The one place a GL context is made (moderngl on EGL, or OSMesa), and the rules of its use.
 
 Threads: the process has one context, current on one thread at a time. ``with context:`` takes its
-lock and makes it current on the calling thread until the outermost ``with`` ends; every GL call of
-the backend runs inside one, so devices work from any thread. EGL releases the context at the end
-(without the implicit flush, where EGL_KHR_context_flush_control allows); OSMesa needs no release and
-is made current again only when another thread takes over.
+lock and makes it current on the calling thread; every GL call of the backend runs inside one, so
+devices work from any thread. An EGL context current on one thread cannot be made current on another
+until the first releases it, so while other threads exist it is released when the outermost ``with``
+ends (without the implicit flush, where EGL_KHR_context_flush_control allows). While the process has
+one thread it stays current between calls, which saves the release and the next bind (about 5 us a
+draw); starting a thread (the audit events ``_thread.start_new_thread`` and ``start_joinable_thread``,
+raised on the starting thread before the new one runs, from Python 3.12 on; before 3.12 the context is
+always released) releases it first. OSMesa lets a context move between threads without a
+release: it is made current again only when another thread takes over.
 
 Processes: Mesa's GL does not survive fork (the driver's rasteriser threads stay in the parent: the
 child hangs at its first draw). A forked child therefore drops the context it inherited (devices made
@@ -20,6 +25,7 @@ from __future__ import annotations
 import ctypes
 import ctypes.util
 import os
+import sys
 import threading
 from collections.abc import Callable
 from typing import Any, Protocol
@@ -74,7 +80,9 @@ class GLContext:
         self.abandoned: str | None = None  # why this context may no longer be used (a fork)
         self._lock = threading.RLock()
         self._depth = 0
-        self._thread: int | None = None  # the thread a sticky binding is current on
+        self._thread: int | None = None  # the thread the context is current on (None: released)
+        # other threads may use the context: release it after each use (bindings that are not sticky)
+        self._shared = threading.active_count() > 1 or not watching_thread_starts()
 
     @property
     def description(self) -> str:
@@ -94,10 +102,24 @@ class GLContext:
 
     def __exit__(self, *exc: object) -> None:
         self._depth -= 1
-        if self._depth == 0 and not self.binding.sticky:
-            self.binding.unbind()
-            self._thread = None
+        if self._depth == 0 and self._shared and not self.binding.sticky:
+            if watching_thread_starts() and threading.active_count() == 1:
+                self._shared = False  # the other threads have ended: it may stay current here
+            else:
+                self.binding.unbind()
+                self._thread = None
         self._lock.release()
+
+    def share(self) -> None:
+        """Called on a thread that starts another: from now on the context is released after each use,
+        and at once if it was left current on this thread."""
+        if self._shared:
+            return
+        with self._lock:
+            self._shared = True
+            if self._depth == 0 and self._thread == threading.get_ident() and not self.binding.sticky:
+                self.binding.unbind()
+                self._thread = None
 
     def _bind(self) -> None:
         if self.abandoned is not None:
@@ -359,6 +381,32 @@ def _after_fork_in_child() -> None:
 
 
 os.register_at_fork(after_in_child=_after_fork_in_child)
+
+
+_HOOK_CHECK = "d3d9emu.gl.thread_watch"
+_thread_watch: set[str] = set()  # holds _HOOK_CHECK once the audit hook is seen to run
+
+
+# raised on the starting thread before the new thread runs (3.12: start_new_thread, 3.13: joinable)
+_THREAD_STARTS = frozenset(("_thread.start_new_thread", "_thread.start_joinable_thread"))
+
+
+def _on_audit_event(event: str, args: tuple[Any, ...]) -> None:
+    if event in _THREAD_STARTS:
+        if _context is not None:
+            _context.share()
+    elif event == _HOOK_CHECK:
+        _thread_watch.add(event)
+
+
+if sys.version_info >= (3, 12):  # Python raises the thread-start audit event from 3.12 on
+    sys.addaudithook(_on_audit_event)  # an application's own hook may refuse it silently: checked next
+    sys.audit(_HOOK_CHECK)
+
+
+def watching_thread_starts() -> bool:
+    """Whether starting a thread is seen (else the context is released after every use)."""
+    return bool(_thread_watch)
 
 
 class GLFunctions:
