@@ -20,10 +20,8 @@ from d3d9emu import (
     D3DCULL_CW,
     D3DFILL_SOLID,
     D3DFILL_WIREFRAME,
-    D3DLIGHT9,
     D3DLIGHT_DIRECTIONAL,
     D3DLIGHT_POINT,
-    D3DMATERIAL9,
     D3DRS_AMBIENT,
     D3DRS_CULLMODE,
     D3DRS_FILLMODE,
@@ -32,7 +30,6 @@ from d3d9emu import (
     D3DTS_VIEW,
     D3DTS_WORLD,
     D3DX_PI,
-    D3DXCOLOR,
     D3DXVECTOR3,
     D3DXCreateBox,
     D3DXCreateSphere,
@@ -41,6 +38,7 @@ from d3d9emu import (
     D3DXMatrixTranslation,
     IDirect3DDevice9,
 )
+from d3d9emu.scene.kit import make_light, make_material
 
 DRAWS = 16
 TIMEOUT_S = 60  # a deadlock fails the test instead of hanging it
@@ -52,18 +50,10 @@ def _camera(device: IDirect3DDevice9, aspect: float) -> None:
     device.SetTransform(D3DTS_PROJECTION, D3DXMatrixPerspectiveFovLH(D3DX_PI / 4, aspect, 1.0, 100.0))
 
 
-def _material(r: float, g: float, b: float) -> D3DMATERIAL9:
-    material = D3DMATERIAL9()
-    material.Diffuse = material.Ambient = D3DXCOLOR(r, g, b, 1.0)
-    return material
-
-
 def spheres(step: Callable[[], None], device: IDirect3DDevice9 | None = None) -> np.ndarray:
     """48x48: spheres in a row under a directional light, each in its own material."""
     device = device or make_device(48, 48)
-    light = D3DLIGHT9(Type=D3DLIGHT_DIRECTIONAL, Diffuse=D3DXCOLOR(1, 1, 1, 1),
-                      Direction=D3DXVECTOR3(1, -1, 1))
-    device.SetLight(0, light)
+    device.SetLight(0, make_light(D3DLIGHT_DIRECTIONAL, diffuse=(1, 1, 1, 1), direction=(1, -1, 1)))
     device.LightEnable(0, True)
     device.SetRenderState(D3DRS_AMBIENT, D3DCOLOR_XRGB(30, 30, 30))
     _camera(device, 1.0)
@@ -71,7 +61,8 @@ def spheres(step: Callable[[], None], device: IDirect3DDevice9 | None = None) ->
     device.Clear(0, None, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, D3DCOLOR_XRGB(0, 0, 64), 1.0, 0)
     device.BeginScene()
     for i in range(DRAWS):
-        device.SetMaterial(_material(i / DRAWS, 1 - i / DRAWS, 0.5))
+        colour = (i / DRAWS, 1 - i / DRAWS, 0.5, 1.0)
+        device.SetMaterial(make_material(diffuse=colour, ambient=colour))
         device.SetTransform(D3DTS_WORLD, D3DXMatrixTranslation(i / 4 - 2, (i % 3) - 1, i % 2))
         sphere.DrawSubset(0)
         step()
@@ -83,9 +74,8 @@ def boxes(step: Callable[[], None]) -> np.ndarray:
     """40x32: wireframe and solid boxes under a point light, front faces culled, depth test GREATER after
     a clear to 0: the same shader as ``spheres`` for the directional draws, other raster states."""
     device = make_device(40, 32)
-    point = D3DLIGHT9(Type=D3DLIGHT_POINT, Diffuse=D3DXCOLOR(1, 0.8, 0.6, 1), Range=100, Attenuation0=1,
-                      Position=D3DXVECTOR3(0, 2, -2))
-    device.SetLight(0, point)
+    device.SetLight(0, make_light(D3DLIGHT_POINT, diffuse=(1, 0.8, 0.6, 1), position=(0, 2, -2), range_=100,
+                                  attenuation=(1, 0, 0)))
     device.LightEnable(0, True)
     device.SetRenderState(D3DRS_CULLMODE, D3DCULL_CW)
     device.SetRenderState(D3DRS_ZFUNC, D3DCMP_GREATER)
@@ -95,7 +85,8 @@ def boxes(step: Callable[[], None]) -> np.ndarray:
     device.BeginScene()
     for i in range(DRAWS):
         device.SetRenderState(D3DRS_FILLMODE, D3DFILL_WIREFRAME if i % 3 == 0 else D3DFILL_SOLID)
-        device.SetMaterial(_material(0.3, i / DRAWS, 1 - i / DRAWS))
+        colour = (0.3, i / DRAWS, 1 - i / DRAWS, 1.0)
+        device.SetMaterial(make_material(diffuse=colour, ambient=colour))
         device.SetTransform(D3DTS_WORLD, D3DXMatrixTranslation(2 - i / 4, i % 2, (i % 4) - 1))
         box.DrawSubset(0)
         step()
