@@ -26,9 +26,6 @@ from d3d9emu import (
     D3DRS_CULLMODE,
     D3DRS_FILLMODE,
     D3DRS_ZFUNC,
-    D3DTS_PROJECTION,
-    D3DTS_VIEW,
-    D3DTS_WORLD,
     D3DX_PI,
     D3DXVECTOR3,
     D3DXCreateBox,
@@ -38,6 +35,7 @@ from d3d9emu import (
     D3DXMatrixTranslation,
     IDirect3DDevice9,
 )
+from d3d9emu.constants import D3DTS_PROJECTION, D3DTS_VIEW, D3DTS_WORLD
 from d3d9emu.scene.kit import make_light, make_material
 
 DRAWS = 16
