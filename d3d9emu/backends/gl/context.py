@@ -139,7 +139,7 @@ class GLContext:
 
     def make_current_here(self) -> None:
         """Leaves the context current on the calling thread, for direct moderngl use outside ``with``
-        (single-threaded code only: the next ``with`` on this thread releases it)."""
+        (single-threaded code only: the next ``with`` on this thread may release it)."""
         with self._lock:
             self._bind()
 
