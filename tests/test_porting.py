@@ -291,10 +291,10 @@ def test_failed_hr_with_errors_return() -> None:
     device = device_of(8, 8, errors="return")
     hr = device.SetRenderState(D3DRS_LIGHTING, TRUE)
     assert SUCCEEDED(hr) and hr == D3D_OK
-    hr = device.Clear(0, NULL, 0x80, 0, 1.0, 0)  # not a D3DCLEAR flag
+    hr = device.Clear(1, NULL, D3DCLEAR_TARGET, 0, 1.0, 0)  # Count 1 but pRects NULL
     assert FAILED(hr) and hr == D3DERR_INVALIDCALL
     with pytest.raises(D3DError) as raised:
-        device_of(8, 8).Clear(0, NULL, 0x80, 0, 1.0, 0)
+        device_of(8, 8).Clear(1, NULL, D3DCLEAR_TARGET, 0, 1.0, 0)
     assert raised.value.hr == D3DERR_INVALIDCALL
 
 
