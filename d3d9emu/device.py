@@ -7,6 +7,7 @@ HRESULT. A rejected call changes no state.
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import dataclasses
 import warnings
@@ -37,6 +38,7 @@ from .constants import (
     D3DCLEAR_ZBUFFER,
     D3DCREATE_HARDWARE_VERTEXPROCESSING,
     D3DCREATE_MIXED_VERTEXPROCESSING,
+    D3DCREATE_MULTITHREADED,
     D3DCREATE_SOFTWARE_VERTEXPROCESSING,
     D3DDEVTYPE_HAL,
     D3DDEVTYPE_REF,
@@ -256,8 +258,17 @@ class IDirect3DDevice9(D3DObject):
 
     _released_message = "the device was released"
 
-    def __init__(self, d3d: IDirect3D9, pp: D3DPRESENT_PARAMETERS, backend: Backend, errors: str) -> None:
-        super().__init__(return_hresults=errors == "return")
+    def __init__(
+        self,
+        d3d: IDirect3D9,
+        pp: D3DPRESENT_PARAMETERS,
+        backend: Backend,
+        errors: str,
+        multithreaded: bool = False,
+    ) -> None:
+        # D3D9: D3DCREATE_MULTITHREADED makes the runtime serialise the calls on the device (the
+        # D3DCREATE reference page); without it the program promises one thread at a time.
+        super().__init__(return_hresults=errors == "return", serialized=multithreaded)
         self._d3d = d3d
         self._backend = backend
         self._seam = _BackendSeam(backend)
@@ -1049,12 +1060,13 @@ class IDirect3DDevice9(D3DObject):
     # --- lifetime -------------------------------------------------------------------------------
     def Release(self) -> int:
         """ULONG Release()"""
-        if not self._released:
-            self._released = True
-            self._seam.release_target(self._target)
-            # the buffers still bound are no longer kept alive by the device
-            self._stream = (None, 0, 0)
-            self._indices = None
+        with self._call_lock or contextlib.nullcontext():
+            if not self._released:
+                self._released = True
+                self._seam.release_target(self._target)
+                # the buffers still bound are no longer kept alive by the device
+                self._stream = (None, 0, 0)
+                self._indices = None
         return 0
 
     def __enter__(self) -> IDirect3DDevice9:
@@ -1108,7 +1120,8 @@ class IDirect3D9(D3DObject):
             pp = self._checked_parameters(
                 Adapter, DeviceType, hFocusWindow, BehaviorFlags, pPresentationParameters
             )
-            device = IDirect3DDevice9(self, pp, create_backend(backend), errors)
+            multithreaded = bool(int(BehaviorFlags) & D3DCREATE_MULTITHREADED)
+            device = IDirect3DDevice9(self, pp, create_backend(backend), errors, multithreaded)
             for watcher in _creation_watchers:
                 watcher.append(device)
             return device

@@ -10,6 +10,7 @@ device's.
 from __future__ import annotations
 
 import functools
+import threading
 from collections.abc import Callable
 from typing import Any, ClassVar, TypeVar
 
@@ -40,7 +41,9 @@ def as_hresult(error: D3DError) -> Any:
 class D3DObject:
     """The base of IDirect3D9, IDirect3DDevice9, the resources and ID3DXMesh.
 
-    ``owner``: the object that created this one; an object shares its owner's error mode.
+    ``owner``: the object that created this one; an object shares its owner's error mode and its call
+    lock. ``serialized``: D3DCREATE_MULTITHREADED, every D3D call on the device and on what it made runs
+    under one lock.
     """
 
     _interface: ClassVar[str] = "IUnknown"
@@ -51,9 +54,21 @@ class D3DObject:
         if cls.__name__.startswith(("IDirect3D", "ID3DX")):
             cls._interface = cls.__name__
 
-    def __init__(self, owner: D3DObject | None = None, return_hresults: bool = False) -> None:
+    def __init__(
+        self, owner: D3DObject | None = None, return_hresults: bool = False, serialized: bool = False
+    ) -> None:
         self._released = False
         self._return_hresults = owner._return_hresults if owner is not None else return_hresults
+        if owner is not None:
+            self._call_lock = owner._call_lock
+        else:
+            self._call_lock = threading.RLock() if serialized else None
+
+    @property
+    def serializes_calls(self) -> bool:
+        """Beyond D3D9: whether D3D calls run one at a time (the device was created with
+        D3DCREATE_MULTITHREADED)."""
+        return self._call_lock is not None
 
     @property
     def interface_name(self) -> str:
@@ -87,7 +102,11 @@ def d3d_method(func: F) -> F:
         try:
             if self._released:
                 raise CallFailure(self._released_message)
-            return func(self, *args, **kwargs)
+            lock = self._call_lock
+            if lock is None:
+                return func(self, *args, **kwargs)
+            with lock:
+                return func(self, *args, **kwargs)
         except CallFailure as failure:
             error = name_failure(self, name, failure)
             if self._return_hresults:

@@ -7,32 +7,48 @@ from __future__ import annotations
 import threading
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
+from typing import Any
 
 import numpy as np
 from helpers import make_device
 
 from d3d9emu import (
+    D3D_SDK_VERSION,
+    D3DADAPTER_DEFAULT,
     D3DBACKBUFFER_TYPE_MONO,
     D3DCLEAR_TARGET,
     D3DCLEAR_ZBUFFER,
     D3DCMP_GREATER,
     D3DCOLOR_XRGB,
+    D3DCREATE_MULTITHREADED,
+    D3DCREATE_SOFTWARE_VERTEXPROCESSING,
     D3DCULL_CW,
+    D3DDEVTYPE_HAL,
     D3DFILL_SOLID,
     D3DFILL_WIREFRAME,
+    D3DFVF_DIFFUSE,
+    D3DFVF_XYZRHW,
     D3DLIGHT_DIRECTIONAL,
     D3DLIGHT_POINT,
+    D3DPOOL_MANAGED,
+    D3DPRESENT_PARAMETERS,
+    D3DPT_TRIANGLELIST,
     D3DRS_AMBIENT,
     D3DRS_CULLMODE,
     D3DRS_FILLMODE,
+    D3DRS_LIGHTING,
     D3DRS_ZFUNC,
+    D3DSWAPEFFECT_DISCARD,
     D3DX_PI,
     D3DXVECTOR3,
+    FALSE,
+    TRUE,
     D3DXCreateBox,
     D3DXCreateSphere,
     D3DXMatrixLookAtLH,
     D3DXMatrixPerspectiveFovLH,
     D3DXMatrixTranslation,
+    Direct3DCreate9,
     IDirect3DDevice9,
 )
 from d3d9emu.constants import D3DTS_PROJECTION, D3DTS_VIEW, D3DTS_WORLD
@@ -126,3 +142,57 @@ def test_many_threads_making_devices_at_once_render_alike() -> None:
         images = [f.result(timeout=TIMEOUT_S) for f in [pool.submit(spheres, barrier.wait) for _ in range(4)]]
     for image in images:
         np.testing.assert_array_equal(image, expected)
+
+
+def _multithreaded_device() -> Any:
+    pp = D3DPRESENT_PARAMETERS(
+        Windowed=TRUE, SwapEffect=D3DSWAPEFFECT_DISCARD, BackBufferWidth=16, BackBufferHeight=16
+    )
+    flags = D3DCREATE_SOFTWARE_VERTEXPROCESSING | D3DCREATE_MULTITHREADED
+    return Direct3DCreate9(D3D_SDK_VERSION).CreateDevice(D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, None, flags, pp)
+
+
+class _HoldingDraw:
+    """A device observer that keeps the draw it is told of from returning until released."""
+
+    def __init__(self) -> None:
+        self.inside = threading.Event()
+        self.go_on = threading.Event()
+
+    def on_draw(self, call: Any) -> None:
+        self.inside.set()
+        assert self.go_on.wait(timeout=30)
+
+    def on_clear(self, rects: Any, color: Any, z: Any) -> None:
+        pass
+
+
+def test_multithreaded_device_serialises_its_calls() -> None:
+    """D3DCREATE_MULTITHREADED (the D3DCREATE reference page: the runtime serialises calls): while one thread
+    is inside DrawPrimitiveUP, another thread's SetRenderState waits for it; without the flag it does not."""
+    for multithreaded in (True, False):
+        device = _multithreaded_device() if multithreaded else make_device()
+        assert device.serializes_calls is multithreaded
+        buffer = device.CreateVertexBuffer(64, 0, 0, D3DPOOL_MANAGED, None)
+        assert buffer.serializes_calls is multithreaded  # what the device makes shares its lock
+        holding = _HoldingDraw()
+        device.emu.observers.append(holding)
+        device.SetFVF(D3DFVF_XYZRHW | D3DFVF_DIFFUSE)
+        device.SetRenderState(D3DRS_LIGHTING, FALSE)
+        triangle = np.zeros(3, dtype=[("p", "<f4", 4), ("c", "<u4")])
+        triangle["p"] = [(0, 0, 0.5, 1), (8, 0, 0.5, 1), (0, 8, 0.5, 1)]
+        device.BeginScene()
+        drawing = threading.Thread(target=device.DrawPrimitiveUP, args=(D3DPT_TRIANGLELIST, 1, triangle, 20))
+        drawing.start()
+        assert holding.inside.wait(timeout=30)
+        setting = threading.Thread(target=device.SetRenderState, args=(D3DRS_AMBIENT, 0xFF102030))
+        setting.start()
+        setting.join(timeout=0.5)
+        assert setting.is_alive() is multithreaded  # waiting for the draw only on a multithreaded device
+        holding.go_on.set()
+        drawing.join(timeout=30)
+        setting.join(timeout=30)
+        assert not drawing.is_alive() and not setting.is_alive()
+        assert device.GetRenderState(D3DRS_AMBIENT) == 0xFF102030
+        device.EndScene()
+        device.Release()
