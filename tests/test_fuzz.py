@@ -13,7 +13,12 @@ import pytest
 
 from d3d9emu.lab.fuzz import fuzz
 
-CASES = [("gl", "raise", 300), ("gl", "return", 100), ("reference", "raise", 100), ("reference", "return", 50)]
+CASES = [
+    ("gl", "raise", 300),
+    ("gl", "return", 100),
+    ("reference", "raise", 100),
+    ("reference", "return", 50),
+]
 
 
 @pytest.mark.parametrize(("backend", "errors", "default_count"), CASES)
