@@ -295,7 +295,7 @@ class IDirect3DDevice9(D3DObject):
         self._indices: IDirect3DIndexBuffer9 | None = None
         self._warned: set[object] = set()
         self._key_cache: tuple[tuple[Any, ...], ShaderKey] | None = None
-        self._raster_cache: tuple[int, RasterState] | None = None
+        self._raster_cache: tuple[tuple[int, bool], RasterState] | None = None
         self._constants = ConstantsCache()
         self.emu = EmuExtras(
             self, self._state, backend, self._target, self._has_depth, self._prepare, self._snapshot
@@ -799,11 +799,16 @@ class IDirect3DDevice9(D3DObject):
             layout = decode_fvf(self._state.fvf)
             self._key_cache = (key_stamp, shader_key(self._state, layout, terms, self.emu.per_pixel_lighting))
         key = self._key_cache[1]
-        raster_stamp = v[Feeds.RASTER]
+        raster_stamp = (v[Feeds.RASTER], key.transformed)
         if self._raster_cache is None or self._raster_cache[0] != raster_stamp:
             raster = RasterState.from_state(self._state)
             if not self._has_depth:
                 raster = dataclasses.replace(raster, z_enable=False)
+            if key.transformed and not raster.z_enable:
+                # D3D9: pretransformed vertices are not clipped in z when there is no depth test (Windows in
+                # Wine's visual.c zenable_test: quads at z -0.5 .. 1.5 draw whole with ZENABLE FALSE, or
+                # with no depth buffer).
+                raster = dataclasses.replace(raster, z_clip=False)
             self._raster_cache = (raster_stamp, raster)
         return Prepared(key, self._constants.prepare(self._state, key), self._raster_cache[1])
 

@@ -330,11 +330,11 @@ NEGATIVE_QUAD = vertices(XYZ_DIFFUSE, [(-1, -1, -0.5), (-1, 1, -0.5), (1, -1, -0
 NEGATIVE_RHW_QUAD = vertices(RHW_DIFFUSE, [(0, 0, -0.5, 1), (640, 0, -0.5, 1), (0, 480, -0.5, 1),
                                            (640, 480, -0.5, 1)], 0xFFFF0000)
 FLATTEN_Z = np.diag([1.0, 1.0, 0.0, 1.0])  # visual.c's "zero" projection: z becomes 0
-# The test draws with D3DRS_CLIPPING FALSE, which the emulator stores but does not emulate: it clips the
-# XYZRHW quad at z = -0.5 away (and clamps table fog's z to the viewport's [MinZ, MaxZ]), where Windows
-# draws it and fogs it from z = -0.5.
-NO_CLIPPING_OFF = pytest.mark.xfail(
-    reason="D3DRS_CLIPPING FALSE is not emulated: the XYZRHW quad at z = -0.5 is clipped", strict=True
+# The test draws with ZENABLE FALSE, so the XYZRHW quad at z = -0.5 is not clipped (visual.c zenable_test's
+# rule). The reference clamps table fog's z to the viewport's [MinZ, MaxZ] where Windows fogs from z = -0.5:
+# the one case whose answer depends on it waits for that (GL fogs from the unclamped fragment z).
+REFERENCE_CLAMPS_FOG_Z = pytest.mark.xfail(
+    reason="the reference clamps table fog's z to [MinZ, MaxZ]; Windows fogs from z = -0.5", strict=True
 )
 
 
@@ -342,8 +342,8 @@ NO_CLIPPING_OFF = pytest.mark.xfail(
     ("rhw", "start", "end", "vertex_mode", "table_mode", "expected"),
     [
         # Table fog takes the pretransformed z = -0.5 as it is (GeForce 8 and later take |z|: broken()).
-        pytest.param(True, 0.0, 1.0, D3DFOG_NONE, D3DFOG_LINEAR, 0x00FF0000, marks=NO_CLIPPING_OFF),
-        pytest.param(True, -1.0, 0.0, D3DFOG_NONE, D3DFOG_LINEAR, 0x00808000, marks=NO_CLIPPING_OFF),
+        (True, 0.0, 1.0, D3DFOG_NONE, D3DFOG_LINEAR, 0x00FF0000),
+        (True, -1.0, 0.0, D3DFOG_NONE, D3DFOG_LINEAR, 0x00808000),
         # Vertex fog takes |z| of the view-space z = -0.5, before the fog equation.
         (False, 0.0, 1.0, D3DFOG_LINEAR, D3DFOG_NONE, 0x00808000),
         (False, -1.0, 0.0, D3DFOG_LINEAR, D3DFOG_NONE, 0x0000FF00),
@@ -352,11 +352,20 @@ NO_CLIPPING_OFF = pytest.mark.xfail(
     ids=["rhw_table_0_1", "rhw_table_-1_0", "xyz_vertex_0_1", "xyz_vertex_-1_0", "xyz_vertex_exp"],
 )
 def test_negative_fixedfunction_fog(
-    probe: Probe, rhw: bool, start: float, end: float, vertex_mode: int, table_mode: int, expected: int
+    probe: Probe,
+    rhw: bool,
+    start: float,
+    end: float,
+    vertex_mode: int,
+    table_mode: int,
+    expected: int,
+    request: pytest.FixtureRequest,
 ) -> None:
     """visual.c test_negative_fixedfunction_fog: a negative z, table fog from z on XYZRHW vertices under
     an identity projection, vertex fog from |z|."""
     dev = probe.device
+    if rhw and start < 0 and dev.emu.backend.startswith("reference"):
+        request.applymarker(REFERENCE_CLAMPS_FOG_Z)
     probe.state(LIGHTING=FALSE, ZENABLE=D3DZB_FALSE, FOGENABLE=TRUE, FOGCOLOR=0x0000FF00, CLIPPING=FALSE)
     dev.Clear(0, None, D3DCLEAR_TARGET, 0x000000FF, 0.0, 0)
     dev.SetTransform(D3DTS_PROJECTION, IDENTITY if rhw else FLATTEN_Z)

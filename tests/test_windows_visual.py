@@ -128,11 +128,6 @@ QUAD_INDICES = indices16([0, 1, 2, 2, 3, 0])
 
 # Windows' results that need changes outside this test's area (see docs/testing.md, "Windows' results
 # from Wine's visual.c"); strict, so each turns into a failure to remove once the emulator follows Windows.
-NEEDS_NO_Z_CLIP_WITHOUT_Z_TEST = pytest.mark.xfail(
-    strict=True,
-    reason="needs pretransformed vertices left unclipped in z when there is no depth test (both backends: "
-    "GL depth clamp or the reference clipper, keyed on RasterState.z_enable)",
-)
 
 
 @pytest.fixture(autouse=True)
@@ -579,7 +574,6 @@ def test_viewport(backend: str, case: str) -> None:
 ZENABLE_PROBES = [(80 * (2 * j + 1), 60 * (2 * i + 1)) for i in range(4) for j in range(4)]
 
 
-@NEEDS_NO_Z_CLIP_WITHOUT_Z_TEST
 @pytest.mark.parametrize("setup", ["no_depth_buffer", "zenable_false"])
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_zenable_test(backend: str, setup: str) -> None:

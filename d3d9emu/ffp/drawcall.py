@@ -58,6 +58,7 @@ class RasterState:
     blend_factor: int
     viewport: tuple[int, int, int, int]
     depth_range: tuple[float, float]
+    z_clip: bool = True  # clip at 0 <= z <= w (False: pretransformed vertices without a depth test)
 
     @staticmethod
     def from_state(state: DeviceState) -> RasterState:

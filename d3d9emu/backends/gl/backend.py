@@ -23,6 +23,7 @@ from .context import GLContext, GLFunctions, shared_context
 GL_FRONT_AND_BACK, GL_POINT, GL_LINE, GL_FILL = 0x0408, 0x1B00, 0x1B01, 0x1B02
 GL_PACK_ALIGNMENT, GL_BGRA, GL_UNSIGNED_BYTE = 0x0D05, 0x80E1, 0x1401
 GL_UPPER_LEFT, GL_LOWER_LEFT, GL_ZERO_TO_ONE = 0x8CA2, 0x8CA1, 0x935F
+GL_DEPTH_CLAMP = 0x864F
 GL_SRC_ALPHA_SATURATE, GL_CONSTANT_COLOR, GL_ONE_MINUS_CONSTANT_COLOR = 0x0308, 0x8001, 0x8002
 _MODES = {
     "points": moderngl.POINTS,
@@ -309,6 +310,9 @@ class GLBackend:
         self.ctx.front_face, self.ctx.cull_face = "ccw", culled
 
     def _apply_depth_test(self, raster: RasterState) -> None:
+        # without z clipping, fragments beyond the near and far planes are kept (their depth clamped,
+        # which no depth test reads)
+        (self.functions.disable if raster.z_clip else self.functions.enable)(GL_DEPTH_CLAMP)
         if raster.z_enable:
             self.ctx.enable(moderngl.DEPTH_TEST)
             self.ctx.depth_func = _DEPTH_FUNCS.get(raster.z_func, _DEPTH_FUNCS[d3d.D3DCMP_LESSEQUAL])

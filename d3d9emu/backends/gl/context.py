@@ -421,6 +421,8 @@ class GLFunctions:
             return ctypes.CFUNCTYPE(restype, *argtypes)(address)
 
         self.polygon_mode = fn("glPolygonMode", ctypes.c_uint, ctypes.c_uint)
+        self.enable = fn("glEnable", ctypes.c_uint)
+        self.disable = fn("glDisable", ctypes.c_uint)
         self.clip_control = fn("glClipControl", ctypes.c_uint, ctypes.c_uint)
         self.depth_range = fn("glDepthRange", ctypes.c_double, ctypes.c_double)
         self.read_pixels = fn("glReadPixels", ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int,

@@ -16,10 +16,13 @@ GUARD_BAND = 8.0
 W_EPSILON = 1e-12
 
 
-def clip_planes() -> np.ndarray:
-    """(P, 4) plane coefficients: a vertex is inside a plane where ``plane . (x, y, z, w) >= 0``."""
+def clip_planes(z_planes: bool = True) -> np.ndarray:
+    """(P, 4) plane coefficients: a vertex is inside a plane where ``plane . (x, y, z, w) >= 0``.
+
+    Without ``z_planes`` the near and far planes become w >= 0, which the w > 0 plane already asks.
+    """
     g = GUARD_BAND
-    return np.array(
+    planes = np.array(
         [
             # D3D9: clip volume 0 <= z <= w (D3D9 "Clipping Volumes"); z >= 0 is the near plane.
             [0.0, 0.0, 1.0, 0.0],
@@ -31,6 +34,9 @@ def clip_planes() -> np.ndarray:
             [0.0, -1.0, 0.0, g],
         ]
     )
+    if not z_planes:
+        planes[:2] = [0.0, 0.0, 0.0, 1.0]
+    return planes
 
 
 def _distances(vertices: np.ndarray, plane: np.ndarray, index: int) -> np.ndarray:
@@ -101,10 +107,10 @@ def _clip_polygons(
     )
 
 
-def clip_triangles(vertices: np.ndarray) -> ClippedTriangles:
+def clip_triangles(vertices: np.ndarray, z_planes: bool = True) -> ClippedTriangles:
     """Clips (T, 3, 4 + K) triangles against the planes of ``clip_planes``; fans the polygons back."""
     n_tri = vertices.shape[0]
-    planes = clip_planes()
+    planes = clip_planes(z_planes)
     finite, vertices = _finite_only(vertices)
     d = np.stack([_distances(vertices, p, i) for i, p in enumerate(planes)], axis=-1)  # (T, 3, P)
     needs = (d < 0.0).any(axis=(1, 2)) | ~finite
@@ -148,12 +154,12 @@ def clip_triangles(vertices: np.ndarray) -> ClippedTriangles:
     )
 
 
-def clip_lines(vertices: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def clip_lines(vertices: np.ndarray, z_planes: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """Clips (S, 2, 4 + K) segments (Liang-Barsky); returns the kept segments and their input index."""
     t0 = np.zeros(vertices.shape[0])
     t1 = np.ones(vertices.shape[0])
     alive, vertices = _finite_only(vertices)
-    for i, plane in enumerate(clip_planes()):
+    for i, plane in enumerate(clip_planes(z_planes)):
         d = _distances(vertices, plane, i)
         d0, d1 = d[:, 0], d[:, 1]
         alive &= ~((d0 < 0.0) & (d1 < 0.0))
@@ -172,9 +178,9 @@ def clip_lines(vertices: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.stack([start, end], axis=1), keep
 
 
-def clip_points(vertices: np.ndarray) -> np.ndarray:
+def clip_points(vertices: np.ndarray, z_planes: bool = True) -> np.ndarray:
     """Indices of the (N, 4 + K) points inside every clip plane."""
     inside, rows = _finite_only(vertices[:, None, :])
-    for i, plane in enumerate(clip_planes()):
+    for i, plane in enumerate(clip_planes(z_planes)):
         inside &= _distances(rows[:, 0], plane, i) >= 0.0
     return np.nonzero(inside)[0]

@@ -76,18 +76,18 @@ def _primitive_fragments(
     if vertices.shape[1] == 3:
         yield from _triangles(vertices, raster, scissor, columns)
     elif vertices.shape[1] == 2:
-        segments, parent = clip_lines(vertices)
+        segments, parent = clip_lines(vertices, raster.z_clip)
         yield from _lines(segments, parent, raster, scissor, columns)
     else:
         points = vertices[:, 0]
-        keep = clip_points(points)
+        keep = clip_points(points, raster.z_clip)
         yield from _points(points[keep], keep, raster, scissor)
 
 
 def _triangles(
     vertices: np.ndarray, raster: RasterState, scissor: Scissor, columns: np.ndarray
 ) -> Iterator[Fragments]:
-    clipped = clip_triangles(vertices)
+    clipped = clip_triangles(vertices, raster.z_clip)
     tri = clipped.vertices
     if tri.shape[0] == 0:
         return
