@@ -12,12 +12,10 @@ need Wine.
 
 from __future__ import annotations
 
-import subprocess
 import sys
-import tempfile
 from pathlib import Path
 
-from d3d9emu.scene import oracle_env, oracle_player, wine_command
+from probe_validation import run_probe
 
 HERE = Path(__file__).resolve().parent
 SOURCE = HERE / "d3dx_probe.c"
@@ -39,31 +37,7 @@ def check_names() -> list[str]:
 
 
 def main() -> int:
-    env, wine = oracle_env(oracle_player()), wine_command()
-    names = check_names()
-    with tempfile.TemporaryDirectory() as tmp:
-        exe = Path(tmp) / "d3dx_probe.exe"
-        subprocess.run(
-            ["x86_64-w64-mingw32-gcc", "-O1", str(SOURCE), "-o", str(exe), "-ld3d9", "-ld3dx9"], check=True
-        )
-        lines: list[str] = []
-        first = 0
-        while first < len(names):
-            run = subprocess.run(
-                ["timeout", "60", wine, str(exe), str(first)], capture_output=True, text=True, env=env
-            )
-            done = [
-                line for line in run.stdout.splitlines() if line.strip() and not line.startswith("setup ")
-            ]
-            lines += done
-            first += len(done)
-            if run.returncode == 0:
-                break
-            lines.append(f"{names[first]} crash")
-            first += 1
-    OUTPUT.write_text("\n".join(lines) + "\n")
-    print(f"{len(lines)} checks written to {OUTPUT.name}")
-    return 0
+    return run_probe(SOURCE, OUTPUT, check_names(), ["-ld3d9", "-ld3dx9"])
 
 
 if __name__ == "__main__":

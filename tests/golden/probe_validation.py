@@ -20,22 +20,21 @@ from d3d9emu.scene import oracle_env, oracle_player, wine_command
 HERE = Path(__file__).resolve().parent
 SOURCE = HERE / "validation_probe.c"
 OUTPUT = HERE / "validation_probe.hr"
-CHECK_COUNT = SOURCE.read_text().count('CHECK("')
 
 
-def main() -> int:
+def run_probe(source: Path, output: Path, names: list[str], libraries: list[str]) -> int:
+    """Builds ``source`` with mingw, runs it on the oracle from check 0, restarting after each crash, and
+    writes one ``check value`` line per check of ``names`` (``check crash`` where the runtime died)."""
     env, wine = oracle_env(oracle_player()), wine_command()
     with tempfile.TemporaryDirectory() as tmp:
-        exe = Path(tmp) / "validation_probe.exe"
-        subprocess.run(["x86_64-w64-mingw32-gcc", "-O1", str(SOURCE), "-o", str(exe), "-ld3d9"], check=True)
+        exe = Path(tmp) / source.with_suffix(".exe").name
+        build = ["x86_64-w64-mingw32-gcc", "-O1", str(source), "-o", str(exe), *libraries]
+        subprocess.run(build, check=True)
         lines: list[str] = []
         first = 0
-        while first < CHECK_COUNT:
+        while first < len(names):
             run = subprocess.run(
-                ["timeout", "60", wine, str(exe), str(first)],
-                capture_output=True,
-                text=True,
-                env=env,
+                ["timeout", "60", wine, str(exe), str(first)], capture_output=True, text=True, env=env
             )
             done = [
                 line for line in run.stdout.splitlines() if line.strip() and not line.startswith("setup ")
@@ -44,12 +43,16 @@ def main() -> int:
             first += len(done)
             if run.returncode == 0:
                 break
-            names = [line.split('"')[1] for line in SOURCE.read_text().splitlines() if 'CHECK("' in line]
             lines.append(f"{names[first]} crash")
             first += 1
-    OUTPUT.write_text("\n".join(lines) + "\n")
-    print(f"{len(lines)} checks written to {OUTPUT.name}")
+    output.write_text("\n".join(lines) + "\n")
+    print(f"{len(lines)} checks written to {output.name}")
     return 0
+
+
+def main() -> int:
+    names = [line.split('"')[1] for line in SOURCE.read_text().splitlines() if 'CHECK("' in line]
+    return run_probe(SOURCE, OUTPUT, names, ["-ld3d9"])
 
 
 if __name__ == "__main__":
