@@ -494,6 +494,12 @@ class IDirect3DDevice9(D3DObject):
     def SetFVF(self, FVF: int) -> HRESULT:
         """HRESULT SetFVF(DWORD FVF)"""
         fvf = dword("FVF", FVF)
+        if fvf == 0:
+            # D3D9: SetFVF(0) returns D3D_OK and changes nothing: GetFVF and draws keep the previous FVF
+            # (oracle validation probe: set_fvf_0, get_fvf_after_set_fvf_0_is_the_previous,
+            # fvf_0_draws_render_the_previous_fvf); a device that never had one still cannot draw
+            # (dp_fvf_0).
+            return D3D_OK
         if not fvf_is_valid(fvf):
             # D3D9: SetFVF does not validate; draws decode what they can (reserved bit 0 is ignored,
             # no position draws nothing) (oracle scenes validation and odd_fvf_draws).

@@ -280,12 +280,27 @@ def test_render_state_values_out_of_range_are_accepted_and_draw() -> None:
 
 
 def test_draw_without_fvf_is_rejected() -> None:
-    """DrawPrimitive after SetFVF(0): D3DERR_INVALIDCALL on the oracle (dp_fvf_0); followed."""
+    """DrawPrimitive on a device that never had an FVF, SetFVF(0) included: D3DERR_INVALIDCALL on the oracle
+    (dp_fvf_0); followed. After an FVF was set, SetFVF(0) keeps it (set_fvf_0,
+    get_fvf_after_set_fvf_0_is_the_previous, fvf_0_draws_render_the_previous_fvf)."""
     assert oracle("dp_fvf_0") == D3DERR_INVALIDCALL
-
-    assert_rejected(
-        lambda s: s.device.DrawPrimitive(TRIANGLELIST, 0, 1), "no FVF", setup=lambda s: s.device.SetFVF(0)
-    )
+    assert oracle("set_fvf_0") == D3D_OK and oracle("get_fvf_after_set_fvf_0_is_the_previous") == D3D_OK
+    for errors in ("raise", "return"):
+        device = make_device(errors=errors, backend="reference")
+        assert device.SetFVF(0) == D3D_OK
+        device.BeginScene()
+        before = device.emu.snapshot()
+        if errors == "return":
+            assert device.DrawPrimitive(TRIANGLELIST, 0, 1) == D3DERR_INVALIDCALL
+        else:
+            with pytest.raises(D3DError, match="no FVF") as error:
+                device.DrawPrimitive(TRIANGLELIST, 0, 1)
+            assert error.value.hr == D3DERR_INVALIDCALL
+        assert device.emu.snapshot() == before
+        device.Release()
+    scene = Scene()
+    assert scene.device.SetFVF(0) == D3D_OK
+    assert scene.device.GetFVF() == XYZ_NORMAL
 
 
 # --- PrimitiveCount against the data --------------------------------------------------------------
@@ -416,9 +431,12 @@ def test_zero_primitive_draws_keep_the_checks_d3d9_makes_first() -> None:
         "SetIndices",
         setup=lambda s: s.device.SetIndices(None),
     )
-    assert_rejected(
-        lambda s: s.device.DrawPrimitive(TRIANGLELIST, 0, 0), "no FVF", setup=lambda s: s.device.SetFVF(0)
-    )
+    assert oracle("dp_count_0_fvf_0") == D3D_OK  # after SetFVF(0), which keeps the FVF
+    fresh = make_device(backend="reference")
+    fresh.BeginScene()
+    with pytest.raises(D3DError, match="no FVF"):  # fresh_device_dp_count_0_without_fvf
+        fresh.DrawPrimitive(TRIANGLELIST, 0, 0)
+    fresh.Release()
     scene = Scene()
     scene.device.SetFVF(0)
     scene.device.SetStreamSource(0, None, 0, 0)
