@@ -10,6 +10,7 @@ import copy
 import struct
 from dataclasses import dataclass, field
 from enum import Enum, IntFlag
+from typing import Any
 
 import numpy as np
 
@@ -50,6 +51,8 @@ class Feeds(IntFlag):
     MATERIAL = 16
     RENDER_STATE_CONSTANTS = 32
     LIGHTS = 64
+    SAMPLERS = 128  # the sampler state a backend turns into sampler objects
+    TEXTURE_CONSTANTS = 256  # TFACTOR, D3DTSS_CONSTANT, the bump-mapping matrices, texture transforms
 
 
 K, R, C = Feeds.KEY, Feeds.RASTER, Feeds.RENDER_STATE_CONSTANTS
@@ -107,7 +110,7 @@ _TABLE: tuple[tuple[str, int, int, Kind, Feeds], ...] = (
     ("D3DRS_STENCILREF", 57, 0, Kind.DWORD, NONE),
     ("D3DRS_STENCILMASK", 58, 0xFFFFFFFF, Kind.DWORD, NONE),
     ("D3DRS_STENCILWRITEMASK", 59, 0xFFFFFFFF, Kind.DWORD, NONE),
-    ("D3DRS_TEXTUREFACTOR", 60, 0xFFFFFFFF, Kind.COLOR, NONE),
+    ("D3DRS_TEXTUREFACTOR", 60, 0xFFFFFFFF, Kind.COLOR, Feeds.TEXTURE_CONSTANTS),
     *((f"D3DRS_WRAP{i}", 128 + i, 0, Kind.DWORD, NONE) for i in range(8)),
     ("D3DRS_CLIPPING", 136, 1, Kind.BOOL, NONE),
     ("D3DRS_LIGHTING", 137, 1, Kind.BOOL, K),
@@ -210,6 +213,7 @@ TRANSFORM_FEEDS: dict[int, Feeds] = {
     D3DTS_WORLD: Feeds.TRANSFORMS,
     D3DTS_VIEW: Feeds.TRANSFORMS | Feeds.LIGHTS,
     D3DTS_PROJECTION: Feeds.TRANSFORMS | Feeds.KEY,
+    **{16 + stage: Feeds.TEXTURE_CONSTANTS for stage in range(8)},  # D3DTS_TEXTURE0..7
 }
 MATERIAL_FEEDS = Feeds.MATERIAL
 LIGHT_FEEDS = Feeds.KEY | Feeds.LIGHTS
@@ -234,6 +238,15 @@ class DeviceState:
     light_slots: list[int | None] = field(default_factory=lambda: [None] * MAX_ACTIVE_LIGHTS)
     viewport: D3DVIEWPORT9 = field(default_factory=D3DVIEWPORT9)
     fvf: int = 0
+    texture_stage_states: list[dict[int, int]] = field(
+        default_factory=lambda: [default_stage_states(stage) for stage in range(MAX_TEXTURE_STAGES)]
+    )
+    # per SAMPLER_SLOTS entry, in that order
+    sampler_states: list[dict[int, int]] = field(
+        default_factory=lambda: [default_sampler_states() for _ in SAMPLER_SLOTS]
+    )
+    # the texture bound to each sampler slot (SAMPLER_SLOTS order), or None
+    textures: list[Any] = field(default_factory=lambda: [None] * len(SAMPLER_SLOTS))
     # ``version`` counts every change; ``versions`` counts, per Feeds member, the changes that feed it,
     # so a draw recomputes only what changed (the key, the raster state, each constants part).
     version: int = 0
@@ -253,6 +266,19 @@ class DeviceState:
 
     def rs_float(self, number: int) -> float:
         return dword_to_float(self.render_states[number])
+
+    def tss(self, stage: int, number: int) -> int:
+        return self.texture_stage_states[stage][number]
+
+    def tss_float(self, stage: int, number: int) -> float:
+        return dword_to_float(self.texture_stage_states[stage][number])
+
+    def sampler(self, sampler: int) -> dict[int, int]:
+        """The D3DSAMP_* values of sampler ``sampler`` (0..15, D3DDMAPSAMPLER, D3DVERTEXTEXTURESAMPLERn)."""
+        return self.sampler_states[SAMPLER_SLOTS.index(sampler)]
+
+    def texture(self, sampler: int) -> Any:
+        return self.textures[SAMPLER_SLOTS.index(sampler)]
 
     def transform(self, number: int) -> np.ndarray:
         return self.transforms.get(number, IDENTITY)
@@ -284,7 +310,104 @@ class DeviceState:
         ]
 
     def snapshot(self) -> DeviceState:
-        return copy.deepcopy(self)
+        """A deep copy of the state; bound textures are shared, not copied."""
+        memo = {id(texture): texture for texture in self.textures if texture is not None}
+        return copy.deepcopy(self, memo)
+
+
+# --- texture stages and samplers ------------------------------------------------------------------
+
+MAX_TEXTURE_STAGES = 8
+MAX_SAMPLERS = 16
+# D3D9: besides samplers 0..15, SetTexture and SetSamplerState accept the displacement-map sampler and
+# the four vertex-texture samplers (D3DDMAPSAMPLER, D3DVERTEXTEXTURESAMPLER0..3 in d3d9types.h).
+D3DDMAPSAMPLER = 256
+VERTEX_TEXTURE_SAMPLERS = (257, 258, 259, 260)
+SAMPLER_SLOTS: tuple[int, ...] = (*range(MAX_SAMPLERS), D3DDMAPSAMPLER, *VERTEX_TEXTURE_SAMPLERS)
+
+
+@dataclass(frozen=True)
+class StageStateInfo:
+    """A D3DTEXTURESTAGESTATETYPE or D3DSAMPLERSTATETYPE: its default (which may depend on the stage)."""
+
+    number: int
+    name: str
+    defaults: tuple[int, ...]  # per stage (or sampler slot), or one value for all
+    kind: Kind
+    feeds: Feeds
+
+    def default(self, stage: int) -> int:
+        return self.defaults[stage] if len(self.defaults) > 1 else self.defaults[0]
+
+    @property
+    def emulated(self) -> bool:
+        return self.feeds != Feeds.NOTHING
+
+
+_STAGE_COUNT = range(MAX_TEXTURE_STAGES)
+# D3D9: stage 0 modulates and selects the texture's alpha, the other stages are disabled; the texture
+# coordinate index of stage n is n (D3DTEXTURESTAGESTATETYPE reference page).
+_COLOR_OP_DEFAULTS = (4, *(1 for _ in range(1, MAX_TEXTURE_STAGES)))
+_ALPHA_OP_DEFAULTS = (2, *(1 for _ in range(1, MAX_TEXTURE_STAGES)))
+T = Feeds.TEXTURE_CONSTANTS
+_STAGE_TABLE: tuple[tuple[str, int, tuple[int, ...], Kind, Feeds], ...] = (
+    ("D3DTSS_COLOROP", 1, _COLOR_OP_DEFAULTS, Kind.ENUM, K),
+    ("D3DTSS_COLORARG1", 2, (2,), Kind.DWORD, K),
+    ("D3DTSS_COLORARG2", 3, (1,), Kind.DWORD, K),
+    ("D3DTSS_ALPHAOP", 4, _ALPHA_OP_DEFAULTS, Kind.ENUM, K),
+    ("D3DTSS_ALPHAARG1", 5, (2,), Kind.DWORD, K),
+    ("D3DTSS_ALPHAARG2", 6, (1,), Kind.DWORD, K),
+    ("D3DTSS_BUMPENVMAT00", 7, (_f(0.0),), Kind.FLOAT, T),
+    ("D3DTSS_BUMPENVMAT01", 8, (_f(0.0),), Kind.FLOAT, T),
+    ("D3DTSS_BUMPENVMAT10", 9, (_f(0.0),), Kind.FLOAT, T),
+    ("D3DTSS_BUMPENVMAT11", 10, (_f(0.0),), Kind.FLOAT, T),
+    ("D3DTSS_TEXCOORDINDEX", 11, tuple(_STAGE_COUNT), Kind.DWORD, K),
+    ("D3DTSS_BUMPENVLSCALE", 22, (_f(0.0),), Kind.FLOAT, T),
+    ("D3DTSS_BUMPENVLOFFSET", 23, (_f(0.0),), Kind.FLOAT, T),
+    ("D3DTSS_TEXTURETRANSFORMFLAGS", 24, (0,), Kind.DWORD, K),
+    ("D3DTSS_COLORARG0", 26, (1,), Kind.DWORD, K),
+    ("D3DTSS_ALPHAARG0", 27, (1,), Kind.DWORD, K),
+    ("D3DTSS_RESULTARG", 28, (1,), Kind.DWORD, K),
+    ("D3DTSS_CONSTANT", 32, (0,), Kind.COLOR, T),
+)
+TEXTURE_STAGE_STATES: dict[int, StageStateInfo] = {
+    number: StageStateInfo(number, name, defaults, kind, feeds)
+    for name, number, defaults, kind, feeds in _STAGE_TABLE
+}
+
+S = Feeds.SAMPLERS
+# Defaults from the D3DSAMPLERSTATETYPE reference page.
+_SAMPLER_TABLE: tuple[tuple[str, int, tuple[int, ...], Kind, Feeds], ...] = (
+    ("D3DSAMP_ADDRESSU", 1, (1,), Kind.ENUM, S),
+    ("D3DSAMP_ADDRESSV", 2, (1,), Kind.ENUM, S),
+    ("D3DSAMP_ADDRESSW", 3, (1,), Kind.ENUM, S),
+    ("D3DSAMP_BORDERCOLOR", 4, (0,), Kind.COLOR, S),
+    ("D3DSAMP_MAGFILTER", 5, (1,), Kind.ENUM, S),
+    ("D3DSAMP_MINFILTER", 6, (1,), Kind.ENUM, S),
+    ("D3DSAMP_MIPFILTER", 7, (0,), Kind.ENUM, S),
+    ("D3DSAMP_MIPMAPLODBIAS", 8, (_f(0.0),), Kind.FLOAT, S),
+    ("D3DSAMP_MAXMIPLEVEL", 9, (0,), Kind.DWORD, S),
+    ("D3DSAMP_MAXANISOTROPY", 10, (1,), Kind.DWORD, S),
+    ("D3DSAMP_SRGBTEXTURE", 11, (0,), Kind.BOOL, K | S),
+    ("D3DSAMP_ELEMENTINDEX", 12, (0,), Kind.DWORD, NONE),
+    ("D3DSAMP_DMAPOFFSET", 13, (0,), Kind.DWORD, NONE),
+)
+SAMPLER_STATES: dict[int, StageStateInfo] = {
+    number: StageStateInfo(number, name, defaults, kind, feeds)
+    for name, number, defaults, kind, feeds in _SAMPLER_TABLE
+}
+TEXTURE_FEEDS = (
+    Feeds.KEY | Feeds.SAMPLERS
+)  # binding a texture: its type is in the key, its levels reach the sampler
+TEXTURE_TRANSFORM_FEEDS = Feeds.TEXTURE_CONSTANTS
+
+
+def default_stage_states(stage: int) -> dict[int, int]:
+    return {number: info.default(stage) for number, info in TEXTURE_STAGE_STATES.items()}
+
+
+def default_sampler_states() -> dict[int, int]:
+    return {number: info.default(0) for number, info in SAMPLER_STATES.items()}
 
 
 # the single members of every combination, so that changed() loops over a tuple

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
 from pathlib import Path
 
 import pytest
@@ -33,7 +32,7 @@ from d3d9emu.constants import (
     F2DW,
     TRUE,
 )
-from d3d9emu.ffp.constants import FFConstants, prepare_constants
+from d3d9emu.ffp.constants import PART_FIELDS, FFConstants, prepare_constants
 from d3d9emu.ffp.drawcall import RasterState
 from d3d9emu.ffp.key import ShaderKey, shader_key
 from d3d9emu.fvf import decode_fvf
@@ -83,8 +82,23 @@ def _prepared(state: DeviceState, key: ShaderKey | None) -> tuple[ShaderKey, FFC
     return own_key, prepare_constants(state, key or own_key), RasterState.from_state(state)
 
 
-def _constants_bytes(constants: FFConstants) -> bytes:
-    return repr(dataclasses.replace(constants, parts=())).encode()
+PART_FEEDS = {
+    "transforms": Feeds.TRANSFORMS,
+    "viewport": Feeds.VIEWPORT,
+    "material": Feeds.MATERIAL,
+    "rs": Feeds.RENDER_STATE_CONSTANTS,
+    "lights": Feeds.LIGHTS,
+    "textures": Feeds.TEXTURE_CONSTANTS,
+}
+
+
+def _constants_feeds(one: FFConstants, other: FFConstants) -> Feeds:
+    """The constants parts (as Feeds members) in which ``one`` and ``other`` differ."""
+    feeds = Feeds.NOTHING
+    for part, fields in PART_FIELDS.items():
+        if any(repr(getattr(one, name)) != repr(getattr(other, name)) for name in fields):
+            feeds |= PART_FEEDS[part]
+    return feeds
 
 
 LIT_FVF = D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_DIFFUSE | D3DFVF_SPECULAR
@@ -104,11 +118,7 @@ def test_a_render_state_changes_only_what_the_table_says_it_feeds(number: int) -
         state.render_states[number] = value
         other_key, other_constants, other_raster = _prepared(state, key)
         seen |= Feeds.KEY if other_key != key else Feeds.NOTHING
-        seen |= (
-            Feeds.RENDER_STATE_CONSTANTS
-            if _constants_bytes(other_constants) != _constants_bytes(constants)
-            else Feeds.NOTHING
-        )
+        seen |= _constants_feeds(other_constants, constants)
         seen |= Feeds.RASTER if other_raster != raster else Feeds.NOTHING
     assert seen & ~info.feeds == Feeds.NOTHING, f"{info.name} also feeds {seen & ~info.feeds!r}"
     if info.emulated:

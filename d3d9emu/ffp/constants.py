@@ -100,6 +100,14 @@ class FFConstants:
     fog_density: float
     alpha_ref: float
     alpha_func: int
+    # the texture part: TFACTOR, and per stage 0..7 D3DTSS_CONSTANT, the bump-mapping matrix, its
+    # luminance scale and offset, and the D3DTS_TEXTUREn matrix
+    texture_factor: np.ndarray = field(default_factory=lambda: np.ones(4))
+    stage_constants: np.ndarray = field(default_factory=lambda: np.zeros((8, 4)))
+    bump_env_matrices: np.ndarray = field(default_factory=lambda: np.zeros((8, 2, 2)))
+    bump_env_lscale: np.ndarray = field(default_factory=lambda: np.zeros(8))
+    bump_env_loffset: np.ndarray = field(default_factory=lambda: np.zeros(8))
+    texture_matrices: np.ndarray = field(default_factory=lambda: np.broadcast_to(np.eye(4), (8, 4, 4)).copy())
     directional: list[LightConstants] = field(default_factory=list)
     point: list[LightConstants] = field(default_factory=list)
     spot: list[LightConstants] = field(default_factory=list)
@@ -108,7 +116,7 @@ class FFConstants:
     parts: tuple[object, ...] = ()
 
 
-PARTS = ("transforms", "viewport", "material", "rs", "lights")
+PARTS = ("transforms", "viewport", "material", "rs", "lights", "textures")
 PART_FIELDS = {
     "transforms": ("world_view", "world_view_projection", "projection", "normal_matrix"),
     "viewport": ("viewport", "depth_range"),
@@ -121,6 +129,14 @@ PART_FIELDS = {
     ),
     "rs": ("global_ambient", "fog_color", "fog_start", "fog_end", "fog_density", "alpha_ref", "alpha_func"),
     "lights": ("directional", "point", "spot"),
+    "textures": (
+        "texture_factor",
+        "stage_constants",
+        "bump_env_matrices",
+        "bump_env_lscale",
+        "bump_env_loffset",
+        "texture_matrices",
+    ),
 }
 PART_OF_FIELD = {name: index for index, part in enumerate(PARTS) for name in PART_FIELDS[part]}
 
@@ -206,6 +222,40 @@ def _light_part(state: DeviceState, lighting: bool) -> dict[str, Any]:
     return {group: by_type[light_type] for group, light_type in LIGHT_GROUPS}
 
 
+def _texture_part(state: DeviceState) -> dict[str, Any]:
+    stages = range(8)
+    tss = state.texture_stage_states
+    return {
+        "texture_factor": np.array(
+            decode_color(state.render_states[d3d.D3DRS_TEXTUREFACTOR]), dtype=np.float64
+        ),
+        "stage_constants": np.array(
+            [decode_color(tss[i][d3d.D3DTSS_CONSTANT]) for i in stages], dtype=np.float64
+        ),
+        "bump_env_matrices": np.array(
+            [
+                [
+                    [
+                        state.tss_float(i, d3d.D3DTSS_BUMPENVMAT00),
+                        state.tss_float(i, d3d.D3DTSS_BUMPENVMAT01),
+                    ],
+                    [
+                        state.tss_float(i, d3d.D3DTSS_BUMPENVMAT10),
+                        state.tss_float(i, d3d.D3DTSS_BUMPENVMAT11),
+                    ],
+                ]
+                for i in stages
+            ],
+            dtype=np.float64,
+        ),
+        "bump_env_lscale": np.array([state.tss_float(i, d3d.D3DTSS_BUMPENVLSCALE) for i in stages]),
+        "bump_env_loffset": np.array([state.tss_float(i, d3d.D3DTSS_BUMPENVLOFFSET) for i in stages]),
+        "texture_matrices": np.array(
+            [state.transform(d3d.D3DTS_TEXTURE0 + i) for i in stages], dtype=np.float64
+        ),
+    }
+
+
 class ConstantsCache:
     """Prepares constants incrementally: a part is recomputed only when the state it reads changed.
 
@@ -239,13 +289,15 @@ class ConstantsCache:
         lights = self._part(
             "lights", (v[Feeds.LIGHTS], key.lighting), lambda: _light_part(state, key.lighting)
         )
+        textures = self._part("textures", (v[Feeds.TEXTURE_CONSTANTS],), lambda: _texture_part(state))
         return FFConstants(
             **transforms,
             **viewport,
             **material,
             **render_states,
             **lights,
-            parts=(transforms, viewport, material, render_states, lights),
+            **textures,
+            parts=(transforms, viewport, material, render_states, lights, textures),
         )
 
 

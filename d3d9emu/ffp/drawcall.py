@@ -29,9 +29,20 @@ from ..constants import (
     D3DRS_ZENABLE,
     D3DRS_ZFUNC,
     D3DRS_ZWRITEENABLE,
+    D3DSAMP_ADDRESSU,
+    D3DSAMP_ADDRESSV,
+    D3DSAMP_ADDRESSW,
+    D3DSAMP_BORDERCOLOR,
+    D3DSAMP_MAGFILTER,
+    D3DSAMP_MAXANISOTROPY,
+    D3DSAMP_MAXMIPLEVEL,
+    D3DSAMP_MINFILTER,
+    D3DSAMP_MIPFILTER,
+    D3DSAMP_MIPMAPLODBIAS,
+    D3DSAMP_SRGBTEXTURE,
 )
 from ..fvf import VertexLayout
-from ..state import DeviceState
+from ..state import DeviceState, dword_to_float
 from .constants import FFConstants
 from .key import ShaderKey
 
@@ -87,6 +98,61 @@ class RasterState:
         )
 
 
+class TextureSource(Protocol):
+    """What a backend reads of a bound texture (d3d9emu.textures implements it).
+
+    ``kind`` is a ffp.stages.TextureKind value; ``rgba(face, level)`` gives the level's texels as
+    (height, width, 4) uint8 R, G, B, A, with what D3D9 reads for channels the format lacks filled in;
+    ``version`` moves whenever any texel changes, ``level_version(face, level)`` when that level's do.
+    ``lod`` is SetLOD's most detailed level.
+    """
+
+    kind: int
+    width: int
+    height: int
+    level_count: int
+    face_count: int
+    version: int
+    lod: int
+
+    def level_version(self, face: int, level: int) -> int: ...
+
+    def rgba(self, face: int, level: int) -> np.ndarray: ...
+
+
+@dataclass(frozen=True)
+class SamplerState:
+    """The D3DSAMP_* values of one sampler that filtering and addressing read (not shader code)."""
+
+    address_u: int = 1
+    address_v: int = 1
+    address_w: int = 1
+    border_color: int = 0  # D3DCOLOR
+    mag_filter: int = 1
+    min_filter: int = 1
+    mip_filter: int = 0
+    mip_lod_bias: float = 0.0
+    max_mip_level: int = 0
+    max_anisotropy: int = 1
+    srgb: bool = False
+
+    @staticmethod
+    def from_states(states: dict[int, int]) -> SamplerState:
+        return SamplerState(
+            address_u=states[D3DSAMP_ADDRESSU],
+            address_v=states[D3DSAMP_ADDRESSV],
+            address_w=states[D3DSAMP_ADDRESSW],
+            border_color=states[D3DSAMP_BORDERCOLOR],
+            mag_filter=states[D3DSAMP_MAGFILTER],
+            min_filter=states[D3DSAMP_MINFILTER],
+            mip_filter=states[D3DSAMP_MIPFILTER],
+            mip_lod_bias=dword_to_float(states[D3DSAMP_MIPMAPLODBIAS]),
+            max_mip_level=states[D3DSAMP_MAXMIPLEVEL],
+            max_anisotropy=states[D3DSAMP_MAXANISOTROPY],
+            srgb=bool(states[D3DSAMP_SRGBTEXTURE]),
+        )
+
+
 @dataclass
 class DrawCall:
     """One Draw* call, fully resolved.
@@ -110,6 +176,9 @@ class DrawCall:
     source_version: int = 0
     index_source: object | None = None  # the index buffer drawn from, None for *UP
     index_start: int = 0  # position of ``indices[0]`` inside ``index_source``
+    # per entry of key.stages: the texture it samples and its sampler (None where it samples none)
+    textures: tuple[TextureSource | None, ...] = ()
+    samplers: tuple[SamplerState | None, ...] = ()
 
 
 class RenderTarget(Protocol):

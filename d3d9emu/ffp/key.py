@@ -37,10 +37,12 @@ from ..constants import (
     D3DRS_SPECULARENABLE,
     D3DRS_SPECULARMATERIALSOURCE,
     D3DSHADE_FLAT,
+    D3DTA_SPECULAR,
     D3DTS_PROJECTION,
 )
 from ..fvf import PositionKind, VertexLayout
 from ..state import DeviceState
+from .stages import StageKey, reads_argument, stage_keys
 
 LIGHT_GROUPS: tuple[tuple[str, int], ...] = (
     ("directional", D3DLIGHT_DIRECTIONAL),
@@ -136,6 +138,7 @@ class ShaderKey:
     alpha_test: bool = False
     lighting_terms: LightingTerm = ALL_TERMS
     per_pixel: bool = False
+    stages: tuple[StageKey, ...] = ()  # the active texture stages; () passes the diffuse colour on
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "lighting_terms", lighting_terms(self.lighting_terms))
@@ -159,7 +162,9 @@ class ShaderKey:
         for name in self.__slots__:
             value = getattr(self, name)
             if value != getattr(default, name):
-                if isinstance(value, IntEnum):
+                if name == "stages":
+                    value = "[" + " ".join(stage.describe() for stage in value) + "]"
+                elif isinstance(value, IntEnum):
                     value = value.name
                 elif isinstance(value, LightingTerm):
                     value = "{" + ",".join(sorted(term_names(value))) + "}"
@@ -243,8 +248,11 @@ def shader_key(
     flat = rs[D3DRS_SHADEMODE] == D3DSHADE_FLAT
     alpha_test = bool(rs[D3DRS_ALPHATESTENABLE]) and rs[D3DRS_ALPHAFUNC] != D3DCMP_ALWAYS
     fog_source, fog_mode = _fog(state, transformed)
+    stages = stage_keys(state, layout, transformed)
     if not lighting:
-        uses_specular_colour = specular or fog_source is FogSource.SPECULAR_ALPHA
+        uses_specular_colour = (
+            specular or fog_source is FogSource.SPECULAR_ALPHA or reads_argument(stages, D3DTA_SPECULAR)
+        )
         return ShaderKey(
             transformed=transformed,
             has_diffuse=layout.has_diffuse,
@@ -254,6 +262,7 @@ def shader_key(
             fog_mode=fog_mode,
             flat=flat,
             alpha_test=alpha_test,
+            stages=stages,
         )
 
     counts = _light_counts(state)
@@ -288,4 +297,5 @@ def shader_key(
         alpha_test=alpha_test,
         lighting_terms=terms,
         per_pixel=per_pixel and has_lights,
+        stages=stages,
     )
