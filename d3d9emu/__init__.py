@@ -17,6 +17,7 @@ from .errors import D3DError, ShaderCompileError
 from .resources import IDirect3DIndexBuffer9, IDirect3DSurface9, IDirect3DVertexBuffer9
 from .structs import *  # noqa: F403
 from .structs import __all__ as _structs_all
+from .textures import IDirect3DBaseTexture9, IDirect3DCubeTexture9, IDirect3DTexture9
 from .win32 import *  # noqa: F403
 from .win32 import __all__ as _win32_all
 
@@ -27,11 +28,15 @@ LPDIRECT3DDEVICE9 = PDIRECT3DDEVICE9 = IDirect3DDevice9
 LPDIRECT3DVERTEXBUFFER9 = PDIRECT3DVERTEXBUFFER9 = IDirect3DVertexBuffer9
 LPDIRECT3DINDEXBUFFER9 = PDIRECT3DINDEXBUFFER9 = IDirect3DIndexBuffer9
 LPDIRECT3DSURFACE9 = PDIRECT3DSURFACE9 = IDirect3DSurface9
+LPDIRECT3DBASETEXTURE9 = PDIRECT3DBASETEXTURE9 = IDirect3DBaseTexture9
+LPDIRECT3DTEXTURE9 = PDIRECT3DTEXTURE9 = IDirect3DTexture9
+LPDIRECT3DCUBETEXTURE9 = PDIRECT3DCUBETEXTURE9 = IDirect3DCubeTexture9
 LPD3DXMESH = ID3DXMesh
 _POINTER_TYPEDEFS = [
     "LPDIRECT3D9", "PDIRECT3D9", "LPDIRECT3DDEVICE9", "PDIRECT3DDEVICE9", "LPDIRECT3DVERTEXBUFFER9",
     "PDIRECT3DVERTEXBUFFER9", "LPDIRECT3DINDEXBUFFER9", "PDIRECT3DINDEXBUFFER9", "LPDIRECT3DSURFACE9",
-    "PDIRECT3DSURFACE9", "LPD3DXMESH",
+    "PDIRECT3DSURFACE9", "LPDIRECT3DBASETEXTURE9", "PDIRECT3DBASETEXTURE9", "LPDIRECT3DTEXTURE9",
+    "PDIRECT3DTEXTURE9", "LPDIRECT3DCUBETEXTURE9", "PDIRECT3DCUBETEXTURE9", "LPD3DXMESH",
 ]  # fmt: skip
 
 __version__ = "0.1.0"
@@ -46,6 +51,9 @@ __all__ = [
     "IDirect3DVertexBuffer9",
     "IDirect3DIndexBuffer9",
     "IDirect3DSurface9",
+    "IDirect3DBaseTexture9",
+    "IDirect3DTexture9",
+    "IDirect3DCubeTexture9",
     "D3DError",
     "ShaderCompileError",
     "EmulatorWarning",

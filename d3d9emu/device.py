@@ -28,6 +28,7 @@ from .arguments import (
     of_type,
     rounded_copy,
     rounded_product,
+    uint,
 )
 from .backends import create_backend
 from .constants import (
@@ -86,7 +87,7 @@ from .d3dx.math import matrix_from_array
 from .emu import EmuExtras, Prepared
 from .errors import D3DError
 from .ffp.constants import ConstantsCache
-from .ffp.drawcall import Backend, DrawCall, RasterState, vertex_indices
+from .ffp.drawcall import Backend, DrawCall, RasterState, SamplerState, TextureSource, vertex_indices
 from .ffp.key import ShaderKey, shader_key
 from .fvf import PositionKind, VertexLayout, decode_fvf, fvf_is_valid
 from .interface import CallFailure, D3DObject, as_hresult, d3d_method, fail, name_failure
@@ -100,7 +101,11 @@ from .state import (
     FVF_FEEDS,
     LIGHT_FEEDS,
     MATERIAL_FEEDS,
+    MAX_TEXTURE_STAGES,
     RENDER_STATES,
+    SAMPLER_SLOTS,
+    SAMPLER_STATES,
+    TEXTURE_STAGE_STATES,
     TRANSFORM_FEEDS,
     VIEWPORT_FEEDS,
     DeviceState,
@@ -115,6 +120,13 @@ from .structs import (
     D3DRECT,
     D3DVIEWPORT9,
     emulator_caps,
+)
+from .textures import (
+    IDirect3DBaseTexture9,
+    IDirect3DCubeTexture9,
+    IDirect3DTexture9,
+    create_cube_texture,
+    create_texture,
 )
 
 VERTEX_PROCESSING = (
@@ -143,6 +155,7 @@ BUFFER_POOLS = (D3DPOOL_DEFAULT, D3DPOOL_MANAGED, D3DPOOL_SYSTEMMEM)
 D3DLIGHT_PARALLELPOINT, D3DLIGHT_GLSPOT = 4, 5
 ACCEPTED_LIGHT_TYPES = {*D3D9_LIGHT_TYPES, D3DLIGHT_PARALLELPOINT, D3DLIGHT_GLSPOT}
 ATTENUATED_LIGHT_TYPES = {D3DLIGHT_POINT, D3DLIGHT_SPOT, D3DLIGHT_GLSPOT}
+_SLOT_OF_SAMPLER = {sampler: slot for slot, sampler in enumerate(SAMPLER_SLOTS)}
 
 
 class EmulatorWarning(UserWarning):
@@ -296,6 +309,7 @@ class IDirect3DDevice9(D3DObject):
         self._warned: set[object] = set()
         self._key_cache: tuple[tuple[Any, ...], ShaderKey] | None = None
         self._raster_cache: tuple[tuple[int, bool], RasterState] | None = None
+        self._sampler_cache: tuple[tuple[Any, ...], tuple[SamplerState | None, ...]] | None = None
         self._constants = ConstantsCache()
         self.emu = EmuExtras(
             self, self._state, backend, self._target, self._has_depth, self._prepare, self._snapshot
@@ -766,6 +780,175 @@ class IDirect3DDevice9(D3DObject):
         self._alive("GetDirect3D")
         return self._d3d
 
+    # --- textures, texture stages and samplers ---------------------------------------------------
+    def _sampler_slot(self, name: str, value: Any) -> int:
+        """The index in SAMPLER_SLOTS of a sampler number (0..15, D3DDMAPSAMPLER, D3DVERTEXTEXTURESAMPLERn)."""
+        sampler = dword(name, value)
+        slot = _SLOT_OF_SAMPLER.get(sampler)
+        if slot is None:
+            raise fail(
+                f"{name} {sampler} is not a sampler (0..15, D3DDMAPSAMPLER 256, D3DVERTEXTEXTURESAMPLER0..3 257..260)"
+            )
+        return slot
+
+    @d3d_method
+    def CreateTexture(
+        self,
+        Width: int,
+        Height: int,
+        Levels: int,
+        Usage: int,
+        Format: int,
+        Pool: int,
+        pSharedHandle: Any = None,
+    ) -> IDirect3DTexture9:
+        """HRESULT CreateTexture(UINT Width, UINT Height, UINT Levels, DWORD Usage, D3DFORMAT Format,
+        D3DPOOL Pool, IDirect3DTexture9 **ppTexture, HANDLE *pSharedHandle)"""
+        if pSharedHandle is not None:
+            raise fail("pSharedHandle must be NULL (shared resources need a D3D9Ex device)")
+        return create_texture(
+            self,
+            self._seam,
+            uint("Width", Width),
+            uint("Height", Height),
+            uint("Levels", Levels),
+            dword("Usage", Usage),
+            dword("Format", Format),
+            dword("Pool", Pool),
+        )
+
+    @d3d_method
+    def CreateCubeTexture(
+        self, EdgeLength: int, Levels: int, Usage: int, Format: int, Pool: int, pSharedHandle: Any = None
+    ) -> IDirect3DCubeTexture9:
+        """HRESULT CreateCubeTexture(UINT EdgeLength, UINT Levels, DWORD Usage, D3DFORMAT Format, D3DPOOL Pool,
+        IDirect3DCubeTexture9 **ppCubeTexture, HANDLE *pSharedHandle)"""
+        if pSharedHandle is not None:
+            raise fail("pSharedHandle must be NULL (shared resources need a D3D9Ex device)")
+        return create_cube_texture(
+            self,
+            self._seam,
+            uint("EdgeLength", EdgeLength),
+            uint("Levels", Levels),
+            dword("Usage", Usage),
+            dword("Format", Format),
+            dword("Pool", Pool),
+        )
+
+    @d3d_method
+    def SetTexture(self, Stage: int, pTexture: IDirect3DBaseTexture9 | None) -> HRESULT:
+        """HRESULT SetTexture(DWORD Stage, IDirect3DBaseTexture9 *pTexture)
+
+        D3D9 keeps its own reference to a bound texture without changing the count Release reports.
+        """
+        slot = self._sampler_slot("Stage", Stage)
+        if pTexture is not None:
+            of_type("pTexture", pTexture, IDirect3DBaseTexture9)
+            pTexture.check_alive()
+            if pTexture.GetDevice() is not self:
+                raise fail("pTexture belongs to another device")
+        textures = self._state.textures
+        previous = textures[slot]
+        if previous is pTexture:
+            return D3D_OK
+        textures[slot] = pTexture
+        kind_changed = (previous is None) != (pTexture is None) or (
+            previous is not None and pTexture is not None and previous.kind != pTexture.kind
+        )
+        self._state.changed(Feeds.SAMPLERS | (Feeds.KEY if kind_changed else Feeds.NOTHING))
+        return D3D_OK
+
+    @d3d_method
+    def GetTexture(self, Stage: int) -> IDirect3DBaseTexture9 | None:
+        """HRESULT GetTexture(DWORD Stage, IDirect3DBaseTexture9 **ppTexture)"""
+        texture: IDirect3DBaseTexture9 | None = self._state.textures[self._sampler_slot("Stage", Stage)]
+        return texture
+
+    def _stage(self, Stage: Any) -> int:
+        stage = dword("Stage", Stage)
+        if stage >= MAX_TEXTURE_STAGES:
+            raise fail(f"Stage {stage} is beyond the {MAX_TEXTURE_STAGES} texture stages (0..7)")
+        return stage
+
+    @d3d_method
+    def SetTextureStageState(self, Stage: int, Type: int, Value: int) -> HRESULT:
+        """HRESULT SetTextureStageState(DWORD Stage, D3DTEXTURESTAGESTATETYPE Type, DWORD Value)"""
+        stage = self._stage(Stage)
+        number = dword("Type", Type)
+        value = dword("Value", Value)
+        info = TEXTURE_STAGE_STATES.get(number)
+        if info is None:
+            self._warn_once(
+                ("SetTextureStageState", number),
+                f"SetTextureStageState: Type {number} is not a D3DTEXTURESTAGESTATETYPE; D3D9 ignores it and "
+                "returns D3D_OK",
+            )
+            return D3D_OK
+        states = self._state.texture_stage_states[stage]
+        if states[number] != value:
+            states[number] = value
+            self._state.changed(info.feeds)
+        return D3D_OK
+
+    @d3d_method
+    def GetTextureStageState(self, Stage: int, Type: int) -> int:
+        """HRESULT GetTextureStageState(DWORD Stage, D3DTEXTURESTAGESTATETYPE Type, DWORD *pValue)"""
+        stage = self._stage(Stage)
+        number = dword("Type", Type)
+        if number not in TEXTURE_STAGE_STATES:
+            raise fail(f"Type {number} is not a D3DTEXTURESTAGESTATETYPE")
+        return self._state.texture_stage_states[stage][number]
+
+    @d3d_method
+    def SetSamplerState(self, Sampler: int, Type: int, Value: int) -> HRESULT:
+        """HRESULT SetSamplerState(DWORD Sampler, D3DSAMPLERSTATETYPE Type, DWORD Value)"""
+        slot = self._sampler_slot("Sampler", Sampler)
+        number = dword("Type", Type)
+        value = dword("Value", Value)
+        info = SAMPLER_STATES.get(number)
+        if info is None:
+            self._warn_once(
+                ("SetSamplerState", number),
+                f"SetSamplerState: Type {number} is not a D3DSAMPLERSTATETYPE; D3D9 ignores it and returns D3D_OK",
+            )
+            return D3D_OK
+        states = self._state.sampler_states[slot]
+        if states[number] != value:
+            states[number] = value
+            self._state.changed(info.feeds)
+        return D3D_OK
+
+    @d3d_method
+    def GetSamplerState(self, Sampler: int, Type: int) -> int:
+        """HRESULT GetSamplerState(DWORD Sampler, D3DSAMPLERSTATETYPE Type, DWORD *pValue)"""
+        slot = self._sampler_slot("Sampler", Sampler)
+        number = dword("Type", Type)
+        if number not in SAMPLER_STATES:
+            raise fail(f"Type {number} is not a D3DSAMPLERSTATETYPE")
+        return self._state.sampler_states[slot][number]
+
+    def _stage_bindings(
+        self, key: ShaderKey
+    ) -> tuple[tuple[TextureSource | None, ...], tuple[SamplerState | None, ...]]:
+        """The texture and sampler state of each stage of ``key`` that samples (None where it samples none)."""
+        if not key.stages:
+            return (), ()
+        stamp = (self._state.versions[Feeds.SAMPLERS], key.stages)
+        cached = self._sampler_cache
+        if cached is None or cached[0] != stamp:
+            samplers = tuple(
+                SamplerState.from_states(self._state.sampler_states[stage.stage]) if stage.texcoord else None
+                for stage in key.stages
+            )
+            cached = self._sampler_cache = (stamp, samplers)
+        textures = tuple(
+            self._state.textures[stage.stage] if stage.texcoord else None for stage in key.stages
+        )
+        for texture in textures:
+            if texture is not None and texture.locked:
+                raise fail("a texture bound to a stage the draw samples is locked (UnlockRect it first)")
+        return textures, cached[1]
+
     # --- drawing --------------------------------------------------------------------------------
     def _check_draw(self, PrimitiveType: Any, PrimitiveCount: Any) -> tuple[int, int]:
         """PrimitiveType and PrimitiveCount of a draw inside a scene, as given."""
@@ -816,7 +999,10 @@ class IDirect3DDevice9(D3DObject):
                 # with no depth buffer).
                 raster = dataclasses.replace(raster, z_clip=False)
             self._raster_cache = (raster_stamp, raster)
-        return Prepared(key, self._constants.prepare(self._state, key), self._raster_cache[1])
+        textures, samplers = self._stage_bindings(key)
+        return Prepared(
+            key, self._constants.prepare(self._state, key), self._raster_cache[1], textures, samplers
+        )
 
     def _submit(
         self,
@@ -861,6 +1047,8 @@ class IDirect3DDevice9(D3DObject):
             source.version if source is not None else 0,
             index_source,
             index_start,
+            prepared.textures,
+            prepared.samplers,
         )
         self._backend.draw(self._target, call)
         for observer in self.emu.observers:

@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Any, Protocol
 import numpy as np
 
 from .ffp.constants import FFConstants
-from .ffp.drawcall import Backend, DrawCall, RasterState
+from .ffp.drawcall import Backend, DrawCall, RasterState, SamplerState, TextureSource
 from .ffp.glsl import fragment_shader, vertex_shader
 from .ffp.key import ALL_TERMS, LightingTerm, ShaderKey, lighting_terms, term_names
 from .state import DeviceState
@@ -43,6 +43,8 @@ class Prepared:
     key: ShaderKey
     constants: FFConstants
     raster: RasterState
+    textures: tuple[TextureSource | None, ...] = ()  # per key stage (DrawCall.textures)
+    samplers: tuple[SamplerState | None, ...] = ()  # per key stage (DrawCall.samplers)
 
 
 class DrawRecorder:

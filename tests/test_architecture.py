@@ -27,7 +27,14 @@ PACKAGE = ROOT / "d3d9emu"
 LAYERS: list[tuple[str, tuple[str, ...]]] = [
     (
         "vocabulary",
-        ("d3d9emu.errors", "d3d9emu.constants", "d3d9emu.structs", "d3d9emu.fvf", "d3d9emu.color"),
+        (
+            "d3d9emu.errors",
+            "d3d9emu.constants",
+            "d3d9emu.structs",
+            "d3d9emu.fvf",
+            "d3d9emu.color",
+            "d3d9emu.texformats",
+        ),
     ),
     ("maths and state", ("d3d9emu.d3dx.math", "d3d9emu.state", "d3d9emu.interface", "d3d9emu.arguments")),
     ("fixed-function translation", ("d3d9emu.ffp",)),
@@ -37,6 +44,7 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
         (
             "d3d9emu.emu",
             "d3d9emu.resources",
+            "d3d9emu.textures",
             "d3d9emu.device",
             "d3d9emu.d3dx",
             "d3d9emu.headless",
