@@ -229,17 +229,22 @@ def test_emulator_caps() -> None:
     assert caps.MaxStreams == 1
     assert caps.MaxPrimitiveCount == 0xFFFFF
     assert caps.MaxVertexIndex == 0xFFFFFF
-    assert caps.MaxTextureWidth == 4096 and caps.MaxTextureHeight == 4096
+    assert caps.MaxTextureWidth == 16384 and caps.MaxTextureHeight == 16384
     assert caps.MaxPointSize == 1.0
     assert caps.VertexShaderVersion == 0 and caps.PixelShaderVersion == 0
-    assert caps.MaxSimultaneousTextures == 0
+    assert caps.MaxSimultaneousTextures == 8 and caps.MaxTextureBlendStages == 8
+    assert caps.TextureOpCaps == 0x3FFFFFF  # every D3DTOP, DISABLE (bit 0) to LERP (bit 25)
+    assert caps.TextureAddressCaps == 0x01 | 0x02 | 0x04 | 0x08 | 0x10 | 0x20
+    assert caps.TextureFilterCaps == 0x100 | 0x200 | 0x400 | 0x10000 | 0x20000 | 0x1000000 | 0x2000000 | 0x4000000
+    assert caps.TextureCaps == 0x01 | 0x04 | 0x400 | 0x800 | 0x4000 | 0x10000
     assert caps.FVFCaps & 0xFFFF == 8
     assert caps.FVFCaps & 0x80000 == 0
-    assert caps.VertexProcessingCaps == 0x08 | 0x10 | 0x20 | 0x02
+    assert caps.VertexProcessingCaps == 0x08 | 0x10 | 0x20 | 0x02 | 0x01 | 0x100  # ... TEXGEN, TEXGEN_SPHEREMAP
     assert caps.ShadeCaps == 0x00008 | 0x00200 | 0x80000
     assert caps.RasterCaps == 0x80 | 0x100 | 0x10000 | 0x10 | 0x200000 | 0x100000
     assert caps.ZCmpCaps == 0xFF
-    assert caps.PrimitiveMiscCaps == 0x10 | 0x20 | 0x40 | 0x200  # CULLNONE, CULLCW, CULLCCW, CLIPTLVERTS
+    # CULLNONE, CULLCW, CULLCCW, CLIPTLVERTS, TSSARGTEMP, PERSTAGECONSTANT
+    assert caps.PrimitiveMiscCaps == 0x10 | 0x20 | 0x40 | 0x200 | 0x400 | 0x8000
     assert caps.DevCaps == 0x10000 | 0x400 | 0x80000
     assert caps.VS20Caps == D3DVSHADERCAPS2_0()
     assert emulator_caps() is not caps
