@@ -1,18 +1,58 @@
-"""Writes docs/render_states.md from the render-state table.
+"""Writes docs/render_states.md from the render-state table, and docs/texture_states.md from the
+texture-stage-state and sampler-state tables.
 
-``python -m d3d9emu.lab.render_state_doc [PATH]``
+``python -m d3d9emu.lab.render_state_doc [RENDER_STATES_PATH [TEXTURE_STATES_PATH]]``
 """
 
 from __future__ import annotations
 
 import sys
+from enum import IntEnum, IntFlag
 
-from ..state import RENDER_STATES, Feeds, Kind, dword_to_float
+from ..constants import D3DTA, D3DTEXTUREADDRESS, D3DTEXTUREFILTERTYPE, D3DTEXTUREOP, D3DTEXTURETRANSFORMFLAGS
+from ..state import (
+    MAX_TEXTURE_STAGES,
+    RENDER_STATES,
+    SAMPLER_SLOTS,
+    SAMPLER_STATES,
+    TEXTURE_STAGE_STATES,
+    Feeds,
+    Kind,
+    StageStateInfo,
+    dword_to_float,
+)
 
 FEED_NAMES = {
     Feeds.KEY: "shader key",
     Feeds.RENDER_STATE_CONSTANTS: "constants",
     Feeds.RASTER: "raster state",
+    Feeds.TEXTURE_CONSTANTS: "texture constants",
+    Feeds.SAMPLERS: "sampler state",
+}
+
+# The enumeration each stage or sampler state's values come from, to name its default.
+_VALUE_ENUMS: dict[str, type[IntEnum] | type[IntFlag]] = {
+    "D3DTSS_COLOROP": D3DTEXTUREOP,
+    "D3DTSS_ALPHAOP": D3DTEXTUREOP,
+    **{
+        name: D3DTA
+        for name in ("D3DTSS_COLORARG0", "D3DTSS_COLORARG1", "D3DTSS_COLORARG2", "D3DTSS_ALPHAARG0",
+                     "D3DTSS_ALPHAARG1", "D3DTSS_ALPHAARG2", "D3DTSS_RESULTARG")
+    },
+    "D3DTSS_TEXTURETRANSFORMFLAGS": D3DTEXTURETRANSFORMFLAGS,
+    "D3DSAMP_ADDRESSU": D3DTEXTUREADDRESS,
+    "D3DSAMP_ADDRESSV": D3DTEXTUREADDRESS,
+    "D3DSAMP_ADDRESSW": D3DTEXTUREADDRESS,
+    "D3DSAMP_MAGFILTER": D3DTEXTUREFILTERTYPE,
+    "D3DSAMP_MINFILTER": D3DTEXTUREFILTERTYPE,
+    "D3DSAMP_MIPFILTER": D3DTEXTUREFILTERTYPE,
+}
+
+
+# Why a state that stays stored only changes nothing a fixed-function draw shows.
+_STORED_ONLY_WHY = {
+    "D3DSAMP_ELEMENTINDEX": "the element of a multi-element texture, which D3D9 offers only to pixel shaders",
+    "D3DSAMP_DMAPOFFSET": "the vertex offset into a displacement map, read only by N-patch tessellation",
 }
 
 
@@ -22,6 +62,12 @@ def _default(value: int, kind: Kind) -> str:
     if kind is Kind.BOOL:
         return "TRUE" if value else "FALSE"
     return f"0x{value:X}" if value > 9 else str(value)
+
+
+def _rendering(feeds: Feeds) -> str:
+    if feeds == Feeds.NOTHING:
+        return "stored only"
+    return "emulated: " + ", ".join(name for feed, name in FEED_NAMES.items() if feed in feeds)
 
 
 def coverage_markdown() -> str:
@@ -41,26 +87,107 @@ def coverage_markdown() -> str:
         "",
         "A state feeds the shader key (it changes the generated code), the constants (uniforms) or the",
         "raster state; a draw recomputes only what the states changed since the last draw feed.",
+        "Texture stage and sampler states: [texture_states.md](texture_states.md).",
         "",
         "| number | state | default | decoded as | rendering |",
         "| ---: | --- | --- | --- | --- |",
     ]
     for info in rows:
-        fed = [name for feed, name in FEED_NAMES.items() if feed in info.feeds]
-        status = "emulated: " + ", ".join(fed) if info.emulated else "stored only"
         lines.append(
             f"| {info.number} | `{info.name}` | {_default(info.default, info.kind)} | {info.kind.value} "
-            f"| {status} |"
+            f"| {_rendering(info.feeds)} |"
         )
+    return "\n".join(lines) + "\n"
+
+
+def _named(info: StageStateInfo, value: int) -> str:
+    """A stage or sampler state's value under its D3D9 name where one exists (D3DTA_TEXTURE)."""
+    enum = _VALUE_ENUMS.get(info.name)
+    if enum is not None and value in {member.value for member in enum}:
+        return f"`{enum(value).name}`"
+    return _default(value, info.kind)
+
+
+def _stage_default(info: StageStateInfo, slots: range | tuple[int, ...], what: str) -> str:
+    """The default, or the defaults by stage where they differ (``MODULATE (stage 0), DISABLE (1-7)``)."""
+    values = [info.default(slot) for slot in slots]
+    if len(set(values)) == 1:
+        return _named(info, values[0])
+    if info.name == "D3DTSS_TEXCOORDINDEX":
+        return f"the {what} number (0 .. {len(values) - 1})"
+    first, rest = values[0], values[1:]
+    if len(set(rest)) == 1:
+        return f"{_named(info, first)} ({what} 0), {_named(info, rest[0])} (1 .. {len(values) - 1})"
+    return ", ".join(
+        f"{_named(info, value)} ({what} {slot})"
+        for slot, value in zip(slots, values, strict=True)
+    )
+
+
+def _table(infos: list[StageStateInfo], slots: range | tuple[int, ...], what: str) -> list[str]:
+    lines = [
+        "| number | state | default | decoded as | rendering |",
+        "| ---: | --- | --- | --- | --- |",
+    ]
+    for info in sorted(infos, key=lambda found: found.number):
+        lines.append(
+            f"| {info.number} | `{info.name}` | {_stage_default(info, slots, what)} | {info.kind.value} "
+            f"| {_rendering(info.feeds)} |"
+        )
+    return lines
+
+
+def texture_coverage_markdown() -> str:
+    """The coverage tables of every D3DTEXTURESTAGESTATETYPE and D3DSAMPLERSTATETYPE."""
+    stages = list(TEXTURE_STAGE_STATES.values())
+    samplers = list(SAMPLER_STATES.values())
+    stage_emulated = sum(info.emulated for info in stages)
+    sampler_emulated = sum(info.emulated for info in samplers)
+    lines = [
+        "# Texture stage and sampler states: emulated or stored only",
+        "",
+        "Generated by `python -m d3d9emu.lab.render_state_doc` from the tables `TEXTURE_STAGE_STATES` and",
+        "`SAMPLER_STATES` in `d3d9emu/state.py`; a test fails when this page and the tables disagree.",
+        "Render states (`D3DRS_TEXTUREFACTOR`, `D3DRS_WRAP0..15`): [render_states.md](render_states.md).",
+        "",
+        "A state feeds the shader key (it changes the generated code: the stage's operation, arguments,",
+        "result register, texture coordinate source and transform flags), the texture constants (uniforms:",
+        "`D3DTSS_CONSTANT`, the bump-mapping matrix and luminance scale, with `D3DRS_TEXTUREFACTOR` and",
+        "`D3DTS_TEXTURE0..7`) or the sampler state (GL sampler objects; parameters of the reference",
+        "backend's sampler code). Changing a sampler state or a constant compiles nothing. A state is",
+        "stored and read back by GetTextureStageState / GetSamplerState whatever it feeds.",
+        "",
+        f"## Texture stage states ({stage_emulated} of {len(stages)} emulated)",
+        "",
+        f"SetTextureStageState(Stage, Type, Value) for stages 0 .. {MAX_TEXTURE_STAGES - 1}. The shader key",
+        "holds only the stages up to the first whose `D3DTSS_COLOROP` is `D3DTOP_DISABLE`, and of each",
+        "stage only the arguments its operations read (d3d9emu/ffp/stages.py).",
+        "",
+        *_table(stages, range(MAX_TEXTURE_STAGES), "stage"),
+        "",
+        f"## Sampler states ({sampler_emulated} of {len(samplers)} emulated)",
+        "",
+        "SetSamplerState(Sampler, Type, Value) for samplers 0 .. 15, `D3DDMAPSAMPLER` (256) and",
+        "`D3DVERTEXTEXTURESAMPLER0..3` (257 .. 260); the fixed-function pipeline samples stage n's texture",
+        "with sampler n.",
+        "",
+        *_table(samplers, SAMPLER_SLOTS, "sampler"),
+    ]
+    why = [f"- `{info.name}`: {_STORED_ONLY_WHY[info.name]}." for info in [*stages, *samplers]
+           if not info.emulated and info.name in _STORED_ONLY_WHY]
+    if why:
+        lines += ["", "Stored only, and why the fixed-function pipeline draws nothing different:", "", *why]
     return "\n".join(lines) + "\n"
 
 
 def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else argv
     path = args[0] if args else "docs/render_states.md"
-    with open(path, "w", encoding="utf-8") as out:
-        out.write(coverage_markdown())
-    print(f"wrote {path}")
+    texture_path = args[1] if len(args) > 1 else "docs/texture_states.md"
+    for target, text in ((path, coverage_markdown()), (texture_path, texture_coverage_markdown())):
+        with open(target, "w", encoding="utf-8") as out:
+            out.write(text)
+        print(f"wrote {target}")
     return 0
 
 
