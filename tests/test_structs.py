@@ -235,7 +235,9 @@ def test_emulator_caps() -> None:
     assert caps.MaxSimultaneousTextures == 8 and caps.MaxTextureBlendStages == 8
     assert caps.TextureOpCaps == 0x3FFFFFF  # every D3DTOP, DISABLE (bit 0) to LERP (bit 25)
     assert caps.TextureAddressCaps == 0x01 | 0x02 | 0x04 | 0x08 | 0x10 | 0x20
-    min_filters, mip_filters, mag_filters = 0x100 | 0x200 | 0x400, 0x10000 | 0x20000, 0x1000000 | 0x2000000 | 0x4000000
+    min_filters = 0x100 | 0x200 | 0x400
+    mip_filters = 0x10000 | 0x20000
+    mag_filters = 0x1000000 | 0x2000000 | 0x4000000
     assert caps.TextureFilterCaps == min_filters | mip_filters | mag_filters
     assert caps.TextureCaps == 0x01 | 0x04 | 0x400 | 0x800 | 0x4000 | 0x10000
     assert caps.FVFCaps & 0xFFFF == 8
