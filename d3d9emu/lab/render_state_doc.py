@@ -103,7 +103,7 @@ def coverage_markdown() -> str:
 def _named(info: StageStateInfo, value: int) -> str:
     """A stage or sampler state's value under its D3D9 name where one exists (D3DTA_TEXTURE)."""
     enum = _VALUE_ENUMS.get(info.name)
-    if enum is not None and value in {member.value for member in enum}:
+    if enum is not None and value in {member.value for member in enum.__members__.values()}:
         return f"`{enum(value).name}`"
     return _default(value, info.kind)
 
