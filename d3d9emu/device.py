@@ -333,6 +333,9 @@ class IDirect3DDevice9(D3DObject):
             list(state.light_slots),
             repr(state.viewport),
             state.fvf,
+            [dict(stage) for stage in state.texture_stage_states],
+            [dict(sampler) for sampler in state.sampler_states],
+            [id(texture) for texture in state.textures],
             state.version,
             self._stream,
             self._indices,
@@ -782,12 +785,13 @@ class IDirect3DDevice9(D3DObject):
 
     # --- textures, texture stages and samplers ---------------------------------------------------
     def _sampler_slot(self, name: str, value: Any) -> int:
-        """The index in SAMPLER_SLOTS of a sampler number (0..15, D3DDMAPSAMPLER, D3DVERTEXTEXTURESAMPLERn)."""
+        """The SAMPLER_SLOTS index of a sampler (0..15, D3DDMAPSAMPLER, D3DVERTEXTEXTURESAMPLERn)."""
         sampler = dword(name, value)
         slot = _SLOT_OF_SAMPLER.get(sampler)
         if slot is None:
             raise fail(
-                f"{name} {sampler} is not a sampler (0..15, D3DDMAPSAMPLER 256, D3DVERTEXTEXTURESAMPLER0..3 257..260)"
+                f"{name} {sampler} is not a sampler (0..15, D3DDMAPSAMPLER 256, "
+                "D3DVERTEXTEXTURESAMPLER0..3 257..260)"
             )
         return slot
 
@@ -821,8 +825,8 @@ class IDirect3DDevice9(D3DObject):
     def CreateCubeTexture(
         self, EdgeLength: int, Levels: int, Usage: int, Format: int, Pool: int, pSharedHandle: Any = None
     ) -> IDirect3DCubeTexture9:
-        """HRESULT CreateCubeTexture(UINT EdgeLength, UINT Levels, DWORD Usage, D3DFORMAT Format, D3DPOOL Pool,
-        IDirect3DCubeTexture9 **ppCubeTexture, HANDLE *pSharedHandle)"""
+        """HRESULT CreateCubeTexture(UINT EdgeLength, UINT Levels, DWORD Usage, D3DFORMAT Format,
+        D3DPOOL Pool, IDirect3DCubeTexture9 **ppCubeTexture, HANDLE *pSharedHandle)"""
         if pSharedHandle is not None:
             raise fail("pSharedHandle must be NULL (shared resources need a D3D9Ex device)")
         return create_cube_texture(
@@ -909,7 +913,8 @@ class IDirect3DDevice9(D3DObject):
         if info is None:
             self._warn_once(
                 ("SetSamplerState", number),
-                f"SetSamplerState: Type {number} is not a D3DSAMPLERSTATETYPE; D3D9 ignores it and returns D3D_OK",
+                f"SetSamplerState: Type {number} is not a D3DSAMPLERSTATETYPE; D3D9 ignores it and "
+                "returns D3D_OK",
             )
             return D3D_OK
         states = self._state.sampler_states[slot]
@@ -930,7 +935,7 @@ class IDirect3DDevice9(D3DObject):
     def _stage_bindings(
         self, key: ShaderKey
     ) -> tuple[tuple[TextureSource | None, ...], tuple[SamplerState | None, ...]]:
-        """The texture and sampler state of each stage of ``key`` that samples (None where it samples none)."""
+        """The texture and sampler state of each stage of ``key`` (None where the stage samples none)."""
         if not key.stages:
             return (), ()
         stamp = (self._state.versions[Feeds.SAMPLERS], key.stages)

@@ -144,8 +144,23 @@ FVFS = [
     d3d.D3DFVF_XYZ | d3d.D3DFVF_NORMAL | d3d.D3DFVF_DIFFUSE | d3d.D3DFVF_SPECULAR,
     d3d.D3DFVF_XYZRHW | d3d.D3DFVF_DIFFUSE,
     d3d.D3DFVF_XYZ | d3d.D3DFVF_TEX1,
+    d3d.D3DFVF_XYZ | d3d.D3DFVF_NORMAL | d3d.D3DFVF_TEX2 | d3d.D3DFVF_TEXCOORDSIZE3(1),
+    d3d.D3DFVF_XYZRHW | d3d.D3DFVF_DIFFUSE | d3d.D3DFVF_TEX1,
     0,
     0x12345,
+]
+TEXTURE_FORMATS = [
+    d3d.D3DFMT_A8R8G8B8,
+    d3d.D3DFMT_X8R8G8B8,
+    d3d.D3DFMT_R5G6B5,
+    d3d.D3DFMT_A4R4G4B4,
+    d3d.D3DFMT_L8,
+    d3d.D3DFMT_A8,
+    d3d.D3DFMT_DXT1,
+    d3d.D3DFMT_DXT5,
+    d3d.D3DFMT_D24S8,
+    0,
+    12345,
 ]
 PRIMITIVES = [1, 2, 3, 4, 5, 6, 0, 7]
 
@@ -315,6 +330,9 @@ def _getter(rng: np.random.Generator, device: Any, made: dict[str, Any]) -> tupl
             ("GetIndices", ()),
             ("GetBackBuffer", (0, int(rng.integers(0, 2)), 0)),
             ("GetRenderTarget", (int(rng.integers(0, 5)),)),
+            ("GetTexture", (int(_pick(rng, [0, 1, 8, 256, 261])),)),
+            ("GetTextureStageState", (int(rng.integers(0, 9)), int(_pick(rng, [1, 11, 24, 32, 0])))),
+            ("GetSamplerState", (int(_pick(rng, [0, 16, 257])), int(_pick(rng, [1, 5, 11, 0])))),
         ],
     )
     return name, device, args
@@ -338,6 +356,64 @@ def _mesh_call(
     return maker.__name__, None, (device, *args)
 
 
+def _texture_call(
+    rng: np.random.Generator, device: Any, made: dict[str, Any]
+) -> tuple[str, Any, tuple[Any, ...]]:
+    """CreateTexture, LockRect/UnlockRect of a level, SetTexture, and the stage and sampler states."""
+    textures = made.get("textures", [])
+    choice = rng.random()
+    if choice < 0.15 or (not textures and choice < 0.3):
+        size = lambda: _maybe_hostile(rng, int(_pick(rng, [1, 2, 4, 5, 8, 0])), 0.05)  # noqa: E731
+        levels = int(_pick(rng, [0, 1, 2, 9]))
+        pool = _pick(
+            rng, [d3d.D3DPOOL_MANAGED, d3d.D3DPOOL_DEFAULT, d3d.D3DPOOL_SYSTEMMEM, d3d.D3DPOOL_SCRATCH, 7]
+        )
+        usage = _pick(
+            rng, [0, 0, d3d.D3DUSAGE_DYNAMIC, d3d.D3DUSAGE_AUTOGENMIPMAP, d3d.D3DUSAGE_RENDERTARGET]
+        )
+        if rng.random() < 0.2:
+            return (
+                "CreateCubeTexture",
+                device,
+                (size(), levels, usage, _pick(rng, TEXTURE_FORMATS), pool, None),
+            )
+        return (
+            "CreateTexture",
+            device,
+            (size(), size(), levels, usage, _pick(rng, TEXTURE_FORMATS), pool, None),
+        )
+    if textures and choice < 0.45:
+        texture = _pick(rng, textures)
+        level = _maybe_hostile(rng, int(rng.integers(0, 3)), 0.05)
+        if type(texture).__name__ == "IDirect3DCubeTexture9":
+            face = int(rng.integers(0, 7))
+            return (
+                ("LockRect", texture, (face, level, None, 0))
+                if rng.random() < 0.5
+                else ("UnlockRect", texture, (face, level))
+            )
+        if rng.random() < 0.2:
+            return "Release", texture, ()
+        return (
+            ("LockRect", texture, (level, None, 0))
+            if rng.random() < 0.5
+            else ("UnlockRect", texture, (level,))
+        )
+    if choice < 0.65:
+        stage = _maybe_hostile(rng, int(_pick(rng, [0, 0, 1, 2, 7, 8, 16, 256, 257, 261])), 0.05)
+        texture = _pick(rng, [*textures, None, None]) if rng.random() < 0.95 else _pick(rng, HOSTILE)
+        return "SetTexture", device, (stage, texture)
+    if choice < 0.85:
+        stage = _maybe_hostile(rng, int(_pick(rng, [0, 0, 1, 2, 7, 8])), 0.05)
+        state = int(_pick(rng, [1, 2, 3, 4, 5, 6, 7, 11, 22, 24, 26, 27, 28, 32, 0, 12, 33]))
+        value = _pick(rng, [*range(0, 27), 0x12, 0x22, 0x30003, 0x10000, 0x103, 2**31, d3d.F2DW(_float(rng))])
+        return "SetTextureStageState", device, (stage, state, _maybe_hostile(rng, value, 0.05))
+    sampler = _maybe_hostile(rng, int(_pick(rng, [0, 0, 1, 7, 15, 16, 256, 260, 261])), 0.05)
+    state = int(_pick(rng, [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 0, 14]))
+    value = _pick(rng, [0, 1, 2, 3, 4, 5, 6, 0xFF00FF00, 16, d3d.F2DW(_float(rng))])
+    return "SetSamplerState", device, (sampler, state, _maybe_hostile(rng, value, 0.05))
+
+
 MAKERS: list[tuple[float, Maker]] = [
     (0.3, _state_call),
     (0.15, _scene_call),
@@ -347,6 +423,7 @@ MAKERS: list[tuple[float, Maker]] = [
     (0.05, _create_buffer),
     (0.1, _getter),
     (0.07, _mesh_call),
+    (0.12, _texture_call),
 ]
 D3DX_MAKERS = {f.__name__: f for f in (D3DXCreateBox, D3DXCreateSphere, D3DXCreateCylinder, D3DXCreateTorus)}
 
@@ -355,7 +432,7 @@ def calls(seed: int, index: int, device: Any) -> Iterator[tuple[str, Any, tuple[
     """The calls of sequence ``index``: (method, object, arguments, the objects made so far)."""
     rng = np.random.default_rng([seed, index])
     weights = np.array([w for w, _ in MAKERS])
-    made: dict[str, Any] = {"buffers": [], "meshes": []}
+    made: dict[str, Any] = {"buffers": [], "meshes": [], "textures": []}
     for _ in range(CALLS_PER_SEQUENCE):
         maker = MAKERS[int(rng.choice(len(MAKERS), p=weights / weights.sum()))][1]
         name, target, args = maker(rng, device, made)
@@ -427,6 +504,8 @@ def _keep(result: Any, made: dict[str, Any]) -> None:
         made["buffers"].append(result)
     elif kind == "ID3DXMesh":
         made["meshes"].append(result)
+    elif kind in ("IDirect3DTexture9", "IDirect3DCubeTexture9"):
+        made["textures"].append(result)
 
 
 def fuzz(seed: int, first: int, count: int, backend: str, errors: str = "raise") -> list[Finding]:
