@@ -88,6 +88,7 @@ from ..scene.kit import make_light, make_material
 from ..structs import D3DLIGHT9, D3DMATERIAL9
 from .common import format_number, machine
 from .stability import main as stability_main
+from .texture_filters import FILTERS, run_table3, table3_lines
 
 BACKENDS = ("gl", "reference")
 METHODS = ("flat", "gouraud", "per-pixel")
@@ -542,13 +543,18 @@ class Settings:
     size2: int
     shapes: list[Shape]
     scenes: list[Scene1] = field(default_factory=table1_scenes)
+    size3: tuple[int, int] = (256, 192)
 
     @staticmethod
     def of(quick: bool) -> Settings:
         if quick:
             shapes = [Shape(s.name, s.levels[:4], s.eye) for s in SHAPES_FULL]
-            return Settings(True, {"gl": 5, "reference": 2}, 96, shapes)
+            return Settings(True, {"gl": 5, "reference": 2}, 96, shapes, size3=(96, 72))
         return Settings(False, {"gl": 31, "reference": 5}, 256, SHAPES_FULL)
+
+
+def _timed_frames(device: Any, draw: Callable[[Any], None], repeats: int) -> tuple[float, np.ndarray]:
+    return Frames(device).timed(draw, repeats)
 
 
 def run_table1(settings: Settings, tick: Callable[[], None]) -> list[dict[str, Any]]:
@@ -633,7 +639,8 @@ def run(quick: bool, show_progress: bool = True, settings: Settings | None = Non
     start = time.perf_counter()
     n1 = len(settings.scenes) * len(BACKENDS)
     n2 = sum(len(s.levels) for s in settings.shapes) * len(LIGHTS2) * len(BACKENDS) * len(METHODS)
-    bar = iter(progress(range(n1 + n2), label="report", enabled=show_progress))
+    n3 = len(FILTERS) * len(BACKENDS)
+    bar = iter(progress(range(n1 + n2 + n3), label="report", enabled=show_progress))
 
     def tick() -> None:
         next(bar, None)
@@ -646,10 +653,12 @@ def run(quick: bool, show_progress: bool = True, settings: Settings | None = Non
     reference.Release()
     table1 = run_table1(settings, tick)
     table2, slopes, exact_rows = run_table2(settings, tick)
+    table3 = run_table3(settings.size3, settings.repeats, make_device, _timed_frames, tick)
     next(bar, None)
     return {"quick": settings.quick, "gl_renderer": renderer, "reference": reference_name,
             "machine": machine(), "repeats": settings.repeats, "table2_size": settings.size2,
             "table1": table1, "table2": table2, "slopes": slopes, "exact": exact_rows,
+            "table3": table3, "table3_size": settings.size3,
             "seconds": time.perf_counter() - start}
 
 
@@ -657,8 +666,11 @@ def run(quick: bool, show_progress: bool = True, settings: Settings | None = Non
 
 
 def markdown(results: dict[str, Any]) -> str:
-    """The report page: the run, table 1 (GL against the reference), table 2 and its slopes."""
-    return "\n".join(_table1_lines(results) + _table2_lines(results) + _slope_lines(results))
+    """The report page: the run, table 1 (GL against the reference), table 2 and its slopes, table 3."""
+    lines = _table1_lines(results) + _table2_lines(results) + _slope_lines(results)
+    if "table3" in results:
+        lines += table3_lines(results["table3"], results["table3_size"])
+    return "\n".join(lines)
 
 
 def _table1_lines(results: dict[str, Any]) -> list[str]:
@@ -821,13 +833,14 @@ def plot(results: dict[str, Any], path: Path) -> bool:
 
 def write(results: dict[str, Any], out: Path, with_plot: bool = True) -> list[Path]:
     out.mkdir(parents=True, exist_ok=True)
-    names = ("report.md", "table1.csv", "table2.csv", "slopes.csv", "report.json")
+    names = ("report.md", "table1.csv", "table2.csv", "slopes.csv", "report.json", "table3.csv")
     written = [out / name for name in names]
     written[0].write_text(markdown(results), encoding="utf-8")
     _write_csv(written[1], results["table1"])
     _write_csv(written[2], results["table2"])
     _write_csv(written[3], results["slopes"])
     written[4].write_text(json.dumps(results, indent=1, default=float), encoding="utf-8")
+    _write_csv(written[5], results["table3"])
     if with_plot:
         if plot(results, out / "accuracy.png"):
             written.append(out / "accuracy.png")
