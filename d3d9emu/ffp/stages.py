@@ -115,7 +115,11 @@ class TexCoordKey:
 
 @dataclass(frozen=True, slots=True)
 class StageKey:
-    """One active stage of the cascade. Argument triples are (ARG0, ARG1, ARG2), NO_ARG where unread."""
+    """One active stage of the cascade. Argument triples are (ARG0, ARG1, ARG2), NO_ARG where unread.
+
+    A DOTPRODUCT3 colour op also writes the alpha (its alpha half here is the identity); a BUMPENVMAP or
+    BUMPENVMAPLUMINANCE stage writes nothing and only moves the next stage's coordinates.
+    """
 
     stage: int  # the D3D9 stage number: its texture, coordinates, matrix and constants
     color_op: int
@@ -279,10 +283,20 @@ def stage_keys(state: DeviceState, layout: VertexLayout, transformed: bool) -> t
         )
         alpha = _operation(current, alpha_op, alpha_given, True, has_texture)
         result_temp = tss[D3DTSS_RESULTARG] & D3DTA_SELECTMASK == D3DTA_TEMP
+        bump = color[0] in _NO_ARGUMENTS
+        if bump:
+            # D3D9: a BUMPENVMAP(LUMINANCE) stage writes nothing: its alpha op and RESULTARG are ignored,
+            # CURRENT and TEMP pass through; its texture only moves the next stage's coordinates (Windows
+            # in visual.c test_texture_blending, cases 7 to 18).
+            alpha, result_temp = (D3DTOP_SELECTARG1, (NO_ARG, current, NO_ARG)), False
+        elif color[0] == D3DTOP_DOTPRODUCT3:
+            # D3D9: a DOTPRODUCT3 colour op writes its scalar to alpha too, whatever ALPHAOP says (Windows
+            # in visual.c dp3_alpha_test): the alpha half is left out of the key.
+            alpha = (D3DTOP_SELECTARG1, (NO_ARG, current, NO_ARG))
         samples = has_texture and (reads_texture(*color) or reads_texture(*alpha))
         if not result_temp and _is_identity(*color, current) and _is_identity(*alpha, current):
             continue
-        if not result_temp:
+        if not result_temp and not bump:
             current = D3DTA_CURRENT
         stages.append(
             StageKey(
