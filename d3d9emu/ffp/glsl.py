@@ -20,8 +20,44 @@ from ..constants import (
     D3DCMP_LESS,
     D3DCMP_LESSEQUAL,
     D3DCMP_NOTEQUAL,
+    D3DTA_ALPHAREPLICATE,
+    D3DTA_COMPLEMENT,
+    D3DTA_CONSTANT,
+    D3DTA_CURRENT,
+    D3DTA_DIFFUSE,
+    D3DTA_SELECTMASK,
+    D3DTA_SPECULAR,
+    D3DTA_TEMP,
+    D3DTA_TEXTURE,
+    D3DTA_TFACTOR,
+    D3DTEXTUREOP,
+    D3DTOP_ADD,
+    D3DTOP_ADDSIGNED,
+    D3DTOP_ADDSIGNED2X,
+    D3DTOP_ADDSMOOTH,
+    D3DTOP_BLENDCURRENTALPHA,
+    D3DTOP_BLENDDIFFUSEALPHA,
+    D3DTOP_BLENDFACTORALPHA,
+    D3DTOP_BLENDTEXTUREALPHA,
+    D3DTOP_BLENDTEXTUREALPHAPM,
+    D3DTOP_BUMPENVMAP,
+    D3DTOP_BUMPENVMAPLUMINANCE,
+    D3DTOP_DOTPRODUCT3,
+    D3DTOP_LERP,
+    D3DTOP_MODULATE,
+    D3DTOP_MODULATE2X,
+    D3DTOP_MODULATE4X,
+    D3DTOP_MODULATEALPHA_ADDCOLOR,
+    D3DTOP_MODULATECOLOR_ADDALPHA,
+    D3DTOP_MODULATEINVALPHA_ADDCOLOR,
+    D3DTOP_MODULATEINVCOLOR_ADDALPHA,
+    D3DTOP_MULTIPLYADD,
+    D3DTOP_PREMODULATE,
+    D3DTOP_SELECTARG1,
+    D3DTOP_SUBTRACT,
 )
 from .key import Fog, FogSource, LightingTerm, ShaderKey, Source
+from .stages import NO_ARG, StageKey, TexCoordKey, TexCoordSource, TextureKind
 from .uniforms import UNIFORM_BY_NAME, UNIFORMS, Uniform
 
 GLSL_VERSION = "#version 330 core"
@@ -114,6 +150,7 @@ def vertex_stage(key: ShaderKey, saturate_colors: bool = True) -> StageSource:
         else:
             _projected_position(w, key)
         _vertex_lighting(w, key)
+        vertex_texcoords(w, key)
         _vertex_fog(w, key)
     return w.stage(key)
 
@@ -137,12 +174,14 @@ def _vertex_inputs(w: GlslWriter, key: ShaderKey) -> None:
         w.line("in vec4 in_diffuse;  // D3DCOLOR bytes B, G, R, A as 0..255")
     if key.has_specular:
         w.line("in vec4 in_specular;  // D3DCOLOR bytes B, G, R, A as 0..255")
+    vertex_texcoord_inputs(w, key)
 
 
 def _vertex_outputs(w: GlslWriter, key: ShaderKey) -> None:
     _varyings(w, key, "out")
     if key.fog_source is not FogSource.NONE:
         w.line("out float fog_factor;" if key.fog_source is not FogSource.TABLE_W else "out float fog_w;")
+    texture_varyings(w, key, "out")
 
 
 def _varyings(w: GlslWriter, key: ShaderKey, direction: str) -> None:
@@ -174,7 +213,7 @@ def _projected_position(w: GlslWriter, key: ShaderKey) -> None:
     w.line("vec4 clip = position * world_view_projection;")
     w.line("// D3D9 -> GL: flip y (GL row 0 is D3D's top row) and move by half a pixel")
     w.line("gl_Position = vec4(clip.x + clip.w / viewport.z, -clip.y + clip.w / viewport.w, clip.z, clip.w);")
-    if key.lighting or key.fog_source in VERTEX_FOG:
+    if key.lighting or key.fog_source in VERTEX_FOG or vertex_view_position(key):
         w.line("vec4 view_position4 = position * world_view;")
         w.line(
             "vec3 view_position = view_position4.w != 0.0 ? view_position4.xyz / view_position4.w"
@@ -232,11 +271,14 @@ def fragment_stage(key: ShaderKey) -> StageSource:
     _varyings(w, key, "in")
     if key.fog_source not in (FogSource.NONE, FogSource.TABLE_Z):
         w.line("in float fog_factor;" if key.fog_source is not FogSource.TABLE_W else "in float fog_w;")
+    texture_varyings(w, key, "in")
     w.uniforms_here()
+    texture_declarations(w, key)
     w.line("out vec4 frag_color;")
     w.line()
-    if key.per_pixel:
+    if key.per_pixel or key.stages:
         w.lines_of(HELPERS)
+    if key.per_pixel:
         _lighting_function(w, key)
         w.line()
     with w.block("void main()"):
@@ -260,11 +302,14 @@ def _pixel_color(w: GlslWriter, key: ShaderKey) -> None:
         w.line("vec4 lit_color0;")
         w.line("vec4 lit_color1;")
         w.line("light_vertex(view_position_varying, normal, color0, color1, lit_color0, lit_color1);")
-        w.line("vec4 color = lit_color0;")
-        specular_rgb = "lit_color1.rgb"
+        diffuse, specular = "lit_color0", "lit_color1"
     else:
-        w.line("vec4 color = color0;")
-        specular_rgb = "color1.rgb"
+        diffuse, specular = "color0", "color1"
+    if key.stages:
+        pixel_cascade(w, key, diffuse, specular)
+    else:
+        w.line(f"vec4 color = {diffuse};")
+    specular_rgb = f"{specular}.rgb"
     if key.specular:
         w.line(f"color.rgb += {specular_rgb};")
 
@@ -294,6 +339,330 @@ def _alpha_test(w: GlslWriter) -> None:
     w.line(f"    : alpha_func == {int(D3DCMP_ALWAYS)};  // D3DCMP_ALWAYS passes, D3DCMP_NEVER fails")
     with w.block("if (!alpha_pass)"):
         w.line("discard;")
+
+
+# --- the texture stages -------------------------------------------------------------------------
+
+_OP_NAMES: dict[int, str] = {op.value: op.name for op in D3DTEXTUREOP}
+_ARG_NAMES: dict[int, str] = {
+    D3DTA_DIFFUSE: "D3DTA_DIFFUSE",
+    D3DTA_CURRENT: "D3DTA_CURRENT",
+    D3DTA_TEXTURE: "D3DTA_TEXTURE",
+    D3DTA_TFACTOR: "D3DTA_TFACTOR",
+    D3DTA_SPECULAR: "D3DTA_SPECULAR",
+    D3DTA_TEMP: "D3DTA_TEMP",
+    D3DTA_CONSTANT: "D3DTA_CONSTANT",
+}
+_NORMAL_SOURCES = (
+    TexCoordSource.CAMERASPACENORMAL,
+    TexCoordSource.CAMERASPACEREFLECTIONVECTOR,
+    TexCoordSource.SPHEREMAP,
+)
+_BUMP_OPS = (D3DTOP_BUMPENVMAP, D3DTOP_BUMPENVMAPLUMINANCE)
+_SAMPLER_TYPES = {
+    TextureKind.TEX2D: "sampler2D",
+    TextureKind.CUBE: "samplerCube",
+    TextureKind.VOLUME: "sampler3D",
+}
+
+
+def _coordinate_stages(key: ShaderKey) -> list[StageKey]:
+    return [stage for stage in key.stages if stage.texcoord is not None]
+
+
+def _applies_matrix(texcoord: TexCoordKey) -> bool:
+    # D3D9: D3DTTFF_COUNT1 leaves the coordinates untransformed, whatever the texture matrix (Windows
+    # in visual.c texture_transform_flags_test: a zero matrix with COUNT1 draws the vertex's own
+    # coordinates; wined3d's compute_texture_matrix uses the identity for COUNT1 too).
+    return texcoord.transform and texcoord.count != 1
+
+
+def vertex_view_position(key: ShaderKey) -> bool:
+    """Whether a stage generates its coordinates from the view-space position."""
+    return any(
+        stage.texcoord.source is not TexCoordSource.PASSTHRU for stage in _coordinate_stages(key)
+        if stage.texcoord is not None
+    )
+
+
+def vertex_texcoord_inputs(w: GlslWriter, key: ShaderKey) -> None:
+    """``in_texcoord<i>``: the FVF coordinate sets the stages pass through (GL fills (0, 0, 0, 1))."""
+    sets = sorted(
+        {
+            stage.texcoord.index
+            for stage in _coordinate_stages(key)
+            if stage.texcoord is not None
+            and stage.texcoord.source is TexCoordSource.PASSTHRU
+            and stage.texcoord.components
+        }
+    )
+    for index in sets:
+        w.line(f"in vec4 in_texcoord{index};")
+
+
+def texture_varyings(w: GlslWriter, key: ShaderKey, direction: str) -> None:
+    """``texcoord_<stage>``: the coordinates, interpolated perspective-correct, divided per pixel."""
+    for stage in _coordinate_stages(key):
+        w.line(f"{direction} vec4 texcoord_{stage.stage};")
+
+
+def texture_declarations(w: GlslWriter, key: ShaderKey) -> None:
+    """The sampler of each stage that samples, bound to texture unit = the D3D9 stage number."""
+    for stage in key.stages:
+        if stage.texture is not TextureKind.NONE:
+            w.line(f"uniform {_SAMPLER_TYPES[stage.texture]} texture_{stage.stage};")
+
+
+def _padded_set(texcoord: TexCoordKey) -> str:
+    """The vertex's coordinate set as the texture matrix reads it."""
+    name = f"in_texcoord{texcoord.index}"
+    # D3D9 pads a set before the texture matrix with 1 in the first missing component and 0 after it:
+    # (u) -> (u, 1, 0, 0), (u, v) -> (u, v, 1, 0), (u, v, w) -> (u, v, w, 1) (Windows in visual.c
+    # texture_transform_flags_test: a 2-float set under a matrix whose third row maps to v reads v = 1;
+    # wined3d's compute_texture_matrix: "Direct3D passes the default 1.0 in the 2nd coord").
+    return {
+        0: "vec4(0.0, 0.0, 0.0, 1.0)",
+        1: f"vec4({name}.x, 1.0, 0.0, 0.0)",
+        2: f"vec4({name}.xy, 1.0, 0.0)",
+        3: f"vec4({name}.xyz, 1.0)",
+        4: name,
+    }[texcoord.components]
+
+
+def vertex_texcoords(w: GlslWriter, key: ShaderKey) -> None:
+    """Each stage's ``texcoord_<stage>``: the vertex's set or a generated one, times its texture matrix."""
+    stages = _coordinate_stages(key)
+    if not stages:
+        return
+    if any(stage.texcoord is not None and stage.texcoord.source in _NORMAL_SOURCES for stage in stages):
+        if not key.lighting:
+            _view_normal(w, key, "in_normal * normal_matrix" if key.has_normal else "vec3(0.0)")
+        if any(
+            stage.texcoord is not None and stage.texcoord.source is not TexCoordSource.CAMERASPACENORMAL
+            for stage in stages
+        ):
+            # D3D9: the reflection vector is 2 (E.N) N - E with E the unit vector to the eye from the
+            # vertex (D3DTSS_TCI_CAMERASPACEREFLECTIONVECTOR page); reflect() of the unit vector from
+            # the eye is the same vector
+            w.line("vec3 reflection = reflect(safe_normalize(view_position), normal);")
+    for stage in stages:
+        tc = stage.texcoord
+        assert tc is not None
+        s = stage.stage
+        if tc.source is TexCoordSource.PASSTHRU:
+            w.line(f"// stage {s}: vertex coordinate set {tc.index} ({tc.components} floats)")
+            generated = _padded_set(tc) if _applies_matrix(tc) else (
+                f"in_texcoord{tc.index}" if tc.components else "vec4(0.0, 0.0, 0.0, 1.0)"
+            )
+        else:
+            w.line(f"// stage {s}: D3DTSS_TCI_{tc.source.name}, in view space")
+            generated = {
+                TexCoordSource.CAMERASPACENORMAL: "vec4(normal, 1.0)",
+                TexCoordSource.CAMERASPACEPOSITION: "vec4(view_position, 1.0)",
+                TexCoordSource.CAMERASPACEREFLECTIONVECTOR: "vec4(reflection, 1.0)",
+                TexCoordSource.SPHEREMAP: f"sphere_map_{s}",
+            }[tc.source]
+            if tc.source is TexCoordSource.SPHEREMAP:
+                # D3D9's view space looks along +z: the vertex facing the eye reflects to (0, 0, -1),
+                # the sphere map's centre; v grows downwards
+                w.line(f"float sphere_m_{s} = 2.0 * length(vec3(reflection.xy, reflection.z - 1.0));")
+                w.line(
+                    f"vec4 sphere_map_{s} = vec4(reflection.x / sphere_m_{s} + 0.5,"
+                    f" -reflection.y / sphere_m_{s} + 0.5, 0.0, 1.0);"
+                )
+        if _applies_matrix(tc):
+            w.line(f"texcoord_{s} = {generated} * texture_matrix[{s}];")
+        else:
+            w.line(f"texcoord_{s} = {generated};")
+
+
+def _reads(stage: StageKey, source: int) -> bool:
+    return any(
+        arg != NO_ARG and arg & D3DTA_SELECTMASK == source for arg in (*stage.color_args, *stage.alpha_args)
+    )
+
+
+def _argument(stage: StageKey, arg: int, alpha: bool) -> str:
+    """The GLSL value of a D3DTA argument: vec4 for a colour argument, float for an alpha one."""
+    s = stage.stage
+    base = {
+        D3DTA_DIFFUSE: "diffuse",
+        D3DTA_CURRENT: "current",
+        D3DTA_TEXTURE: f"texel_{s}" if stage.texture is not TextureKind.NONE else "vec4(1.0)",
+        D3DTA_TFACTOR: "texture_factor",
+        D3DTA_SPECULAR: "specular",
+        D3DTA_TEMP: "temp",
+        D3DTA_CONSTANT: f"stage_constant[{s}]",
+    }[arg & D3DTA_SELECTMASK]
+    # D3D9: COMPLEMENT and ALPHAREPLICATE commute: 1 - x.a either way (D3DTA page).
+    if alpha:
+        return f"1.0 - {base}.a" if arg & D3DTA_COMPLEMENT else f"{base}.a"
+    value = f"vec4({base}.a)" if arg & D3DTA_ALPHAREPLICATE else base
+    return f"vec4(1.0) - {value}" if arg & D3DTA_COMPLEMENT else value
+
+
+def _op_text(op: int, args: tuple[int, int, int]) -> str:
+    names = [_ARG_NAMES[arg & D3DTA_SELECTMASK]
+             + ("|D3DTA_COMPLEMENT" if arg & D3DTA_COMPLEMENT else "")
+             + ("|D3DTA_ALPHAREPLICATE" if arg & D3DTA_ALPHAREPLICATE else "")
+             for arg in args if arg != NO_ARG]
+    return f"{_OP_NAMES.get(op, str(op))}({', '.join(names)})"
+
+
+def _blend_alpha(op: int, s: int) -> str:
+    return {
+        D3DTOP_BLENDDIFFUSEALPHA: "diffuse.a",
+        D3DTOP_BLENDTEXTUREALPHA: f"texel_{s}.a",
+        D3DTOP_BLENDFACTORALPHA: "texture_factor.a",
+        D3DTOP_BLENDCURRENTALPHA: "current.a",
+    }[op]
+
+
+def _operation(op: int, s: int, a0: str, a1: str, a2: str, alpha: bool) -> str:
+    """The equation of D3DTEXTUREOP ``op`` on the named arguments (``.rgb`` of vec4s, or floats)."""
+    c = "" if alpha else ".rgb"
+    x0, x1, x2 = f"{a0}{c}", f"{a1}{c}", f"{a2}{c}"
+    # the alpha of a colour argument; an alpha argument is its own alpha
+    alpha1 = a1 if alpha else f"{a1}.a"
+    one = "1.0"
+    if op in (D3DTOP_SELECTARG1, D3DTOP_PREMODULATE):
+        # D3D9: PREMODULATE (modulate with the next stage's texture) is in no Windows driver's
+        # TextureOpCaps for D3D9 devices; the stage passes ARG1 on.
+        return x1
+    if op == D3DTOP_MODULATE:
+        return f"{x1} * {x2}"
+    if op == D3DTOP_MODULATE2X:
+        return f"2.0 * {x1} * {x2}"
+    if op == D3DTOP_MODULATE4X:
+        return f"4.0 * {x1} * {x2}"
+    if op == D3DTOP_ADD:
+        return f"{x1} + {x2}"
+    if op == D3DTOP_ADDSIGNED:
+        return f"{x1} + {x2} - 0.5"
+    if op == D3DTOP_ADDSIGNED2X:
+        return f"2.0 * ({x1} + {x2} - 0.5)"
+    if op == D3DTOP_SUBTRACT:
+        return f"{x1} - {x2}"
+    if op == D3DTOP_ADDSMOOTH:
+        return f"{x1} + {x2} - {x1} * {x2}"
+    if op in (D3DTOP_BLENDDIFFUSEALPHA, D3DTOP_BLENDTEXTUREALPHA, D3DTOP_BLENDFACTORALPHA,
+              D3DTOP_BLENDCURRENTALPHA):
+        return f"mix({x2}, {x1}, {_blend_alpha(op, s)})"
+    if op == D3DTOP_BLENDTEXTUREALPHAPM:
+        return f"{x1} + {x2} * (1.0 - texel_{s}.a)"
+    if op == D3DTOP_MODULATEALPHA_ADDCOLOR:
+        return f"{x1} + {alpha1} * {x2}"
+    if op == D3DTOP_MODULATECOLOR_ADDALPHA:
+        return f"{x1} * {x2} + {alpha1}"
+    if op == D3DTOP_MODULATEINVALPHA_ADDCOLOR:
+        return f"({one} - {alpha1}) * {x2} + {x1}"
+    if op == D3DTOP_MODULATEINVCOLOR_ADDALPHA:
+        return f"({one} - {x1}) * {x2} + {alpha1}"
+    if op == D3DTOP_DOTPRODUCT3:
+        if alpha:
+            return f"4.0 * ({x1} - 0.5) * ({x2} - 0.5)"
+        return f"vec3(4.0 * dot({x1} - 0.5, {x2} - 0.5))"
+    if op == D3DTOP_MULTIPLYADD:
+        return f"{x0} + {x1} * {x2}"
+    if op == D3DTOP_LERP:
+        return f"mix({x2}, {x1}, {x0})"
+    raise ValueError(f"no equation for D3DTEXTUREOP {op}")
+
+
+def _stage_coords(w: GlslWriter, key: ShaderKey, stage: StageKey) -> str:
+    """The coordinates stage ``stage`` samples at, divided per pixel where D3DTTFF_PROJECTED asks."""
+    tc = stage.texcoord
+    s = stage.stage
+    if stage.texture is TextureKind.CUBE:
+        w.line(f"vec3 coords_{s} = texcoord_{s}.xyz;")
+    else:
+        dims = "xyz" if stage.texture is TextureKind.VOLUME else "xy"
+        vec = "vec3" if stage.texture is TextureKind.VOLUME else "vec2"
+        if tc is not None and tc.projected and (tc.count != 1 or not tc.transform):
+            # D3D9: PROJECTED divides by the last component COUNTn names (D3DTEXTURETRANSFORMFLAGS
+            # page); without a count (no matrix, or pretransformed vertices) by the fourth. Divided
+            # here, after interpolation, as the rasteriser does.
+            divisor = "xyzw"[tc.count - 1] if tc.count >= 2 else "w"
+            w.line(f"{vec} coords_{s} = texcoord_{s}.{dims} / texcoord_{s}.{divisor};")
+        else:
+            w.line(f"{vec} coords_{s} = texcoord_{s}.{dims};")
+    previous = _stage_numbered(key, s - 1)
+    if previous is not None and previous.color_op in _BUMP_OPS and stage.texture is TextureKind.TEX2D:
+        w.line(f"coords_{s} += bump_{s - 1};")
+    return f"coords_{s}"
+
+
+def _stage_numbered(key: ShaderKey, number: int) -> StageKey | None:
+    for stage in key.stages:
+        if stage.stage == number:
+            return stage
+    return None
+
+
+def _sample(w: GlslWriter, key: ShaderKey, stage: StageKey) -> None:
+    s = stage.stage
+    coords = _stage_coords(w, key, stage)
+    w.line(f"vec4 texel_{s} = texture(texture_{s}, {coords});")
+    if stage.srgb:
+        # D3D9: SRGBTEXTURE decodes the texel's rgb from sRGB to linear before the cascade
+        w.line(f"texel_{s}.rgb = mix(texel_{s}.rgb / 12.92, pow((texel_{s}.rgb + 0.055) / 1.055, vec3(2.4)),"
+               f" greaterThan(texel_{s}.rgb, vec3(0.04045)));")
+    previous = _stage_numbered(key, s - 1)
+    if previous is not None and previous.color_op == D3DTOP_BUMPENVMAPLUMINANCE:
+        w.line(f"texel_{s} *= luminance_{s - 1};")
+    if stage.color_op in _BUMP_OPS:
+        # D3D9: the stage's (du, dv) times its BUMPENVMAT moves the next stage's coordinates:
+        # u += du M00 + dv M10, v += du M01 + dv M11 (D3DTOP_BUMPENVMAP page); LUMINANCE scales
+        # the next stage's texel by L * LSCALE + LOFFSET, saturated
+        w.line(f"vec2 bump_{s} = texel_{s}.rg * bump_env_matrix[{s}];")
+        if stage.color_op == D3DTOP_BUMPENVMAPLUMINANCE:
+            w.line(f"float luminance_{s} = clamp(texel_{s}.b * bump_env_lscale[{s}] + bump_env_loffset[{s}],"
+                   " 0.0, 1.0);")
+
+
+def pixel_cascade(w: GlslWriter, key: ShaderKey, diffuse: str, specular: str) -> None:
+    """``color``: the texture stages' cascade over the diffuse colour (D3D9's current register)."""
+    w.line(f"vec4 diffuse = {diffuse};")
+    if any(_reads(stage, D3DTA_SPECULAR) for stage in key.stages):
+        w.line(f"vec4 specular = {specular};")
+    # D3D9: CURRENT starts as the diffuse colour (canonicalised in the key: reads before the first
+    # write name D3DTA_DIFFUSE), TEMP as 0 (D3DTA_TEMP page)
+    w.line("vec4 current = diffuse;")
+    if any(stage.result_temp or _reads(stage, D3DTA_TEMP) for stage in key.stages):
+        w.line("vec4 temp = vec4(0.0);")
+    for stage in key.stages:
+        s = stage.stage
+        w.line(f"// stage {s}: COLOROP {_op_text(stage.color_op, stage.color_args)},"
+               f" ALPHAOP {_op_text(stage.alpha_op, stage.alpha_args)}"
+               + (" -> D3DTA_TEMP" if stage.result_temp else ""))
+        if stage.texture is not TextureKind.NONE:
+            _sample(w, key, stage)
+        for k, arg in enumerate(stage.color_args):
+            if arg != NO_ARG:
+                w.line(f"vec4 color_arg{k}_{s} = {_argument(stage, arg, False)};")
+        for k, arg in enumerate(stage.alpha_args):
+            if arg != NO_ARG:
+                w.line(f"float alpha_arg{k}_{s} = {_argument(stage, arg, True)};")
+        color_names = [f"color_arg{k}_{s}" for k in range(3)]
+        alpha_names = [f"alpha_arg{k}_{s}" for k in range(3)]
+        if stage.color_op in _BUMP_OPS:
+            # D3D9: a bump stage's colour result is the current colour: its texel only moves the next
+            # stage's coordinates
+            w.line(f"vec3 color_result_{s} = current.rgb;")
+        else:
+            w.line(f"vec3 color_result_{s} = {_operation(stage.color_op, s, *color_names, False)};")
+        if stage.color_op == D3DTOP_DOTPRODUCT3:
+            # D3D9: DOTPRODUCT3 as the colour operation replicates its result to alpha too, whatever
+            # the alpha operation (D3DTEXTUREOP page)
+            w.line(f"float alpha_result_{s} = color_result_{s}.r;")
+        elif stage.alpha_op in _BUMP_OPS:
+            w.line(f"float alpha_result_{s} = current.a;")
+        else:
+            w.line(f"float alpha_result_{s} = {_operation(stage.alpha_op, s, *alpha_names, True)};")
+        target = "temp" if stage.result_temp else "current"
+        # D3D9: every stage's result is saturated to [0, 1] (D3DTEXTUREOP page)
+        w.line(f"{target} = saturate(vec4(color_result_{s}, alpha_result_{s}));")
+    w.line("vec4 color = current;")
 
 
 # --- shared by the stages -----------------------------------------------------------------------

@@ -14,7 +14,7 @@ import numpy as np
 from .constants import PART_OF_FIELD, FFConstants
 from .key import ShaderKey
 
-MATRIX_TYPES = ("mat3", "mat4")
+MATRIX_TYPES = ("mat2", "mat3", "mat4")
 _int32, _float32 = struct.Struct("<i"), struct.Struct("<f")
 
 
@@ -26,6 +26,7 @@ class Uniform:
     glsl_type: str
     source: str  # the FFConstants field, or the LightConstants attribute of a per-light array
     group: str | None = None  # the light group (ffp.key.LIGHT_GROUPS) of a per-light array
+    length: int = 0  # a fixed array length (per texture stage: indexed by the D3D9 stage number)
 
     @property
     def constants_field(self) -> str:
@@ -38,7 +39,9 @@ class Uniform:
         return PART_OF_FIELD[self.constants_field]
 
     def count(self, key: ShaderKey) -> int:
-        """The array length, the lights of the group in ``key``; 0 for a single value."""
+        """The array length: the fixed one, or the lights of the group in ``key``; 0 for a single value."""
+        if self.length:
+            return self.length
         return key.lights_in(self.group) if self.group else 0
 
     def declaration(self, key: ShaderKey) -> str:
@@ -53,14 +56,15 @@ class Uniform:
             values = np.array([getattr(light, self.source) for light in lights], dtype=np.float64)
             return _floats(values, self.glsl_type)
         value = getattr(constants, self.source)
-        if self.glsl_type == "int":
+        if self.glsl_type == "int" and not self.length:
             return _int32.pack(int(value))
-        if self.glsl_type == "float":
+        if self.glsl_type == "float" and not self.length:
             return _float32.pack(float(value))
         if self.glsl_type in MATRIX_TYPES:
             # GLSL matrices are column-major; uploading D3D's matrix column by column makes the GLSL
             # matrix equal to the D3D one, so `position * world_view` in GLSL is D3D's row-vector product.
-            return np.asarray(value, dtype=np.float64).T.astype(np.float32).tobytes()
+            matrices = np.asarray(value, dtype=np.float64)
+            return np.ascontiguousarray(np.swapaxes(matrices, -1, -2), dtype=np.float32).tobytes()
         return _floats(np.asarray(value, dtype=np.float64), self.glsl_type)
 
 
@@ -87,6 +91,12 @@ UNIFORMS: tuple[Uniform, ...] = (
     Uniform("fog_density", "float", "fog_density"),
     Uniform("alpha_ref", "float", "alpha_ref"),
     Uniform("alpha_func", "int", "alpha_func"),
+    Uniform("texture_factor", "vec4", "texture_factor"),
+    Uniform("stage_constant", "vec4", "stage_constants", length=8),
+    Uniform("texture_matrix", "mat4", "texture_matrices", length=8),
+    Uniform("bump_env_matrix", "mat2", "bump_env_matrices", length=8),
+    Uniform("bump_env_lscale", "float", "bump_env_lscale", length=8),
+    Uniform("bump_env_loffset", "float", "bump_env_loffset", length=8),
     Uniform("directional_diffuse", "vec3", "diffuse", "directional"),
     Uniform("directional_ambient", "vec3", "ambient", "directional"),
     Uniform("directional_specular", "vec3", "specular", "directional"),
@@ -108,7 +118,8 @@ UNIFORMS: tuple[Uniform, ...] = (
     Uniform("spot_cos_half_phi", "float", "cos_half_phi", "spot"),
     Uniform("spot_falloff", "float", "falloff", "spot"),
 )
-"""In declaration order: the single values, then the per-light arrays by LIGHT_GROUPS."""
+"""In declaration order: the single values, the per-stage arrays (indexed by the D3D9 stage number),
+then the per-light arrays by LIGHT_GROUPS."""
 
 UNIFORM_BY_NAME: dict[str, Uniform] = {uniform.name: uniform for uniform in UNIFORMS}
 
