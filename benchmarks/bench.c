@@ -8,7 +8,8 @@
  *                   per draw as in draws), SetTexture among 4 64x64 textures every INTERVAL draws
  *                   (INTERVAL 0: one texture bound once per frame)
  *  box_draws      - textured_draws with no texture bound (the same vertex buffer and draws)
- * Each frame ends with a read-back of the render target (what a headless test does).
+ * Each frame ends with a read-back of the render target (what a headless test does). Prints the mean
+ * (ms_per_frame, as the oracle's bench.c does) and the median of the frames (median_ms_per_frame).
  * Arguments: scene W H frames draws readback interval [dump.bmp: the last frame, to compare pictures]. */
 #include <windows.h>
 #include <d3d9.h>
@@ -21,6 +22,8 @@
 struct V { float x, y, z, nx, ny, nz; };
 struct TV { float x, y, z; DWORD color; float tu, tv; };           /* Tut05's CUSTOMVERTEX */
 struct BV { float x, y, z, nx, ny, nz, tu, tv; };                  /* textured box vertex */
+
+static int by_value(const void *a, const void *b) { double x = *(const double *)a, y = *(const double *)b; return (x > y) - (x < y); }
 
 static double now(void) { LARGE_INTEGER f, c; QueryPerformanceFrequency(&f); QueryPerformanceCounter(&c); return (double)c.QuadPart / f.QuadPart; }
 
@@ -90,9 +93,11 @@ int main(int argc, char **argv) {
   IDirect3DDevice9_SetRenderState(dev, D3DRS_CULLMODE, D3DCULL_NONE);
   IDirect3DDevice9_SetRenderState(dev, D3DRS_AMBIENT, 0x00202020);
   D3DLIGHT9 l; memset(&l, 0, sizeof l); l.Type = D3DLIGHT_DIRECTIONAL; l.Diffuse.r = l.Diffuse.g = l.Diffuse.b = 1; l.Range = 1000;
-  double t0 = 0; int counted = 0;
+  double t0 = 0, start = 0, *each = calloc(frames + 1, sizeof(double)); int counted = 0;
   for (f = 0; f < frames + 3; f++) {
-    if (f == 3) t0 = now();
+    if (f >= 4) each[f - 4] = now() - start;
+    start = now();
+    if (f == 3) t0 = start;
     float tm = f * 16.0f;
     IDirect3DDevice9_Clear(dev, 0, 0, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0xff000000, 1, 0);
     IDirect3DDevice9_BeginScene(dev);
@@ -150,8 +155,11 @@ int main(int argc, char **argv) {
     if (f >= 3) counted++;
   }
   double t = now() - t0;
+  each[frames - 1] = now() - start;
+  qsort(each, frames, sizeof(double), by_value);
   if (argc > 8) D3DXSaveSurfaceToFileA(argv[8], D3DXIFF_BMP, sys, NULL, NULL);
-  printf("scene=%s size=%dx%d frames=%d draws=%d readback=%d interval=%d ms_per_frame=%.3f\n", scene, W, H, counted,
-         strcmp(scene, "tut04") && !tut05 ? ndraws : 1, readback, textured ? interval : 0, 1000 * t / counted);
+  printf("scene=%s size=%dx%d frames=%d draws=%d readback=%d interval=%d ms_per_frame=%.3f median_ms_per_frame=%.3f\n",
+         scene, W, H, counted, strcmp(scene, "tut04") && !tut05 ? ndraws : 1, readback, textured ? interval : 0,
+         1000 * t / counted, 1000 * (frames % 2 ? each[frames / 2] : (each[frames / 2 - 1] + each[frames / 2]) / 2));
   return 0;
 }

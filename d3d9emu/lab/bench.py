@@ -24,6 +24,7 @@ import sys
 import tempfile
 import time
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -32,14 +33,20 @@ from .. import (
     D3DCLEAR_TARGET,
     D3DCLEAR_ZBUFFER,
     D3DCULL_NONE,
+    D3DFMT_A8R8G8B8,
+    D3DFMT_INDEX16,
     D3DFMT_X8R8G8B8,
+    D3DFVF_DIFFUSE,
     D3DFVF_NORMAL,
+    D3DFVF_TEX1,
     D3DFVF_XYZ,
     D3DLIGHT9,
     D3DLIGHT_DIRECTIONAL,
     D3DLIGHT_POINT,
     D3DLIGHT_SPOT,
     D3DMATERIAL9,
+    D3DPOOL_DEFAULT,
+    D3DPOOL_MANAGED,
     D3DPOOL_SYSTEMMEM,
     D3DPT_TRIANGLELIST,
     D3DPT_TRIANGLESTRIP,
@@ -47,10 +54,23 @@ from .. import (
     D3DRS_CULLMODE,
     D3DRS_FOGENABLE,
     D3DRS_FOGVERTEXMODE,
+    D3DRS_LIGHTING,
     D3DRS_SPECULARENABLE,
+    D3DSAMP_MAGFILTER,
+    D3DSAMP_MINFILTER,
+    D3DTA_DIFFUSE,
+    D3DTA_TEXTURE,
+    D3DTEXF_LINEAR,
+    D3DTOP_DISABLE,
+    D3DTOP_MODULATE,
     D3DTS_PROJECTION,
     D3DTS_VIEW,
     D3DTS_WORLD,
+    D3DTSS_ALPHAOP,
+    D3DTSS_COLORARG1,
+    D3DTSS_COLORARG2,
+    D3DTSS_COLOROP,
+    D3DUSAGE_WRITEONLY,
     D3DX_PI,
     D3DXVECTOR3,
     D3DXCreateBox,
@@ -131,9 +151,9 @@ class Scene:
         dev.DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 98, self.cylinder, 24)
         self.end()
 
-    def draws(self, frame: int, count: int) -> None:
+    def extra_lights(self) -> None:
+        """The point and spot lights of bench.c's draws scenes (copies of light 0 moved and retyped)."""
         dev = self.device
-        self.begin(frame)
         point = D3DLIGHT9(Type=D3DLIGHT_POINT, Diffuse=self.light.Diffuse, Range=1000, Attenuation0=1)
         point.Direction = self.light.Direction
         point.Position.y = 2
@@ -152,6 +172,11 @@ class Scene:
         spot.Direction.y = -1
         dev.SetLight(2, spot)
         dev.LightEnable(2, 1)
+
+    def draws(self, frame: int, count: int) -> None:
+        dev = self.device
+        self.begin(frame)
+        self.extra_lights()
         for i in range(count):
             dev.SetMaterial(self.materials[i % 35])
             dev.SetTransform(
@@ -159,6 +184,126 @@ class Scene:
                 D3DXMatrixTranslation((i % 32) / 8.0 - 2, (i // 32 % 32) / 8.0 - 2, float(i // 1024)),
             )
             self.box.DrawSubset(0)
+        self.end()
+
+
+TUT05_FVF = D3DFVF_XYZ | D3DFVF_DIFFUSE | D3DFVF_TEX1
+BOX_FVF = D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_TEX1
+
+
+def texels(size: int, pattern: int) -> np.ndarray:
+    """(size, size) A8R8G8B8 DWORDs of texture ``pattern``, the texels benchmarks/bench.c's texel() makes."""
+    x = np.arange(size)[None, :] * 64 // size
+    y = np.arange(size)[:, None] * 64 // size
+    r = (x * 255 // 63 + 64 * pattern) & 0xFF
+    g = (y * 255 // 63) & 0xFF
+    b = ((x ^ y) * 4 + 32 * pattern) & 0xFF
+    return (0xFF000000 | (r << 16) | (g << 8) | b).astype(np.uint32)
+
+
+def tut05_cylinder() -> np.ndarray:
+    """The SDK Tut05 cylinder: 50 segments, (position, white diffuse, tu, tv) per vertex, as 6 DWORDs."""
+    vertices = np.zeros((100, 6), np.float32)
+    dwords = vertices.view(np.uint32)
+    for i in range(50):
+        theta = np.float32(2 * 3.14159265 * i / 49)
+        for j, (y, tv) in enumerate(((-1.0, 1.0), (1.0, 0.0))):
+            vertices[2 * i + j, :3] = (np.sin(theta), y, np.cos(theta))
+            dwords[2 * i + j, 3] = 0xFFFFFFFF
+            vertices[2 * i + j, 4:] = (i / 49.0, tv)
+    return vertices
+
+
+def textured_box() -> tuple[np.ndarray, np.ndarray]:
+    """24 vertices (position, normal, tu, tv) and 36 indices of a 0.1 box, as bench.c builds it."""
+    vertices = np.zeros((24, 8), np.float32)
+    indices = np.zeros(36, np.uint16)
+    for face in range(6):
+        axis, sign = face // 2, 1.0 if face % 2 else -1.0
+        for corner in range(4):
+            u, v = float(corner in (1, 2)), float(corner >= 2)
+            row = vertices[4 * face + corner]
+            row[axis] = 0.05 * sign
+            row[(axis + 1) % 3] = 0.1 * u - 0.05
+            row[(axis + 2) % 3] = 0.1 * v - 0.05
+            row[3 + axis] = sign
+            row[6:] = (u, v)
+        indices[6 * face : 6 * face + 6] = np.array([0, 1, 2, 0, 2, 3]) + 4 * face
+    return vertices, indices
+
+
+class TexturedScene(Scene):
+    """bench.c's textured scenes (tut05, textured_draws, box_draws) on a d3d9emu device."""
+
+    def __init__(self, width: int, height: int, backend: str | None = None) -> None:
+        super().__init__(width, height, backend)
+        dev = self.device
+        cylinder = tut05_cylinder()
+        self.tut05_vb = dev.CreateVertexBuffer(cylinder.nbytes, 0, TUT05_FVF, D3DPOOL_DEFAULT, None)
+        self.tut05_vb.Lock(0, 0, 0).view(np.uint8)[:] = cylinder.view(np.uint8).reshape(-1)
+        self.tut05_vb.Unlock()
+        vertices, indices = textured_box()
+        usage, pool = D3DUSAGE_WRITEONLY, D3DPOOL_MANAGED
+        self.box_vb = dev.CreateVertexBuffer(vertices.nbytes, usage, BOX_FVF, pool, None)
+        self.box_vb.Lock(0, 0, 0).view(np.uint8)[:] = vertices.view(np.uint8).reshape(-1)
+        self.box_vb.Unlock()
+        self.box_ib = dev.CreateIndexBuffer(indices.nbytes, usage, D3DFMT_INDEX16, pool, None)
+        self.box_ib.Lock(0, 0, 0).view(np.uint8)[:] = indices.view(np.uint8)
+        self.box_ib.Unlock()
+        self.banana = self.make_texture(256, 0)
+        self.textures = [self.make_texture(64, k) for k in range(4)]
+        # The draws' world matrices are made once: bench.c makes them in nanoseconds, Python in microseconds.
+        self.box_matrices = [
+            D3DXMatrixTranslation((i % 32) / 8.0 - 2, (i // 32 % 32) / 8.0 - 2, 0.0) for i in range(1024)
+        ]
+
+    def make_texture(self, size: int, pattern: int) -> Any:
+        texture = self.device.CreateTexture(size, size, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, None)
+        locked = texture.LockRect(0, None, 0)
+        locked.pBits[:, : 4 * size] = texels(size, pattern).view(np.uint8).reshape(size, 4 * size)
+        texture.UnlockRect(0)
+        return texture
+
+    def tut05(self, frame: int) -> None:
+        """The SDK's Render(): lighting off (as its InitD3D sets), the rotating world, the texture and its
+        stage and sampler states, the cylinder from its vertex buffer."""
+        dev = self.device
+        dev.Clear(0, None, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0xFF000000, 1.0, 0)
+        dev.BeginScene()
+        dev.SetRenderState(D3DRS_LIGHTING, 0)
+        dev.SetTransform(D3DTS_WORLD, D3DXMatrixRotationX(frame * 16.0 / 1000))
+        dev.SetTexture(0, self.banana)
+        dev.SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_MODULATE)
+        dev.SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TEXTURE)
+        dev.SetTextureStageState(0, D3DTSS_COLORARG2, D3DTA_DIFFUSE)
+        dev.SetTextureStageState(0, D3DTSS_ALPHAOP, D3DTOP_DISABLE)
+        dev.SetSamplerState(0, D3DSAMP_MINFILTER, D3DTEXF_LINEAR)
+        dev.SetSamplerState(0, D3DSAMP_MAGFILTER, D3DTEXF_LINEAR)
+        dev.SetStreamSource(0, self.tut05_vb, 0, 24)
+        dev.SetFVF(TUT05_FVF)
+        dev.DrawPrimitive(D3DPT_TRIANGLESTRIP, 0, 2 * 50 - 2)
+        self.end()
+
+    def box_draws(self, frame: int, count: int, textured: bool = True, interval: int = 10) -> None:
+        """``count`` lit boxes from one vertex buffer, SetMaterial + SetTransform each; when ``textured``,
+        SetTexture among 4 textures every ``interval`` draws (0: one texture bound for the frame)."""
+        dev = self.device
+        self.begin(frame)
+        self.extra_lights()
+        dev.SetRenderState(D3DRS_LIGHTING, 1)
+        dev.SetFVF(BOX_FVF)
+        dev.SetStreamSource(0, self.box_vb, 0, 32)
+        dev.SetIndices(self.box_ib)
+        textures = self.textures
+        dev.SetTexture(0, textures[0] if textured else None)
+        change = interval if textured and interval > 0 else 0
+        materials, matrices = self.materials, self.box_matrices
+        for i in range(count):
+            dev.SetMaterial(materials[i % 35])
+            dev.SetTransform(D3DTS_WORLD, matrices[i % 1024])
+            if change and i % change == 0:
+                dev.SetTexture(0, textures[i // change % 4])
+            dev.DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 0, 24, 0, 12)
         self.end()
 
 
@@ -173,30 +318,175 @@ def median_ms(work: Callable[[int], None], frames: int, warmup: int = 3) -> floa
     return 1000.0 * statistics.median(times)
 
 
-def native(scene: str, width: int, height: int, frames: int, draws: int = 1, runs: int = 3) -> float | None:
-    """ms per frame of the oracle's native D3D9 bench.exe (Wine's d3d9 on this llvmpipe): the median of
-    ``runs`` runs, or None when wine or the program is missing."""
+PEER_SOURCE = Path(__file__).resolve().parents[2] / "benchmarks" / "bench.c"
+PEER_SCENES_OF_THE_ORACLE = ("tut04", "draws")
+
+
+def project_peer() -> str | None:
+    """benchmarks/bench.c (the project's extended copy of the oracle's peer) built with mingw as the
+    oracle's setup.sh builds bench.c, into benchmarks/build/ when the source is newer; None when this is
+    not a checkout or mingw is missing."""
+    if not PEER_SOURCE.exists():
+        return None
+    exe = PEER_SOURCE.parent / "build" / "bench.exe"
+    if exe.exists() and exe.stat().st_mtime >= PEER_SOURCE.stat().st_mtime:
+        return str(exe)
+    gcc = shutil.which("x86_64-w64-mingw32-gcc")
+    if gcc is None:
+        return None
+    exe.parent.mkdir(exist_ok=True)
+    subprocess.run([gcc, "-O2", str(PEER_SOURCE), "-o", str(exe), "-ld3d9", "-ld3dx9"], check=True)
+    return str(exe)
+
+
+def peer_program(scene: str) -> str | None:
+    """The native program that runs ``scene``: D3D9EMU_ORACLE_BENCH when set, else the project's peer,
+    else (for the scenes it has) the oracle's bench.exe."""
+    if "D3D9EMU_ORACLE_BENCH" in os.environ:
+        return ORACLE_BENCH
+    program = project_peer()
+    if program is None and scene in PEER_SCENES_OF_THE_ORACLE and os.path.exists(ORACLE_BENCH):
+        program = ORACLE_BENCH
+    return program
+
+
+def native(
+    scene: str,
+    width: int,
+    height: int,
+    frames: int,
+    draws: int = 1,
+    runs: int = 3,
+    interval: int = 10,
+    median: bool = False,
+) -> float | None:
+    """ms per frame of the native D3D9 peer (Wine's d3d9 on this llvmpipe): the median of ``runs`` runs,
+    or None when wine or the program is missing. ``interval``: textured_draws' draws per texture change;
+    ``median``: each run's median frame (the project's peer prints it) instead of its mean frame."""
     wine = shutil.which("wine")
-    if wine is None or not os.path.exists(ORACLE_BENCH):
+    program = peer_program(scene)
+    if wine is None or program is None:
         return None
     env = dict(os.environ)
     env.setdefault("DISPLAY", ":77")
-    env.setdefault("WINEPREFIX", os.path.join(os.path.dirname(ORACLE_BENCH), "prefix"))
+    env.setdefault("WINEPREFIX", str(oracle_dir() / "prefix"))
     env["WINEDEBUG"] = "-all"
     times = []
+    args = [scene, str(width), str(height), str(frames), str(draws)]
+    if scene not in PEER_SCENES_OF_THE_ORACLE:
+        args += ["1", str(interval)]
     for _ in range(runs):
-        out = subprocess.run(
-            [wine, ORACLE_BENCH, scene, str(width), str(height), str(frames), str(draws)],
-            capture_output=True,
-            text=True,
-            env=env,
-            timeout=600,
-        )
-        match = re.search(r"ms_per_frame=([0-9.]+)", out.stdout)
+        out = subprocess.run([wine, program, *args], capture_output=True, text=True, env=env, timeout=600)
+        pattern = r"\bmedian_ms_per_frame=([0-9.]+)" if median else r"\bms_per_frame=([0-9.]+)"
+        match = re.search(pattern, out.stdout)
         if match is None:
             raise RuntimeError(f"the native benchmark printed no time: {out.stdout!r} {out.stderr[-500:]!r}")
         times.append(float(match.group(1)))
     return statistics.median(times)
+
+
+def alternating(
+    work: Callable[[int], None], frames: int, peer: Callable[[], float | None] | None, runs: int = 3
+) -> tuple[float, float | None]:
+    """Medians of ``runs`` alternating measurements: the emulator's median ms per frame over ``frames``,
+    then one native run (``peer``), and again, so that both sides see the same machine load."""
+    emulator: list[float] = []
+    natives: list[float] = []
+    for _ in range(runs):
+        emulator.append(median_ms(work, frames))
+        value = peer() if peer is not None else None
+        if value is not None:
+            natives.append(value)
+    return statistics.median(emulator), statistics.median(natives) if natives else None
+
+
+def set_texture_us(calls: int) -> float:
+    """us per SetTexture call alone (alternating between two textures, no draw)."""
+    scene = TexturedScene(64, 64)
+    dev, first, second = scene.device, scene.textures[0], scene.textures[1]
+    start = time.perf_counter()
+    for _ in range(calls // 2):
+        dev.SetTexture(0, first)
+        dev.SetTexture(0, second)
+    return 1e6 * (time.perf_counter() - start) / (2 * (calls // 2))
+
+
+BOX_VARIANTS = {
+    # name: (emulator box_draws arguments textured, interval; native scene, interval)
+    "untextured": (False, 0, "box_draws", 0),
+    "one_texture": (True, 0, "textured_draws", 0),
+    "every_10": (True, 10, "textured_draws", 10),
+    "every_draw": (True, 1, "textured_draws", 1),
+}
+
+
+def textured(
+    quick: bool, with_native: bool = True, sizes: tuple[int, int, int] | None = None
+) -> dict[str, Any]:
+    """The textured rows: Tut05 at 640x480 (ms per frame) and lit box draws from one vertex buffer with a
+    texture change every 10 draws, beside the same boxes untextured, with one texture and with a change
+    every draw; per-draw costs are (frame - the frame with no draws) / draws, the bind cost per change is
+    (change every draw - one texture) / draws. Emulator and native alternate, the medians are kept.
+    ``sizes``: (frames, draws per frame, runs) instead of the quick or full ones."""
+    frames, count, runs = sizes or ((5, 100, 1) if quick else (20, 1000, 3))
+    scene = TexturedScene(640, 480)
+
+    Peer = Callable[[], float | None] | None
+
+    def peer(name: str, draws: int = 1, interval: int = 10, n: int = frames) -> Peer:
+        if not with_native:
+            return None
+        return lambda: native(name, 640, 480, n, draws, runs=1, interval=interval, median=True)
+
+    results: dict[str, Any] = {}
+    tut05_frames = 20 if quick else 100
+    emu, nat = alternating(scene.tut05, tut05_frames, peer("tut05", n=tut05_frames), runs)
+    results["tut05"] = {
+        "emulator_ms_per_frame": emu,
+        "native_ms_per_frame": nat,
+        "ratio": emu / nat if nat else None,
+    }
+    frame_ms: dict[str, tuple[float, float | None]] = {
+        "empty": alternating(lambda f: scene.box_draws(f, 0, False), frames, peer("box_draws", 0), runs)
+    }
+    for name, (is_textured, interval, native_scene, native_interval) in BOX_VARIANTS.items():
+        frame_ms[name] = alternating(
+            lambda f, t=is_textured, i=interval: scene.box_draws(f, count, t, i),
+            frames,
+            peer(native_scene, count, native_interval),
+            runs,
+        )
+
+    def per_draw(side: int) -> dict[str, float] | None:
+        base = frame_ms["empty"][side]
+        if base is None:
+            return None
+        costs = {}
+        for name in BOX_VARIANTS:
+            value = frame_ms[name][side]
+            assert value is not None
+            costs[f"{name}_us_per_draw"] = 1000 * (value - base) / count
+        costs["bind_us_per_change"] = costs["every_draw_us_per_draw"] - costs["one_texture_us_per_draw"]
+        # The issue's target: a textured draw costs no more than an untextured draw plus the texture bind.
+        costs["textured_minus_untextured_plus_bind_us"] = costs["every_10_us_per_draw"] - (
+            costs["untextured_us_per_draw"] + costs["bind_us_per_change"] / 10
+        )
+        return costs
+
+    emu, nat = frame_ms["every_10"]
+    results[f"textured_draws_{count}"] = {
+        "emulator_ms_per_frame": emu,
+        "native_ms_per_frame": nat,
+        "ratio": emu / nat if nat else None,
+        "frame_ms": {name: {"emulator": e, "native": n} for name, (e, n) in frame_ms.items()},
+    }
+    results["texture_draw_costs"] = {
+        "draws_per_frame": count,
+        "emulator": per_draw(0),
+        "native": per_draw(1),
+        "emulator_set_texture_call_us": set_texture_us(2000 if quick else 20000),
+    }
+    return results
 
 
 def first_frame_seconds() -> float:
@@ -404,6 +694,7 @@ def run(quick: bool) -> dict[str, Any]:
     results["big_mesh"] = big_mesh(20_000 if quick else 1_000_000)
     results["leaving_out"] = leaving_out(5 if quick else 30, 20_000 if quick else 1_000_000)
     results["reference_megapixels_per_s"] = reference_megapixels(128 if quick else 512)
+    results.update(textured(quick))
     return results
 
 
@@ -442,7 +733,40 @@ def table(results: dict[str, Any]) -> str:
             f"| {label}: one shader for everything / specialised, ms | {fmt(o[name + '_everything_ms'])} / "
             f"{fmt(o[name + '_specialised_ms'])} | | {fmt(o[name + '_ratio'])} |"
         )
+    if "tut05" in results:
+        lines += ["", *textured_table(results)]
     return "\n".join(lines)
+
+
+def textured_table(results: dict[str, Any]) -> list[str]:
+    fmt = format_number
+    lines = ["| textured workload | emulator | native | ratio |", "| --- | --- | --- | --- |"]
+    t = results["tut05"]
+    lines.append(
+        f"| tut05 640x480, ms/frame | {fmt(t['emulator_ms_per_frame'])} | {fmt(t['native_ms_per_frame'])} "
+        f"| {fmt(t['ratio'])} |"
+    )
+    c = results["texture_draw_costs"]
+    count = c["draws_per_frame"]
+    d = results[f"textured_draws_{count}"]
+    lines.append(
+        f"| {count} textured box draws/frame (SetTexture every 10), ms/frame "
+        f"| {fmt(d['emulator_ms_per_frame'])} | {fmt(d['native_ms_per_frame'])} | {fmt(d['ratio'])} |"
+    )
+    emu, nat = c["emulator"] or {}, c["native"] or {}
+    for key, label in (
+        ("untextured_us_per_draw", "untextured box draw"),
+        ("one_texture_us_per_draw", "textured box draw, one texture"),
+        ("every_10_us_per_draw", "textured box draw, SetTexture every 10"),
+        ("every_draw_us_per_draw", "textured box draw, SetTexture every draw"),
+        ("bind_us_per_change", "texture bind (every draw - one texture)"),
+        ("textured_minus_untextured_plus_bind_us", "every-10 draw - (untextured + bind / 10)"),
+    ):
+        e, n = emu.get(key), nat.get(key)
+        ratio = e / n if e is not None and n and key != "textured_minus_untextured_plus_bind_us" else None
+        lines.append(f"| {label}, us/draw | {fmt(e)} | {fmt(n)} | {fmt(ratio)} |")
+    lines.append(f"| SetTexture call alone, us | {fmt(c['emulator_set_texture_call_us'])} | | |")
+    return lines
 
 
 def main(argv: list[str] | None = None) -> int:
