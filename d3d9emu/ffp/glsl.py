@@ -637,6 +637,9 @@ def pixel_cascade(w: GlslWriter, key: ShaderKey, diffuse: str, specular: str) ->
                + (" -> D3DTA_TEMP" if stage.result_temp else ""))
         if stage.texture is not TextureKind.NONE:
             _sample(w, key, stage)
+        if stage.color_op in _BUMP_OPS:
+            # D3D9: a bump stage writes neither CURRENT nor TEMP (the key's note on StageKey)
+            continue
         for k, arg in enumerate(stage.color_args):
             if arg != NO_ARG:
                 w.line(f"vec4 color_arg{k}_{s} = {_argument(stage, arg, False)};")
@@ -645,18 +648,11 @@ def pixel_cascade(w: GlslWriter, key: ShaderKey, diffuse: str, specular: str) ->
                 w.line(f"float alpha_arg{k}_{s} = {_argument(stage, arg, True)};")
         color_names = [f"color_arg{k}_{s}" for k in range(3)]
         alpha_names = [f"alpha_arg{k}_{s}" for k in range(3)]
-        if stage.color_op in _BUMP_OPS:
-            # D3D9: a bump stage's colour result is the current colour: its texel only moves the next
-            # stage's coordinates
-            w.line(f"vec3 color_result_{s} = current.rgb;")
-        else:
-            w.line(f"vec3 color_result_{s} = {_operation(stage.color_op, s, *color_names, False)};")
+        w.line(f"vec3 color_result_{s} = {_operation(stage.color_op, s, *color_names, False)};")
         if stage.color_op == D3DTOP_DOTPRODUCT3:
             # D3D9: DOTPRODUCT3 as the colour operation replicates its result to alpha too, whatever
             # the alpha operation (D3DTEXTUREOP page)
             w.line(f"float alpha_result_{s} = color_result_{s}.r;")
-        elif stage.alpha_op in _BUMP_OPS:
-            w.line(f"float alpha_result_{s} = current.a;")
         else:
             w.line(f"float alpha_result_{s} = {_operation(stage.alpha_op, s, *alpha_names, True)};")
         target = "temp" if stage.result_temp else "current"

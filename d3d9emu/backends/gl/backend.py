@@ -19,6 +19,7 @@ from ...ffp.key import ShaderKey
 from ...ffp.uniforms import Uniform
 from ...fvf import PositionKind
 from .context import GLContext, GLFunctions, shared_context
+from .textures import GLTexture, GLTextures, TextureFunctions
 
 GL_FRONT_AND_BACK, GL_POINT, GL_LINE, GL_FILL = 0x0408, 0x1B00, 0x1B01, 0x1B02
 GL_PACK_ALIGNMENT, GL_BGRA, GL_UNSIGNED_BYTE = 0x0D05, 0x80E1, 0x1401
@@ -66,6 +67,7 @@ _COLOR_WRITE_BITS = (
 # Vertex arrays kept at most (the oldest is released first): a buffer drawn at ever new offsets, or
 # programs without end, must not grow them without bound.
 MAX_VERTEX_ARRAYS = 512
+MAX_TEXCOORD_SETS = 8
 
 
 @dataclass
@@ -125,7 +127,7 @@ class GLBackend:
         self._buffers: dict[int, GLBuffer] = {}
         # GL copies of garbage-collected D3D buffers and targets of collected devices: freed at the next
         # call, under the lock
-        self._doomed: deque[GLBuffer | GLTarget] = deque()
+        self._doomed: deque[GLBuffer | GLTarget | GLTexture] = deque()
         self._vaos: dict[tuple[Any, ...], tuple[moderngl.VertexArray, tuple[GLBuffer, ...]]] = {}
         self._raster: RasterState | None = None
         self._target: GLTarget | None = None
@@ -134,6 +136,7 @@ class GLBackend:
         self._last_program: CachedProgram | None = None
         with self.gl:
             self.functions = GLFunctions(self.gl)
+            self.textures = GLTextures(TextureFunctions(self.gl), self._doomed)
             self._stream = self.ctx.buffer(reserve=1 << 16, dynamic=True)
             self._index_stream = self.ctx.buffer(reserve=1 << 16, dynamic=True)
             self.ctx.provoking_vertex = moderngl.FIRST_VERTEX_CONVENTION
@@ -163,9 +166,14 @@ class GLBackend:
             raise ShaderCompileError(key, vs + "\n// ---- fragment ----\n" + fs, str(error)) from error
         self.compilations += 1
         attributes = {}
-        for name in ("in_position", "in_normal", "in_diffuse", "in_specular"):
+        texcoord_sets = [f"in_texcoord{index}" for index in range(MAX_TEXCOORD_SETS)]
+        for name in ("in_position", "in_normal", "in_diffuse", "in_specular", *texcoord_sets):
             if name in program:
                 attributes[name] = program[name].location  # type: ignore[union-attr]
+        for stage in key.stages:
+            sampler = f"texture_{stage.stage}"
+            if sampler in program:
+                program[sampler].value = stage.stage  # type: ignore[union-attr]  # unit = D3D9 stage
         uniforms = [
             (uniform, program[uniform.name])
             for uniform in program_uniforms(key)
@@ -186,6 +194,9 @@ class GLBackend:
             "hits": self.hits,
             "misses": self.misses,
             "compilations": self.compilations,
+            "textures": len(self.textures.textures),
+            "texture_uploads": self.textures.uploads,
+            "sampler_objects": self.textures.sampler_objects,
         }
 
     def _upload(self, cached: CachedProgram, constants: FFConstants) -> None:
@@ -207,6 +218,9 @@ class GLBackend:
                 continue
             cached.sources[name] = source
             data = uniform.data(constants)
+            if uniform.length and location.array_length != uniform.length:
+                # the GLSL compiler keeps an array only up to the highest index the code reads
+                data = data[: len(data) // uniform.length * location.array_length]
             if cached.uploaded.get(name) != data:
                 location.write(data)
                 cached.uploaded[name] = data
@@ -374,6 +388,14 @@ class GLBackend:
                 self._free(record)
             self._free_doomed()
 
+    def forget_texture(self, source: object) -> None:
+        """Frees the GL texture of a released D3D texture."""
+        if self.gl.abandoned is not None:
+            return
+        with self.gl:
+            self.textures.forget(source)
+            self._free_doomed()
+
     def _free(self, record: GLBuffer) -> None:
         if record.freed:
             return
@@ -389,6 +411,8 @@ class GLBackend:
             doomed = self._doomed.popleft()
             if isinstance(doomed, GLTarget):
                 self._release_target(doomed)
+            elif isinstance(doomed, GLTexture):
+                self.textures.free(doomed)
             else:
                 self._free(doomed)
 
@@ -454,6 +478,8 @@ class GLBackend:
                 self._index_stream.orphan(max(indices.nbytes, 2 * self._index_stream.size))
             self._index_stream.write(indices)
             index_buffer = (self._index_stream, 4)
+        if call.key.stages:
+            self.textures.bind(call.key.stages, call.textures, call.samplers)
         vao = self._vertex_array(cached, call, buffer, offset, index_buffer, (vertex_record, index_record))
         vao.render(_MODES[topology], vertices=needed, first=first)
 
@@ -550,3 +576,8 @@ def bind_vertex_attributes(
             vao.bind(location, "f", buffer, "4f1", offset=offset + layout.diffuse, stride=stride)
         elif name == "in_specular":
             vao.bind(location, "f", buffer, "4f1", offset=offset + layout.specular, stride=stride)
+        elif name.startswith("in_texcoord"):
+            index = int(name[len("in_texcoord"):])
+            if index < len(layout.texcoords):  # a set the FVF lacks reads GL's (0, 0, 0, 1)
+                set_offset, floats = layout.texcoords[index]
+                vao.bind(location, "f", buffer, f"{floats}f", offset=offset + set_offset, stride=stride)

@@ -432,7 +432,7 @@ class GLFunctions:
             kind: fn(f"glIs{name}", ctypes.c_uint, restype=ctypes.c_ubyte) for kind, name in GL_OBJECT_KINDS
         }
         names = ctypes.POINTER(ctypes.c_uint)
-        generated = GL_OBJECT_KINDS[:4]  # programs are created and deleted one by one
+        generated = [kind for kind in GL_OBJECT_KINDS if kind[0] != "programs"]  # programs: one by one
         self.gen = {kind: fn(f"glGen{name}s", ctypes.c_int, names) for kind, name in generated}
         self.delete = {kind: fn(f"glDelete{name}s", ctypes.c_int, names) for kind, name in generated}
         self.create_program = fn("glCreateProgram", restype=ctypes.c_uint)
@@ -452,4 +452,5 @@ class GLFunctions:
 
 # (census key, GL object name): glIs<name>, glGen<name>s
 GL_OBJECT_KINDS = (("buffers", "Buffer"), ("renderbuffers", "Renderbuffer"), ("framebuffers", "Framebuffer"),
-                   ("vertex_arrays", "VertexArray"), ("programs", "Program"))
+                   ("vertex_arrays", "VertexArray"), ("programs", "Program"), ("textures", "Texture"),
+                   ("samplers", "Sampler"))
