@@ -18,6 +18,11 @@ from ..constants import (
     D3DFVF_DIFFUSE,
     D3DFVF_NORMAL,
     D3DFVF_SPECULAR,
+    D3DFVF_TEXCOUNT_SHIFT,
+    D3DFVF_TEXTUREFORMAT1,
+    D3DFVF_TEXTUREFORMAT2,
+    D3DFVF_TEXTUREFORMAT3,
+    D3DFVF_TEXTUREFORMAT4,
     D3DFVF_XYZ,
     D3DFVF_XYZRHW,
     D3DPT_TRIANGLELIST,
@@ -118,12 +123,24 @@ def flat_normals(count: int) -> np.ndarray:
 
 
 # --- vertex data and draws ----------------------------------------------------------------------------
+def texcoord_size_bits(sizes: Sequence[int]) -> int:
+    """The FVF bits of texture coordinate sets of these sizes (1 to 4 floats): D3DFVF_TEXn and
+    D3DFVF_TEXCOORDSIZEm of each set."""
+    format_of = {1: D3DFVF_TEXTUREFORMAT1, 2: D3DFVF_TEXTUREFORMAT2, 3: D3DFVF_TEXTUREFORMAT3,
+                 4: D3DFVF_TEXTUREFORMAT4}
+    bits = len(sizes) << D3DFVF_TEXCOUNT_SHIFT
+    for index, size in enumerate(sizes):
+        bits |= format_of[size] << (index * 2 + 16)
+    return bits
+
+
 def pack_vertices(positions: Any, normals: Any = None, diffuse: Any = None, specular: Any = None,
-                  rhw: bool = False) -> tuple[np.ndarray, int, int]:
+                  rhw: bool = False, texcoords: Sequence[Any] = ()) -> tuple[np.ndarray, int, int]:
     """(the vertices as DWORDs, their FVF, the stride in bytes), in FVF order.
 
     Positions are (x, y, z), or with ``rhw`` (x, y, z, rhw) (an RHW of 1 is added to three columns);
-    normals (x, y, z); diffuse and specular D3DCOLORs.
+    normals (x, y, z); diffuse and specular D3DCOLORs; ``texcoords`` one (count, size) array of floats per
+    texture coordinate set (size 1 to 4).
     """
     pos = np.asarray(positions, dtype=np.float32).reshape(len(positions), -1)
     columns = [pos.view(np.uint32)]
@@ -137,6 +154,9 @@ def pack_vertices(positions: Any, normals: Any = None, diffuse: Any = None, spec
         if colours is not None:
             fvf |= bit
             columns.append(np.asarray(colours, dtype=np.uint32).reshape(-1, 1))
+    sets = [np.asarray(t, dtype=np.float32).reshape(len(pos), -1) for t in texcoords]
+    fvf |= texcoord_size_bits([t.shape[1] for t in sets])
+    columns += [t.view(np.uint32) for t in sets]
     words = np.ascontiguousarray(np.concatenate(columns, axis=1))
     return words, int(fvf), 4 * words.shape[1]
 

@@ -13,12 +13,30 @@ import inspect
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from enum import Enum
+from pathlib import PurePath
 from typing import Any
 
 import numpy as np
 
-from ..constants import D3DCLEAR_TARGET, D3DCLEAR_ZBUFFER, D3DFMT_INDEX16
-from ..structs import D3DCOLORVALUE, D3DLIGHT9, D3DMATERIAL9, D3DVECTOR, to_matrix_array
+from ..constants import (
+    D3D_OK,
+    D3DCLEAR_TARGET,
+    D3DCLEAR_ZBUFFER,
+    D3DFMT_A8R8G8B8,
+    D3DFMT_INDEX16,
+    D3DPOOL_MANAGED,
+)
+from ..structs import (
+    D3DCOLORVALUE,
+    D3DLIGHT9,
+    D3DLOCKED_RECT,
+    D3DMATERIAL9,
+    D3DRECT,
+    D3DVECTOR,
+    D3DVIEWPORT9,
+    RECT,
+    to_matrix_array,
+)
 
 DUMP_FOLDER = "Z:\\tmp\\d3d9emu-scenes\\"
 
@@ -81,6 +99,9 @@ class Kind:
 
     write: Callable[[tuple[Any, ...], Mapping[str, Any]], list[str]]
     read: Callable[[Tokens, Mapping[str, Any]], tuple[Any, ...]]
+    # whether the kind can write these values (a call several commands stand for picks by it: SetTexture
+    # of texels is ``tex``, of a file ``texfile``)
+    accepts: Callable[[tuple[Any, ...]], bool] = lambda values: True
 
 
 def scalar(write: Callable[[Any], str], read: Callable[[str], Any]) -> Kind:
@@ -197,6 +218,153 @@ STREAM = Kind(_write_stream, _read_stream)
 INDEXED_STREAM = Kind(_write_indexed_stream, _read_indexed_stream)
 
 
+# --- textures -----------------------------------------------------------------------------------------
+class TexelTexture:
+    """An A8R8G8B8 texture whose texels the script carries (``tex``): one (h, w) uint32 array per level.
+
+    It is what ``ScriptDevice.CreateTexture`` gives, so a scene fills it as a program fills a texture:
+    LockRect of a level gives a D3DLOCKED_RECT whose pBits is a writable uint8 (h, Pitch) view.
+    """
+
+    def __init__(self, width: int, height: int, levels: int) -> None:
+        if width < 1 or height < 1:
+            raise ValueError(f"a texture of {width}x{height} texels")
+        chain = max(int(width), int(height)).bit_length()
+        count = chain if levels == 0 else int(levels)
+        if not 1 <= count <= chain:
+            raise ValueError(f"a {width}x{height} texture has 1 to {chain} levels, not {levels}")
+        self.levels: list[np.ndarray] = [
+            np.zeros((max(height >> i, 1), max(width >> i, 1)), dtype="<u4") for i in range(count)
+        ]
+
+    @classmethod
+    def of(cls, levels: Sequence[Any]) -> TexelTexture:
+        """The texture of these levels (each (h, w) D3DCOLORs, level 0 first)."""
+        first = np.asarray(levels[0])
+        texture = cls(first.shape[1], first.shape[0], len(levels))
+        for mine, given in zip(texture.levels, levels, strict=True):
+            mine[...] = np.asarray(given, dtype=np.uint64).astype("<u4")
+        return texture
+
+    @property
+    def width(self) -> int:
+        return self.levels[0].shape[1]
+
+    @property
+    def height(self) -> int:
+        return self.levels[0].shape[0]
+
+    def GetLevelCount(self) -> int:
+        """DWORD GetLevelCount()"""
+        return len(self.levels)
+
+    def LockRect(self, Level: int, pRect: Any = None, Flags: int = 0) -> D3DLOCKED_RECT:
+        """HRESULT LockRect(UINT Level, D3DLOCKED_RECT *pLockedRect, const RECT *pRect, DWORD Flags)"""
+        if pRect is not None:
+            raise ValueError("the scene script carries whole levels: LockRect with pRect NULL only")
+        level = self.levels[Level]
+        return D3DLOCKED_RECT(Pitch=4 * level.shape[1], pBits=level.view(np.uint8))
+
+    def UnlockRect(self, Level: int) -> int:
+        """HRESULT UnlockRect(UINT Level)"""
+        self.levels[Level]  # noqa: B018 - an IndexError for a level that does not exist
+        return D3D_OK
+
+    def Release(self) -> int:
+        return 0
+
+
+@dataclass(frozen=True)
+class FileTexture:
+    """A texture D3DXCreateTextureFromFile makes of an image file (``texfile``): its Windows path, absolute
+    (``Z:\\...``, Wine's drive of the Unix root) or relative to the folder the scene is played in."""
+
+    path: str
+
+    def __post_init__(self) -> None:
+        if not self.path or any(c.isspace() for c in self.path):
+            raise ValueError(f"a texture file path without whitespace, not {self.path!r}")
+
+    def Release(self) -> int:
+        return 0
+
+
+def local_path(path: str, folder: Any = ".") -> str:
+    """The local path of a script's Windows path: ``Z:\\a\\b`` is /a/b, a relative one is under
+    ``folder``."""
+    posix = path.replace("\\", "/")
+    if posix[:2].upper() == "Z:":
+        return posix[2:] or "/"
+    return str(PurePath(folder) / posix)
+
+
+def _write_texels(values: tuple[Any, ...], call: Mapping[str, Any]) -> list[str]:
+    texture = values[0]
+    words = [f"0x{int(d):x}" for level in texture.levels for d in level.reshape(-1)]
+    return [str(texture.width), str(texture.height), str(len(texture.levels)), *words]
+
+
+def _read_texels(tokens: Tokens, call: Mapping[str, Any]) -> tuple[Any, ...]:
+    width, height, count = (integer(tokens.next()) for _ in range(3))
+    texture = TexelTexture(width, height, count)
+    for level in texture.levels:
+        level[...] = _read_words(tokens, level.size).reshape(level.shape)
+    return (texture,)
+
+
+TEXELS = Kind(_write_texels, _read_texels, lambda values: isinstance(values[0], TexelTexture))
+TEXTURE_FILE = Kind(
+    lambda values, call: [values[0].path],
+    lambda tokens, call: (FileTexture(tokens.next()),),
+    lambda values: isinstance(values[0], FileTexture),
+)
+
+
+# --- viewports, planes, rectangles --------------------------------------------------------------------
+def _write_viewport(values: tuple[Any, ...], call: Mapping[str, Any]) -> list[str]:
+    vp = values[0]
+    return [*(str(int(v)) for v in (vp.X, vp.Y, vp.Width, vp.Height)), number(vp.MinZ), number(vp.MaxZ)]
+
+
+def _read_viewport(tokens: Tokens, call: Mapping[str, Any]) -> tuple[Any, ...]:
+    x, y, w, h = tokens.take(4, integer)
+    return (D3DVIEWPORT9(X=x, Y=y, Width=w, Height=h, MinZ=float(tokens.next()), MaxZ=float(tokens.next())),)
+
+
+def _rect_values(rect: Any) -> tuple[int, int, int, int]:
+    if isinstance(rect, RECT):
+        return rect.left, rect.top, rect.right, rect.bottom
+    if isinstance(rect, D3DRECT):
+        return rect.x1, rect.y1, rect.x2, rect.y2
+    a, b, c, d = (int(v) for v in rect)
+    return a, b, c, d
+
+
+def _write_rects(values: tuple[Any, ...], call: Mapping[str, Any]) -> list[str]:
+    count, rects = values
+    items = [rects] if isinstance(rects, D3DRECT) else list(rects)
+    if len(items) != count:
+        raise ValueError(f"the script carries Count rectangles: Count is {count}, pRects holds {len(items)}")
+    return [str(int(count)), *(str(v) for rect in items for v in _rect_values(rect))]
+
+
+def _read_rects(tokens: Tokens, call: Mapping[str, Any]) -> tuple[Any, ...]:
+    count = integer(tokens.next())
+    return count, [D3DRECT(*tokens.take(4, integer)) for _ in range(count)]
+
+
+VIEWPORT = Kind(_write_viewport, _read_viewport)
+PLANE = Kind(
+    lambda values, call: [number(v) for v in values[0]], lambda tokens, call: (tokens.take(4, float),)
+)
+SCISSOR_RECT = Kind(
+    lambda values, call: [str(v) for v in _rect_values(values[0])],
+    lambda tokens, call: (RECT(*tokens.take(4, integer)),),
+)
+# clearr: how many rectangles, then each as x1 y1 x2 y2
+RECTS = Kind(_write_rects, _read_rects, lambda values: values[1] is not None)
+
+
 # --- the table ---------------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class Field:
@@ -246,12 +414,24 @@ class Op:
         kind = inspect.Parameter.POSITIONAL_OR_KEYWORD
         return inspect.Signature([inspect.Parameter(p, kind) for p in self.params])
 
+    def mismatch(self, call: Mapping[str, Any]) -> str | None:
+        """Why this command cannot stand for the call (bound arguments), None when it can."""
+        for name, value in self.fixed.items():
+            given = call[name]
+            same = given is None if value is None else given is not None and given == value
+            if not same:
+                return f"the scene player's {self.token} calls {self.method} with {name} {value!r} only"
+        for f in self.fields:
+            if not f.kind.accepts(tuple(call[p] for p in f.params)):
+                return f"the scene player's {self.token} takes no {', '.join(f.params)} of that kind"
+        return None
+
     def write(self, *args: Any, **kwargs: Any) -> str:
         """The command's line for a call with these arguments."""
         call = self.signature.bind(*args, **kwargs).arguments
-        for name, value in self.fixed.items():
-            if call[name] != value:
-                raise ValueError(f"the scene player calls {self.method} with {name} {value!r} only")
+        problem = self.mismatch(call)
+        if problem:
+            raise ValueError(problem)
         tokens = [self.token]
         for f in self.fields:
             tokens += f.kind.write(tuple(call[p] for p in f.params), call)
@@ -266,6 +446,8 @@ class Op:
 
 
 _CLEAR_FIXED = {"Count": 0, "pRects": None, "Flags": D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, "Stencil": 0}
+_CLEAR_ORDER = ("Count", "pRects", "Flags", "Color", "Z", "Stencil")
+_CLEAR_REST = (arg("Flags", HEX), arg("Color", ARGB), arg("Z", FLOAT), arg("Stencil", INT))
 
 OPS: tuple[Op, ...] = (
     Op("rs", Target.DEVICE, "SetRenderState", (arg("State", INT), arg("Value", HEX))),
@@ -279,8 +461,13 @@ OPS: tuple[Op, ...] = (
         "Clear",
         (arg("Color", ARGB), arg("Z", FLOAT)),
         _CLEAR_FIXED,
-        ("Count", "pRects", "Flags", "Color", "Z", "Stencil"),
+        _CLEAR_ORDER,
     ),
+    Op("clearx", Target.DEVICE, "Clear", _CLEAR_REST, {"Count": 0, "pRects": None}, _CLEAR_ORDER),
+    Op("clearr", Target.DEVICE, "Clear", (arg("Count pRects", RECTS), *_CLEAR_REST), order=_CLEAR_ORDER),
+    Op("viewport", Target.DEVICE, "SetViewport", (arg("pViewport", VIEWPORT),)),
+    Op("scissor", Target.DEVICE, "SetScissorRect", (arg("pRect", SCISSOR_RECT),)),
+    Op("clipplane", Target.DEVICE, "SetClipPlane", (arg("Index", INT), arg("pPlane", PLANE))),
     Op("fvf", Target.DEVICE, "SetFVF", (arg("FVF", HEX),)),
     Op(
         "up",
@@ -314,6 +501,18 @@ OPS: tuple[Op, ...] = (
             "VertexStreamZeroStride",
         ),
     ),
+    # CreateTexture(W, H, LEVELS, 0, A8R8G8B8, MANAGED), LockRect and UnlockRect of each level, SetTexture
+    Op("tex", Target.DEVICE, "SetTexture", (arg("Stage", INT), arg("pTexture", TEXELS))),
+    # D3DXCreateTextureFromFileA(PATH), SetTexture
+    Op("texfile", Target.DEVICE, "SetTexture", (arg("Stage", INT), arg("pTexture", TEXTURE_FILE))),
+    Op("notex", Target.DEVICE, "SetTexture", (arg("Stage", INT),), {"pTexture": None}, ("Stage", "pTexture")),
+    Op(
+        "tss",
+        Target.DEVICE,
+        "SetTextureStageState",
+        (arg("Stage", INT), arg("Type", INT), arg("Value", HEX)),
+    ),
+    Op("ss", Target.DEVICE, "SetSamplerState", (arg("Sampler", INT), arg("Type", INT), arg("Value", HEX))),
     Op("shape box", Target.D3DX, "D3DXCreateBox", decimals("Width Height Depth")),
     Op("shape sphere", Target.D3DX, "D3DXCreateSphere", (*decimals("Radius"), *integers("Slices Stacks"))),
     Op(
@@ -334,7 +533,13 @@ OPS: tuple[Op, ...] = (
 )
 
 OP_BY_TOKEN: dict[str, Op] = {op.token: op for op in OPS}
-OP_BY_METHOD: dict[tuple[Target, str], Op] = {(op.target, op.method): op for op in OPS}
+# the commands that stand for each call, in the table's order (the first that can write a call does)
+OP_BY_METHOD: dict[tuple[Target, str], tuple[Op, ...]] = {}
+for _op in OPS:
+    OP_BY_METHOD[(_op.target, _op.method)] = (*OP_BY_METHOD.get((_op.target, _op.method), ()), _op)
+del _op
+# the texture format, usage and pool of the textures ``tex`` creates
+TEXELS_FORMAT, TEXELS_USAGE, TEXELS_POOL = D3DFMT_A8R8G8B8, 0, D3DPOOL_MANAGED
 # tokens that take a second word to name the command ("shape box")
 PREFIXES = frozenset(op.command for op in OPS if " " in op.token)
 

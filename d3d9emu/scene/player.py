@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -11,7 +12,19 @@ from .. import d3dx
 from ..constants import D3D_OK, E_FAIL
 from ..errors import D3DError
 from ..headless import headless_device
-from .ops import Op, Target, Tokens, integer, next_op
+from .ops import (
+    TEXELS_FORMAT,
+    TEXELS_POOL,
+    TEXELS_USAGE,
+    FileTexture,
+    Op,
+    Target,
+    TexelTexture,
+    Tokens,
+    integer,
+    local_path,
+    next_op,
+)
 
 
 @dataclass
@@ -30,6 +43,7 @@ class Player:
     device: Any
     mesh: Any = None
     images: dict[str, np.ndarray] = field(default_factory=dict)
+    folder: Path = Path(".")  # where relative texture file paths are
 
     def run(self, op: Op, args: list[Any]) -> int:
         """The command's HRESULT."""
@@ -42,7 +56,42 @@ class Player:
         return int(handlers[op.target](op, args)) & 0xFFFFFFFF
 
     def call_device(self, op: Op, args: list[Any]) -> Any:
-        return getattr(self.device, op.method)(*args)
+        method = getattr(self.device, op.method, None)
+        if method is None:
+            raise NotImplementedError(f"scene op {op.token!r}: d3d9emu's device has no {op.method} yet")
+        made: list[Any] = []
+        try:
+            for i, value in enumerate(args):
+                if isinstance(value, TexelTexture):
+                    args[i] = self.create_texture(value)
+                    made.append(args[i])
+                elif isinstance(value, FileTexture):
+                    path = local_path(value.path, self.folder)
+                    try:
+                        args[i] = d3dx.D3DXCreateTextureFromFile(self.device, path)
+                    except D3DError as error:
+                        return error.hr
+                    made.append(args[i])
+            return method(*args)
+        finally:
+            # as the oracle's player does: the device holds the texture SetTexture was given
+            for texture in made:
+                texture.Release()
+
+    def create_texture(self, texels: TexelTexture) -> Any:
+        """CreateTexture of the texels' size and levels (A8R8G8B8, MANAGED), each level filled by LockRect."""
+        texture = self.device.CreateTexture(
+            texels.width, texels.height, len(texels.levels), TEXELS_USAGE, TEXELS_FORMAT, TEXELS_POOL, None
+        )
+        if isinstance(texture, int):
+            # the oracle's player stops there too (exit status 9)
+            raise RuntimeError(f"tex: CreateTexture failed with {texture & 0xFFFFFFFF:08x}")
+        for index, level in enumerate(texels.levels):
+            locked = texture.LockRect(index, None, 0)
+            rows = np.asarray(locked.pBits).reshape(level.shape[0], -1)
+            rows[:, : 4 * level.shape[1]] = level.astype("<u4").view(np.uint8).reshape(level.shape[0], -1)
+            texture.UnlockRect(index)
+        return texture
 
     def create_mesh(self, op: Op, args: list[Any]) -> int:
         if self.mesh is not None:
@@ -76,11 +125,16 @@ def read_size(tokens: Tokens) -> tuple[int, int]:
     return integer(tokens.next()), integer(tokens.next())
 
 
-def play(text: str, backend: str | None = None) -> PlayResult:
-    """Plays a scene script on d3d9emu exactly as the oracle's player does on real D3D9."""
+def play(text: str, backend: str | None = None, folder: str | Path = ".") -> PlayResult:
+    """Plays a scene script on d3d9emu exactly as the oracle's player does on real D3D9.
+
+    ``texfile`` paths: ``Z:\\...`` is Wine's drive of the Unix root, a relative path is under ``folder``
+    (the oracle's player reads it relative to its current directory). A command whose device method
+    d3d9emu lacks raises NotImplementedError naming it.
+    """
     tokens = Tokens(text)
     width, height = read_size(tokens)
-    player = Player(headless_device(width, height, backend, errors="return"))
+    player = Player(headless_device(width, height, backend, errors="return"), folder=Path(folder))
     calls: list[tuple[str, int]] = [("size", D3D_OK)]
     player.device.BeginScene()
     while (op := next_op(tokens)) is not None:

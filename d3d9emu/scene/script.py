@@ -11,7 +11,18 @@ import numpy as np
 
 from ..constants import D3D_OK, D3DCLEAR_TARGET, D3DCLEAR_ZBUFFER, D3DFMT_INDEX16, F2DW
 from .kit import make_light, make_material
-from .ops import OP_BY_METHOD, OP_BY_TOKEN, Op, Target, vertex_words
+from .ops import (
+    OP_BY_METHOD,
+    OP_BY_TOKEN,
+    TEXELS_FORMAT,
+    TEXELS_POOL,
+    TEXELS_USAGE,
+    FileTexture,
+    Op,
+    Target,
+    TexelTexture,
+    vertex_words,
+)
 
 TARGET_AND_ZBUFFER = D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER
 
@@ -92,20 +103,28 @@ class SceneScript:
         return self.record("dump", name)
 
 
-def _recorder(script: SceneScript, op: Op, result: Callable[[], Any]) -> Callable[..., Any]:
+def _pick(ops: tuple[Op, ...], args: tuple[Any, ...], kwargs: dict[str, Any]) -> Op:
+    """The first command that can write the call; ValueError saying why the first cannot if none can."""
+    for op in ops:
+        if op.mismatch(op.signature.bind(*args, **kwargs).arguments) is None:
+            return op
+    return ops[0]  # its write raises the ValueError
+
+
+def _recorder(script: SceneScript, ops: tuple[Op, ...], result: Callable[[], Any]) -> Callable[..., Any]:
     def call(*args: Any, **kwargs: Any) -> Any:
-        script.record(op, *args, **kwargs)
+        script.record(_pick(ops, args, kwargs), *args, **kwargs)
         return result()
 
-    call.__name__ = op.method
+    call.__name__ = ops[0].method
     return call
 
 
-def _lookup(name: str, *targets: Target) -> Op:
+def _lookup(name: str, *targets: Target) -> tuple[Op, ...]:
     for target in targets:
-        op = OP_BY_METHOD.get((target, name))
-        if op is not None:
-            return op
+        ops = OP_BY_METHOD.get((target, name))
+        if ops is not None:
+            return ops
     raise AttributeError(f"the scene language has no {name} (see d3d9emu.scene.ops.OPS)")
 
 
@@ -113,13 +132,33 @@ class ScriptDevice:
     """An IDirect3DDevice9 that writes each call as a script command instead of drawing.
 
     It has the methods of the scene language (``OPS``: SetRenderState, SetMaterial, SetLight,
-    LightEnable, SetTransform, Clear, SetFVF, DrawPrimitiveUP, DrawIndexedPrimitiveUP), each returning
-    D3D_OK, and the player's ``dump(name)``. Arguments the script cannot carry (Clear's rectangles,
-    an index format other than D3DFMT_INDEX16) raise ValueError.
+    LightEnable, SetTransform, Clear, SetViewport, SetScissorRect, SetClipPlane, SetFVF, DrawPrimitiveUP,
+    DrawIndexedPrimitiveUP, SetTexture, SetTextureStageState, SetSamplerState), each returning D3D_OK, and
+    the player's ``dump(name)``. CreateTexture gives a texture whose levels are filled through LockRect;
+    SetTexture of it writes its texels as they are then (``tex``), of a ``script_d3dx``
+    D3DXCreateTextureFromFile texture its path (``texfile``), of None ``notex``. Arguments the script
+    cannot carry (an index format other than D3DFMT_INDEX16, a texture format other than A8R8G8B8)
+    raise ValueError.
     """
 
     def __init__(self, script: SceneScript) -> None:
         self.script = script
+
+    def CreateTexture(
+        self, Width: int, Height: int, Levels: int, Usage: int, Format: int, Pool: int,
+        pSharedHandle: Any = None,
+    ) -> TexelTexture:
+        """HRESULT CreateTexture(UINT Width, UINT Height, UINT Levels, DWORD Usage, D3DFORMAT Format,
+        D3DPOOL Pool, IDirect3DTexture9 **ppTexture, HANDLE *pSharedHandle)
+
+        The script's ``tex`` creates A8R8G8B8 MANAGED textures of usage 0: other arguments raise ValueError.
+        """
+        given = {"Usage": Usage, "Format": Format, "Pool": Pool, "pSharedHandle": pSharedHandle}
+        wanted = {"Usage": TEXELS_USAGE, "Format": TEXELS_FORMAT, "Pool": TEXELS_POOL, "pSharedHandle": None}
+        for name, value in wanted.items():
+            if given[name] != value:
+                raise ValueError(f"the scene player's tex calls CreateTexture with {name} {value!r} only")
+        return TexelTexture(Width, Height, Levels)
 
     def __getattr__(self, name: str) -> Callable[..., Any]:
         if name.startswith("__"):
@@ -144,14 +183,24 @@ class ScriptMesh:
 
 
 class ScriptD3DX:
-    """The D3DX shape functions of the scene language, for a ScriptDevice: ``D3DXCreateBox(device, 1, 2,
-    3)`` writes ``shape box 1.0 2.0 3.0`` and returns a ScriptMesh."""
+    """The D3DX functions of the scene language, for a ScriptDevice: ``D3DXCreateBox(device, 1, 2, 3)``
+    writes ``shape box 1.0 2.0 3.0`` and returns a ScriptMesh; ``D3DXCreateTextureFromFile(device, path)``
+    gives the texture that SetTexture writes as ``texfile STAGE PATH``."""
+
+    @staticmethod
+    def D3DXCreateTextureFromFile(device: ScriptDevice, pSrcFile: str) -> FileTexture:
+        """HRESULT D3DXCreateTextureFromFile(LPDIRECT3DDEVICE9 pDevice, LPCTSTR pSrcFile,
+        LPDIRECT3DTEXTURE9 *ppTexture)
+
+        ``pSrcFile``: a Windows path, absolute (``Z:\\...``) or relative to the folder the scene is played in.
+        """
+        return FileTexture(str(pSrcFile))
 
     def __getattr__(self, name: str) -> Callable[..., Any]:
-        op = _lookup(name, Target.D3DX)
+        ops = _lookup(name, Target.D3DX)
 
         def create(device: ScriptDevice, *args: Any, **kwargs: Any) -> ScriptMesh:
-            device.script.record(op, *args, **kwargs)
+            device.script.record(_pick(ops, args, kwargs), *args, **kwargs)
             return ScriptMesh(device.script)
 
         return create
