@@ -1,97 +1,630 @@
-"""Textures (placeholder of the contract until the textures work lands: A8R8G8B8 2D textures only)."""
+"""Textures: IDirect3DTexture9 and IDirect3DCubeTexture9 over CPU memory in D3D9's texel layouts.
+
+Each level of each face is a ``(rows, pitch)`` uint8 array laid out as LockRect hands it out (rows of
+texels; rows of 4x4 blocks for DXT). A texture is also the ``TextureSource`` a backend samples: ``rgba``
+decodes a level once per level version (UnlockRect of that level moves it), so a draw that binds an
+unchanged texture decodes and uploads nothing.
+
+What real D3D9 accepts and returns was measured with tests/golden/texture_probe.c on the oracle (its
+results: tests/golden/texture_probe.hr); where Wine's own tests record Windows differently, Windows is
+followed and the comment says so.
+"""
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, ClassVar, Protocol
 
 import numpy as np
 
-from .constants import D3D_OK, D3DFMT_A8R8G8B8, D3DRTYPE_CUBETEXTURE, D3DRTYPE_TEXTURE, HRESULT
-from .interface import d3d_method, fail
-from .resources import BackendSeam, Resource
-from .structs import D3DLOCKED_RECT
+from . import texformats
+from .arguments import dword, of_type, uint
+from .constants import (
+    D3D_OK,
+    D3DERR_NOTAVAILABLE,
+    D3DERR_OUTOFVIDEOMEMORY,
+    D3DLOCK_NO_DIRTY_UPDATE,
+    D3DLOCK_READONLY,
+    D3DPOOL_DEFAULT,
+    D3DPOOL_MANAGED,
+    D3DPOOL_SCRATCH,
+    D3DPOOL_SYSTEMMEM,
+    D3DRTYPE_CUBETEXTURE,
+    D3DRTYPE_SURFACE,
+    D3DRTYPE_TEXTURE,
+    D3DTEXF_ANISOTROPIC,
+    D3DTEXF_LINEAR,
+    D3DTEXF_NONE,
+    D3DTEXF_POINT,
+    D3DUSAGE_AUTOGENMIPMAP,
+    D3DUSAGE_DEPTHSTENCIL,
+    D3DUSAGE_DYNAMIC,
+    D3DUSAGE_RENDERTARGET,
+    D3DUSAGE_WRITEONLY,
+    HRESULT,
+)
+from .ffp.stages import TextureKind
+from .interface import fail
+from .resources import BackendSeam, IDirect3DSurface9, Resource, d3d_method
+from .structs import D3DLOCKED_RECT, D3DSURFACE_DESC, RECT, emulator_caps
+
+POOLS = (D3DPOOL_DEFAULT, D3DPOOL_MANAGED, D3DPOOL_SYSTEMMEM, D3DPOOL_SCRATCH)
+CUBE_FACES = 6
+MAX_TEXTURE_BYTES = 1 << 30
+"""The most memory one texture may take (all faces and levels): beyond it, D3DERR_OUTOFVIDEOMEMORY."""
+
+_CAPS = emulator_caps()
+
+
+class TextureSeam(Protocol):
+    """What a texture may ask of the backend behind its device (optional: ``forget_texture``)."""
+
+    def forget_texture(self, texture: Any) -> None:
+        """Frees what the backend keeps for a released texture."""
+
+
+class _Level:
+    """One level of one face: its memory, its version and lock, its decoded texels."""
+
+    __slots__ = ("width", "height", "memory", "version", "locked", "lock_flags", "decoded", "decoded_at")
+
+    def __init__(self, fmt: int, width: int, height: int, stored: bool) -> None:
+        self.width = width
+        self.height = height
+        rows, pitch = texformats.level_rows(fmt, height), texformats.pitch(fmt, width)
+        self.memory = np.zeros((rows, pitch), dtype=np.uint8) if stored else None
+        self.version = 0
+        self.locked = False
+        self.lock_flags = 0
+        self.decoded: np.ndarray | None = None
+        self.decoded_at = -1
+
+
+def _rect(pRect: Any, width: int, height: int) -> tuple[int, int, int, int]:
+    """(left, top, right, bottom) of a lock or dirty rectangle, checked against the level."""
+    rect = of_type("pRect", pRect, RECT)
+    left, top, right, bottom = rect.left, rect.top, rect.right, rect.bottom
+    # D3D9: Windows 7 rejects empty, inverted and outside rectangles (Wine's surface.c
+    # test_lockrect_invalid records Windows 7's D3DERR_INVALIDCALL; Windows XP and the oracle accept them)
+    if not (0 <= left < right <= width and 0 <= top < bottom <= height):
+        raise fail(f"pRect ({left}, {top}, {right}, {bottom}) is not inside the {width}x{height} level")
+    return left, top, right, bottom
+
+
+def box_filter(rgba: np.ndarray, point: bool = False) -> np.ndarray:
+    """The next mip level of (h, w, 4) texels: the mean of each 2x2 box (rounded), or its top-left
+    texel when ``point``; a dimension of 1 stays 1."""
+    height, width = rgba.shape[:2]
+    out_h, out_w = max(1, height // 2), max(1, width // 2)
+    ys = np.minimum(np.arange(out_h) * 2, height - 1)
+    xs = np.minimum(np.arange(out_w) * 2, width - 1)
+    if point:
+        return np.ascontiguousarray(rgba[ys][:, xs])
+    ys1, xs1 = np.minimum(ys + 1, height - 1), np.minimum(xs + 1, width - 1)
+    wide = rgba.astype(np.int32)
+    total = wide[ys][:, xs] + wide[ys][:, xs1] + wide[ys1][:, xs] + wide[ys1][:, xs1]
+    return np.floor_divide(total + 2, 4).astype(rgba.dtype)
 
 
 class IDirect3DBaseTexture9(Resource):
-    kind = 1
-    face_count = 1
-    signed = False
+    """What 2D and cube textures share: levels, LOD, priority, mip generation, and the TextureSource
+    attributes a backend reads (``kind``, ``width``, ``height``, ``level_count``, ``face_count``,
+    ``version``, ``lod``, ``signed``, ``level_version``, ``rgba``).
 
-    def __init__(self, device: Any, seam: BackendSeam, width: int, height: int, levels: int, fmt: int) -> None:
+    ``level_count`` is the number of levels a backend may sample: the whole chain for an
+    AUTOGENMIPMAP texture, whose GetLevelCount is 1.
+    """
+
+    _resource_type: ClassVar[int] = D3DRTYPE_TEXTURE
+    kind: int = TextureKind.TEX2D
+
+    def __init__(
+        self,
+        device: Any,
+        seam: BackendSeam,
+        width: int,
+        height: int,
+        levels: int,
+        usage: int,
+        fmt: int,
+        pool: int,
+        faces: int,
+    ) -> None:
         super().__init__(device, seam)
-        self.width, self.height, self.level_count, self.format = width, height, levels, fmt
-        self.lod = 0
-        self.version = 0
-        self._versions = [[0] * levels for _ in range(self.face_count)]
-        self._memory = [
-            [np.zeros((max(height >> i, 1), 4 * max(width >> i, 1)), np.uint8) for i in range(levels)]
-            for _ in range(self.face_count)
+        self.width = width
+        self.height = height
+        self.format = fmt
+        self.usage = usage
+        self.pool = pool
+        self.face_count = faces
+        self.autogen = bool(usage & D3DUSAGE_AUTOGENMIPMAP)
+        self.signed = texformats.texel_format(fmt).signed
+        self.level_count = texformats.chain_length(width, height) if self.autogen else levels
+        self._api_levels = 1 if self.autogen else levels
+        # an AUTOGENMIPMAP texture keeps memory for level 0 only; its sublevels are generated texels
+        self._levels = [
+            [
+                _Level(fmt, *texformats.level_size(width, height, level), stored=level < self._api_levels)
+                for level in range(self.level_count)
+            ]
+            for _ in range(faces)
         ]
-        self._locks: set[tuple[int, int]] = set()
+        self._surfaces: dict[tuple[int, int], TextureLevelSurface] = {}
+        self._locks = 0
+        self._lod = 0
+        self._priority = 0
+        self._filter = D3DTEXF_LINEAR if self.autogen else D3DTEXF_NONE
+        self.version = 0
+
+    # --- the TextureSource protocol ---------------------------------------------------------------
+    @property
+    def lod(self) -> int:
+        """SetLOD's most detailed level (0 unless a managed texture's SetLOD moved it)."""
+        return self._lod
+
+    @property
+    def backend_seam(self) -> BackendSeam:
+        """What the texture (and its level surfaces) may ask of the backend."""
+        return self._seam
 
     @property
     def locked(self) -> bool:
-        return bool(self._locks)
+        """Whether any level of any face is locked."""
+        return self._locks > 0
 
     def level_version(self, face: int, level: int) -> int:
-        return self._versions[face][level]
+        """Moves when the texels of ``level`` of ``face`` change (an AUTOGENMIPMAP sublevel: level 0's)."""
+        if level >= self._api_levels:
+            return self._levels[face][0].version
+        return self._levels[face][level].version
 
     def rgba(self, face: int, level: int) -> np.ndarray:
-        memory = self._memory[face][level]
-        return memory.reshape(memory.shape[0], -1, 4)[:, :, [2, 1, 0, 3]].copy()
+        """The level's texels, (height, width, 4) R, G, B, A: uint8, int8 when ``signed``. Decoded once
+        per level version; the array is shared, so callers must not write into it."""
+        record = self._levels[face][level]
+        version = self.level_version(face, level)
+        if record.decoded_at != version or record.decoded is None:
+            if record.memory is not None:
+                record.decoded = texformats.decode(self.format, record.memory, record.width, record.height)
+            else:
+                record.decoded = box_filter(self.rgba(face, level - 1), point=self._filter == D3DTEXF_POINT)
+            record.decoded.flags.writeable = False
+            record.decoded_at = version
+        return record.decoded
 
-    @d3d_method
-    def GetLevelCount(self) -> int:
-        """DWORD GetLevelCount()"""
-        return self.level_count
+    # --- shared checks ----------------------------------------------------------------------------
+    def _level_index(self, Level: Any) -> int:
+        level = uint("Level", Level)
+        if level >= self._api_levels:
+            raise fail(f"Level {level} does not exist: the texture has {self._api_levels} level(s)")
+        return level
 
+    def _face_index(self, FaceType: Any) -> int:
+        face = uint("FaceType", FaceType)
+        if face >= self.face_count:
+            raise fail(f"FaceType {face} is not a D3DCUBEMAP_FACES value (0 .. 5)")
+        return face
 
-class IDirect3DTexture9(IDirect3DBaseTexture9):
+    def _bump(self, face: int, level: int) -> None:
+        self._levels[face][level].version += 1
+        self.version += 1
+
+    def _desc(self, level: int) -> D3DSURFACE_DESC:
+        record = self._levels[0][level]
+        return D3DSURFACE_DESC(
+            Format=self.format,
+            Type=D3DRTYPE_SURFACE,
+            Usage=self.usage,
+            Pool=self.pool,
+            MultiSampleType=0,
+            MultiSampleQuality=0,
+            Width=record.width,
+            Height=record.height,
+        )
+
+    def _lock(self, face: int, level: int, pRect: Any, Flags: Any) -> D3DLOCKED_RECT:
+        """LockRect of ``level`` of ``face`` (level and face already checked)."""
+        flags = dword("Flags", Flags)
+        record = self._levels[face][level]
+        # D3D9: a DEFAULT-pool texture locks only when DYNAMIC; render targets never (texture_probe
+        # default_lock, rendertarget_lock, dynamic_lock)
+        if self.pool == D3DPOOL_DEFAULT and not self.usage & D3DUSAGE_DYNAMIC:
+            raise fail("a D3DPOOL_DEFAULT texture is lockable only with D3DUSAGE_DYNAMIC")
+        if record.locked:
+            # D3D9: texture_probe lock_level_0_again, texture_lock_while_surface_locked
+            raise fail(f"level {level} is already locked")
+        memory = record.memory
+        assert memory is not None
+        view = memory
+        if pRect is not None:
+            left, top, right, bottom = _rect(pRect, record.width, record.height)
+            fmt = texformats.texel_format(self.format)
+            if fmt.block:
+                block = texformats.BLOCK
+                aligned = left % block == 0 and top % block == 0
+                aligned &= right % block == 0 or right == record.width
+                aligned &= bottom % block == 0 or bottom == record.height
+                # D3D9: a rectangle through DXT blocks locks in the managed, system-memory and scratch
+                # pools (whole blocks: texture_probe dxt1_rect_misaligned_managed) and fails in the
+                # default pool (dxt1_rect_misaligned_dynamic; Wine's surface.c test_surface_lockrect_blocks)
+                if not aligned and self.pool == D3DPOOL_DEFAULT:
+                    raise fail(f"pRect ({left}, {top}, {right}, {bottom}) cuts DXT blocks")
+                top, left = top // block, left // block
+                bottom, right = -(-bottom // block), -(-right // block)
+            view = memory[top:bottom, left * fmt.size : right * fmt.size]
+        record.locked = True
+        record.lock_flags = flags
+        self._locks += 1
+        return D3DLOCKED_RECT(Pitch=memory.shape[1], pBits=view)
+
+    def _unlock(self, face: int, level: int) -> HRESULT:
+        record = self._levels[face][level]
+        if not record.locked:
+            # D3D9: Windows fails an unlock of an unlocked surface (Wine's surface.c
+            # test_surface_double_unlock); the oracle returns D3D_OK (texture_probe unlock_not_locked)
+            raise fail(f"level {level} is not locked")
+        record.locked = False
+        self._locks -= 1
+        # D3D9: READONLY and NO_DIRTY_UPDATE locks leave the texture clean (D3DLOCK page): what the GPU
+        # samples changes at the next dirtying lock or AddDirtyRect
+        if not record.lock_flags & (D3DLOCK_READONLY | D3DLOCK_NO_DIRTY_UPDATE):
+            self._bump(face, level)
+        return D3D_OK
+
+    def _add_dirty(self, face: int, pRect: Any) -> HRESULT:
+        if pRect is not None:
+            # D3D9: texture_probe add_dirty_rect_outside: D3DERR_INVALIDCALL
+            _rect(pRect, self.width, self.height)
+        for level in range(self._api_levels):
+            self._bump(face, level)
+        return D3D_OK
+
+    def _surface(self, face: int, level: int) -> TextureLevelSurface:
+        # D3D9: every GetSurfaceLevel of a level returns the same surface (texture_probe
+        # surface_same_object)
+        surface = self._surfaces.get((face, level))
+        if surface is None:
+            surface = TextureLevelSurface(self, face, level)
+            self._surfaces[(face, level)] = surface
+        self.AddRef()
+        return surface
+
+    def _destroy(self) -> None:
+        for surface in self._surfaces.values():
+            surface._released = True
+        forget = getattr(self._seam, "forget_texture", None)
+        if forget is not None:
+            forget(self)
+
+    # --- IDirect3DResource9 / IDirect3DBaseTexture9 -------------------------------------------------
     @d3d_method
     def GetType(self) -> int:
         """D3DRESOURCETYPE GetType()"""
-        return D3DRTYPE_TEXTURE
+        return self._resource_type
 
     @d3d_method
-    def LockRect(self, Level: int, pRect: Any = None, Flags: int = 0) -> D3DLOCKED_RECT:
-        """HRESULT LockRect(UINT Level, D3DLOCKED_RECT *pLockedRect, const RECT *pRect, DWORD Flags)"""
-        if not 0 <= Level < self.level_count:
-            raise fail(f"Level {Level} does not exist")
-        self._locks.add((0, Level))
-        memory = self._memory[0][Level]
-        return D3DLOCKED_RECT(Pitch=memory.shape[1], pBits=memory)
+    def GetLevelCount(self) -> int:
+        """DWORD GetLevelCount()
+
+        D3D9: 1 for an AUTOGENMIPMAP texture (texture_probe autogen_managed_levels_0)."""
+        return self._api_levels
+
+    @d3d_method
+    def SetLOD(self, LODNew: int) -> int:
+        """DWORD SetLOD(DWORD LODNew)
+
+        Returns the previous LOD. D3D9: only managed textures keep one, clamped to the last level
+        (texture_probe set_lod_100_returns, lod_after_100); other pools return 0 and keep 0
+        (default_set_lod_returns, systemmem_lod_after)."""
+        lod = dword("LODNew", LODNew)
+        if self.pool != D3DPOOL_MANAGED:
+            return 0
+        previous, self._lod = self._lod, min(lod, self.level_count - 1)
+        return previous
+
+    @d3d_method
+    def GetLOD(self) -> int:
+        """DWORD GetLOD()"""
+        return self._lod
+
+    @d3d_method
+    def SetPriority(self, PriorityNew: int) -> int:
+        """DWORD SetPriority(DWORD PriorityNew)
+
+        Returns the previous priority. D3D9: only managed resources keep one (texture_probe
+        set_priority_5_returns, default_priority_after)."""
+        priority = dword("PriorityNew", PriorityNew)
+        if self.pool != D3DPOOL_MANAGED:
+            return 0
+        previous, self._priority = self._priority, priority
+        return previous
+
+    @d3d_method
+    def GetPriority(self) -> int:
+        """DWORD GetPriority()"""
+        return self._priority
+
+    @d3d_method
+    def PreLoad(self) -> None:
+        """void PreLoad()"""
+
+    @d3d_method
+    def SetAutoGenFilterType(self, FilterType: int) -> HRESULT:
+        """HRESULT SetAutoGenFilterType(D3DTEXTUREFILTERTYPE FilterType)
+
+        POINT takes each 2x2 box's first texel, LINEAR and ANISOTROPIC average the box. D3D9: NONE is
+        D3DERR_INVALIDCALL (texture_probe autogen_set_filter_none); a texture without AUTOGENMIPMAP
+        accepts the call and keeps NONE (set_autogen_filter_point_plain, autogen_filter_initial)."""
+        filter_type = dword("FilterType", FilterType)
+        if filter_type not in (D3DTEXF_POINT, D3DTEXF_LINEAR, D3DTEXF_ANISOTROPIC):
+            raise fail(f"FilterType {filter_type} is not D3DTEXF_POINT, LINEAR or ANISOTROPIC")
+        if self.autogen and filter_type != self._filter:
+            self._filter = filter_type
+            for face in range(self.face_count):
+                self._bump(face, 0)
+        return D3D_OK
+
+    @d3d_method
+    def GetAutoGenFilterType(self) -> int:
+        """D3DTEXTUREFILTERTYPE GetAutoGenFilterType()"""
+        return self._filter
+
+    @d3d_method
+    def GenerateMipSubLevels(self) -> None:
+        """void GenerateMipSubLevels()
+
+        The sublevels of an AUTOGENMIPMAP texture follow level 0 by themselves (regenerated when they
+        are next sampled); this generates them now. Other textures: nothing."""
+        if self.autogen:
+            for face in range(self.face_count):
+                for level in range(1, self.level_count):
+                    self.rgba(face, level)
+
+    # --- beyond D3D9 ------------------------------------------------------------------------------
+    def describe(self) -> str:
+        """A line for the lab: format, size, levels, pool."""
+        name = texformats.texel_format(self.format).name
+        size = f"{self.width}x{self.height}"
+        return f"{self._interface} {name} {size}, {self._api_levels} level(s), pool {self.pool}"
+
+
+class IDirect3DTexture9(IDirect3DBaseTexture9):
+    """A 2D texture with a mip chain; LockRect hands out a level's memory in its format's layout."""
+
+    def __init__(
+        self,
+        device: Any,
+        seam: BackendSeam,
+        width: int,
+        height: int,
+        levels: int,
+        usage: int,
+        fmt: int,
+        pool: int,
+    ) -> None:
+        super().__init__(device, seam, width, height, levels, usage, fmt, pool, faces=1)
+
+    @d3d_method
+    def GetLevelDesc(self, Level: int) -> D3DSURFACE_DESC:
+        """HRESULT GetLevelDesc(UINT Level, D3DSURFACE_DESC *pDesc)"""
+        return self._desc(self._level_index(Level))
+
+    @d3d_method
+    def GetSurfaceLevel(self, Level: int) -> IDirect3DSurface9:
+        """HRESULT GetSurfaceLevel(UINT Level, IDirect3DSurface9 **ppSurfaceLevel)
+
+        The surface shares the texture's reference count, as in D3D9 (texture_probe refs_with_surface)."""
+        return self._surface(0, self._level_index(Level))
+
+    @d3d_method
+    def LockRect(self, Level: int, pRect: RECT | None = None, Flags: int = 0) -> D3DLOCKED_RECT:
+        """HRESULT LockRect(UINT Level, D3DLOCKED_RECT *pLockedRect, const RECT *pRect, DWORD Flags)
+
+        pBits is a writable (rows, Pitch) uint8 view of the level (of the rectangle for pRect; for DXT,
+        rows of 4x4 blocks, the rectangle widened to whole blocks)."""
+        return self._lock(0, self._level_index(Level), pRect, Flags)
 
     @d3d_method
     def UnlockRect(self, Level: int) -> HRESULT:
         """HRESULT UnlockRect(UINT Level)"""
-        self._locks.discard((0, Level))
-        self._versions[0][Level] += 1
-        self.version += 1
-        return D3D_OK
+        return self._unlock(0, self._level_index(Level))
+
+    @d3d_method
+    def AddDirtyRect(self, pDirtyRect: RECT | None = None) -> HRESULT:
+        """HRESULT AddDirtyRect(const RECT *pDirtyRect)"""
+        return self._add_dirty(0, pDirtyRect)
 
 
 class IDirect3DCubeTexture9(IDirect3DBaseTexture9):
-    kind = 2
-    face_count = 6
+    """A cube texture: six square faces (D3DCUBEMAP_FACES order), each with the same mip chain."""
+
+    _resource_type: ClassVar[int] = D3DRTYPE_CUBETEXTURE
+    kind: int = TextureKind.CUBE
+
+    def __init__(
+        self, device: Any, seam: BackendSeam, edge: int, levels: int, usage: int, fmt: int, pool: int
+    ) -> None:
+        super().__init__(device, seam, edge, edge, levels, usage, fmt, pool, faces=CUBE_FACES)
 
     @d3d_method
-    def GetType(self) -> int:
-        """D3DRESOURCETYPE GetType()"""
-        return D3DRTYPE_CUBETEXTURE
+    def GetLevelDesc(self, Level: int) -> D3DSURFACE_DESC:
+        """HRESULT GetLevelDesc(UINT Level, D3DSURFACE_DESC *pDesc)"""
+        return self._desc(self._level_index(Level))
+
+    @d3d_method
+    def GetCubeMapSurface(self, FaceType: int, Level: int) -> IDirect3DSurface9:
+        """HRESULT GetCubeMapSurface(D3DCUBEMAP_FACES FaceType, UINT Level,
+        IDirect3DSurface9 **ppCubeMapSurface)"""
+        return self._surface(self._face_index(FaceType), self._level_index(Level))
+
+    @d3d_method
+    def LockRect(
+        self, FaceType: int, Level: int, pRect: RECT | None = None, Flags: int = 0
+    ) -> D3DLOCKED_RECT:
+        """HRESULT LockRect(D3DCUBEMAP_FACES FaceType, UINT Level, D3DLOCKED_RECT *pLockedRect,
+        const RECT *pRect, DWORD Flags)
+
+        D3D9: a level beyond the chain is D3DERR_INVALIDCALL, as GetLevelDesc and GetCubeMapSurface
+        return for it (texture_probe cube_desc_level_4; the oracle's LockRect then locks another face's
+        level, cube_lock_level_4)."""
+        return self._lock(self._face_index(FaceType), self._level_index(Level), pRect, Flags)
+
+    @d3d_method
+    def UnlockRect(self, FaceType: int, Level: int) -> HRESULT:
+        """HRESULT UnlockRect(D3DCUBEMAP_FACES FaceType, UINT Level)"""
+        return self._unlock(self._face_index(FaceType), self._level_index(Level))
+
+    @d3d_method
+    def AddDirtyRect(self, FaceType: int, pDirtyRect: RECT | None = None) -> HRESULT:
+        """HRESULT AddDirtyRect(D3DCUBEMAP_FACES FaceType, const RECT *pDirtyRect)"""
+        return self._add_dirty(self._face_index(FaceType), pDirtyRect)
+
+
+class TextureLevelSurface(IDirect3DSurface9):
+    """A texture level seen as an IDirect3DSurface9 (GetSurfaceLevel, GetCubeMapSurface): its LockRect
+    locks the level, and its references are the texture's."""
+
+    def __init__(self, container: IDirect3DBaseTexture9, face: int, level: int) -> None:
+        record = container._levels[face][level]
+        super().__init__(
+            container.GetDevice(),
+            container.backend_seam,
+            1,
+            1,
+            container.format,
+            container.pool,
+            usage=container.usage,
+        )
+        self.width, self.height = record.width, record.height
+        self.memory = record.memory
+        self.pitch = 0 if record.memory is None else record.memory.shape[1]
+        self.container = container
+        self.face = face
+        self.level = level
+
+    def AddRef(self) -> int:
+        """ULONG AddRef()"""
+        return self.container.AddRef()
+
+    def Release(self) -> int:
+        """ULONG Release()"""
+        return self.container.Release()
+
+    @d3d_method
+    def GetContainer(self) -> IDirect3DBaseTexture9:
+        """HRESULT GetContainer(REFIID riid, void **ppContainer)"""
+        self.container.AddRef()
+        return self.container
+
+    @d3d_method
+    def LockRect(self, pRect: RECT | None = None, Flags: int = 0) -> D3DLOCKED_RECT:
+        """HRESULT LockRect(D3DLOCKED_RECT *pLockedRect, const RECT *pRect, DWORD Flags)"""
+        return self.container._lock(self.face, self.level, pRect, Flags)
+
+    @d3d_method
+    def UnlockRect(self) -> HRESULT:
+        """HRESULT UnlockRect()"""
+        return self.container._unlock(self.face, self.level)
+
+    def to_array(self) -> np.ndarray:
+        """The level's texels as (Height, Width, 4) RGBA (int8 for the signed formats)."""
+        return np.array(self.container.rgba(self.face, self.level))
+
+
+# --- creation ---------------------------------------------------------------------------------------
+def _check_pool_and_usage(usage: int, fmt: int, pool: int) -> None:
+    if pool not in POOLS:
+        # D3D9: no D3DPOOL has this value; the oracle accepts it (texture_probe pool_7), d3d9emu rejects
+        # it as it does for buffers (test_validation test_undefined_pool_is_rejected)
+        raise fail(f"Pool {pool} is not a D3DPOOL (DEFAULT 0, MANAGED 1, SYSTEMMEM 2, SCRATCH 3)")
+    if fmt not in texformats.FORMATS:
+        # D3D9: texture_probe fmt_unknown, fmt_0x12345, fmt_r8g8b8, fmt_p8, fmt_vertexdata:
+        # D3DERR_INVALIDCALL. The oracle also takes D3DFMT_INDEX16 and depth formats, which no texture
+        # stage can sample as colour: rejected too.
+        raise fail(f"Format {fmt} is not a texture format d3d9emu samples")
+    if usage & D3DUSAGE_RENDERTARGET:
+        # D3D9: render-target textures exist only in the default pool (usage_rendertarget_managed) and
+        # never DYNAMIC (usage_dynamic_rendertarget) or compressed (usage_rendertarget_dxt1)
+        if pool != D3DPOOL_DEFAULT or usage & D3DUSAGE_DYNAMIC or texformats.FORMATS[fmt].block:
+            raise fail("D3DUSAGE_RENDERTARGET needs D3DPOOL_DEFAULT, an uncompressed format and no DYNAMIC")
+        raise fail(
+            "render-target textures are not emulated (SetRenderTarget draws only to the back buffer)",
+            D3DERR_NOTAVAILABLE,
+        )
+    if usage & D3DUSAGE_DEPTHSTENCIL:
+        # D3D9: texture_probe usage_depthstencil_a8r8g8b8: D3DERR_INVALIDCALL
+        raise fail("D3DUSAGE_DEPTHSTENCIL needs a depth format, which d3d9emu textures do not have")
+    if usage & D3DUSAGE_WRITEONLY:
+        # D3D9: texture_probe usage_writeonly: D3DERR_INVALIDCALL (a buffer usage)
+        raise fail("D3DUSAGE_WRITEONLY is a buffer usage")
+    if usage & D3DUSAGE_DYNAMIC and pool not in (D3DPOOL_DEFAULT, D3DPOOL_SYSTEMMEM):
+        # D3D9: texture_probe usage_dynamic_managed, usage_dynamic_scratch
+        raise fail("D3DUSAGE_DYNAMIC needs D3DPOOL_DEFAULT or D3DPOOL_SYSTEMMEM")
+    if usage & D3DUSAGE_AUTOGENMIPMAP and pool == D3DPOOL_SYSTEMMEM:
+        # D3D9: texture_probe autogen_systemmem
+        raise fail("D3DUSAGE_AUTOGENMIPMAP is not available in D3DPOOL_SYSTEMMEM")
+
+
+def _levels_and_size(width: int, height: int, Levels: Any, usage: int, fmt: int, pool: int) -> int:
+    """The level count a texture of these arguments gets, or the failure."""
+    levels = uint("Levels", Levels)
+    if width == 0 or height == 0:
+        # D3D9: texture_probe tex_width_0, cube_edge_0
+        raise fail(f"the size {width}x{height} is empty")
+    limit_w, limit_h = _CAPS.MaxTextureWidth, _CAPS.MaxTextureHeight
+    # D3D9: beyond D3DCAPS9.MaxTextureWidth/Height is D3DERR_NOTAVAILABLE in the pools a device samples;
+    # scratch and system-memory textures may be larger (texture_probe tex_width_max_plus_1,
+    # tex_width_max_plus_1_scratch)
+    if pool in (D3DPOOL_DEFAULT, D3DPOOL_MANAGED) and (width > limit_w or height > limit_h):
+        raise fail(f"the size {width}x{height} exceeds D3DCAPS9's {limit_w}x{limit_h}", D3DERR_NOTAVAILABLE)
+    if texformats.FORMATS[fmt].block and (width % texformats.BLOCK or height % texformats.BLOCK):
+        # D3D9: DXT textures are whole 4x4 blocks at level 0, in every pool, 1x1 and 2x2 included
+        # (texture_probe dxt1_5x5_*, dxt1_1x1_managed); their smaller sublevels exist (dxt1_16x16_pitch_4)
+        raise fail(f"a {texformats.FORMATS[fmt].name} texture of {width}x{height} is not whole 4x4 blocks")
+    chain = texformats.chain_length(width, height)
+    if usage & D3DUSAGE_AUTOGENMIPMAP:
+        # D3D9: Levels 0 or 1 (texture_probe autogen_managed_levels_1, autogen_managed_levels_2)
+        if levels > 1:
+            raise fail(f"Levels {levels} with D3DUSAGE_AUTOGENMIPMAP: must be 0 or 1")
+        levels = chain
+    elif levels == 0:
+        levels = chain
+    elif levels > chain:
+        # D3D9: the D3D9 reference pages allow at most the chain down to 1x1; the oracle accepts more
+        # and reports them (texture_probe tex_64x64_levels_8), levels that have no defined size
+        raise fail(f"Levels {levels} exceeds the {chain} levels of a {width}x{height} mip chain")
+    total = sum(
+        texformats.level_bytes(fmt, *texformats.level_size(width, height, level)) for level in range(levels)
+    )
+    if total > MAX_TEXTURE_BYTES:
+        raise fail(
+            f"the texture would take {total} bytes (at most {MAX_TEXTURE_BYTES})", D3DERR_OUTOFVIDEOMEMORY
+        )
+    return levels
 
 
 def create_texture(
-    device: Any, seam: BackendSeam, width: int, height: int, levels: int, usage: int, fmt: int, pool: int
+    device: Any, seam: BackendSeam, width: Any, height: Any, levels: Any, usage: Any, fmt: Any, pool: Any
 ) -> IDirect3DTexture9:
-    if fmt != D3DFMT_A8R8G8B8 or not width or not height:
-        raise fail("placeholder: only A8R8G8B8 textures")
-    full = max(width, height).bit_length()
-    return IDirect3DTexture9(device, seam, width, height, levels or full, fmt)
+    """What IDirect3DDevice9::CreateTexture(Width, Height, Levels, Usage, Format, Pool) creates, checked
+    as D3D9 checks it (``fail`` for invalid arguments)."""
+    w, h = uint("Width", width), uint("Height", height)
+    usage_bits, format_value, pool_value = dword("Usage", usage), dword("Format", fmt), dword("Pool", pool)
+    _check_pool_and_usage(usage_bits, format_value, pool_value)
+    count = _levels_and_size(w, h, levels, usage_bits, format_value, pool_value)
+    if usage_bits & D3DUSAGE_AUTOGENMIPMAP:
+        count = 1
+    return IDirect3DTexture9(device, seam, w, h, count, usage_bits, format_value, pool_value)
 
 
 def create_cube_texture(
-    device: Any, seam: BackendSeam, edge: int, levels: int, usage: int, fmt: int, pool: int
+    device: Any, seam: BackendSeam, edge_length: Any, levels: Any, usage: Any, fmt: Any, pool: Any
 ) -> IDirect3DCubeTexture9:
-    if fmt != D3DFMT_A8R8G8B8 or not edge:
-        raise fail("placeholder: only A8R8G8B8 textures")
-    return IDirect3DCubeTexture9(device, seam, edge, edge, levels or edge.bit_length(), fmt)
+    """What IDirect3DDevice9::CreateCubeTexture(EdgeLength, Levels, Usage, Format, Pool) creates, checked
+    as D3D9 checks it (``fail`` for invalid arguments)."""
+    edge = uint("EdgeLength", edge_length)
+    usage_bits, format_value, pool_value = dword("Usage", usage), dword("Format", fmt), dword("Pool", pool)
+    _check_pool_and_usage(usage_bits, format_value, pool_value)
+    count = _levels_and_size(edge, edge, levels, usage_bits, format_value, pool_value)
+    if usage_bits & D3DUSAGE_AUTOGENMIPMAP:
+        count = 1
+    return IDirect3DCubeTexture9(device, seam, edge, count, usage_bits, format_value, pool_value)
