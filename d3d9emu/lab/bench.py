@@ -28,6 +28,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from PIL import Image
 
 from .. import (
     D3DCLEAR_TARGET,
@@ -350,6 +351,22 @@ def peer_program(scene: str) -> str | None:
     return program
 
 
+def _peer_run(scene: str, args: list[str]) -> str | None:
+    """The peer's stdout for ``scene`` run with ``args``, or None when wine or the program is missing."""
+    wine = shutil.which("wine")
+    program = peer_program(scene)
+    if wine is None or program is None:
+        return None
+    env = dict(os.environ)
+    env.setdefault("DISPLAY", ":77")
+    env.setdefault("WINEPREFIX", str(oracle_dir() / "prefix"))
+    env["WINEDEBUG"] = "-all"
+    out = subprocess.run([wine, program, scene, *args], capture_output=True, text=True, env=env, timeout=600)
+    if "ms_per_frame=" not in out.stdout:
+        raise RuntimeError(f"the native benchmark printed no time: {out.stdout!r} {out.stderr[-500:]!r}")
+    return out.stdout
+
+
 def native(
     scene: str,
     width: int,
@@ -363,26 +380,52 @@ def native(
     """ms per frame of the native D3D9 peer (Wine's d3d9 on this llvmpipe): the median of ``runs`` runs,
     or None when wine or the program is missing. ``interval``: textured_draws' draws per texture change;
     ``median``: each run's median frame (the project's peer prints it) instead of its mean frame."""
-    wine = shutil.which("wine")
-    program = peer_program(scene)
-    if wine is None or program is None:
-        return None
-    env = dict(os.environ)
-    env.setdefault("DISPLAY", ":77")
-    env.setdefault("WINEPREFIX", str(oracle_dir() / "prefix"))
-    env["WINEDEBUG"] = "-all"
-    times = []
-    args = [scene, str(width), str(height), str(frames), str(draws)]
+    args = [str(width), str(height), str(frames), str(draws)]
     if scene not in PEER_SCENES_OF_THE_ORACLE:
         args += ["1", str(interval)]
+    pattern = r"\bmedian_ms_per_frame=([0-9.]+)" if median else r"\bms_per_frame=([0-9.]+)"
+    times = []
     for _ in range(runs):
-        out = subprocess.run([wine, program, *args], capture_output=True, text=True, env=env, timeout=600)
-        pattern = r"\bmedian_ms_per_frame=([0-9.]+)" if median else r"\bms_per_frame=([0-9.]+)"
-        match = re.search(pattern, out.stdout)
+        stdout = _peer_run(scene, args)
+        if stdout is None:
+            return None
+        match = re.search(pattern, stdout)
         if match is None:
-            raise RuntimeError(f"the native benchmark printed no time: {out.stdout!r} {out.stderr[-500:]!r}")
+            raise RuntimeError(f"the native benchmark printed no {pattern}: {stdout!r}")
         times.append(float(match.group(1)))
     return statistics.median(times)
+
+
+def native_picture(
+    scene: str, width: int, height: int, frames: int, draws: int, interval: int
+) -> np.ndarray | None:
+    """The native peer's last frame (frame ``frames + 2``, after its 3 warm-up frames) as (h, w, 3) RGB."""
+    if project_peer() is None:
+        return None
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "frame.bmp")
+        windows_path = "Z:" + os.path.abspath(path).replace("/", "\\")
+        args = [str(width), str(height), str(frames), str(draws), "1", str(interval), windows_path]
+        if _peer_run(scene, args) is None:
+            return None
+        with Image.open(path) as image:
+            return np.asarray(image.convert("RGB"))
+
+
+def read_back_rgb(scene: Scene) -> np.ndarray:
+    """The scene's last read-back (the system-memory X8R8G8B8 surface) as (h, w, 3) RGB."""
+    locked = scene.system.LockRect(None, 0)
+    height = locked.pBits.shape[0]
+    rgb = locked.pBits.reshape(height, -1, 4)[:, :, 2::-1].copy()
+    scene.system.UnlockRect()
+    return rgb
+
+
+def picture_agreement(emulator: np.ndarray, peer: np.ndarray | None, tolerance: int = 8) -> float | None:
+    """The fraction of pixels whose channels all lie within ``tolerance``/255 of the native frame's."""
+    if peer is None:
+        return None
+    return float((np.abs(emulator.astype(int) - peer.astype(int)).max(axis=2) <= tolerance).mean())
 
 
 def alternating(
@@ -486,6 +529,16 @@ def textured(
         "native": per_draw(1),
         "emulator_set_texture_call_us": set_texture_us(2000 if quick else 20000),
     }
+    if with_native:
+        # The same picture on both sides (frame 5: the peer's last after 3 warm-up and 3 timed frames).
+        scene.tut05(5)
+        results["tut05"]["pixels_within_8"] = picture_agreement(
+            read_back_rgb(scene), native_picture("tut05", 640, 480, 3, 1, 0)
+        )
+        scene.box_draws(5, count, True, 10)
+        results[f"textured_draws_{count}"]["pixels_within_8"] = picture_agreement(
+            read_back_rgb(scene), native_picture("textured_draws", 640, 480, 3, count, 10)
+        )
     return results
 
 
@@ -766,6 +819,10 @@ def textured_table(results: dict[str, Any]) -> list[str]:
         ratio = e / n if e is not None and n and key != "textured_minus_untextured_plus_bind_us" else None
         lines.append(f"| {label}, us/draw | {fmt(e)} | {fmt(n)} | {fmt(ratio)} |")
     lines.append(f"| SetTexture call alone, us | {fmt(c['emulator_set_texture_call_us'])} | | |")
+    for name, row in (("tut05", t), ("textured draws", d)):
+        if row.get("pixels_within_8") is not None:
+            agreement = fmt(row["pixels_within_8"])
+            lines.append(f"| {name}: pixels within 8/255 of the native frame | {agreement} | | |")
     return lines
 
 
