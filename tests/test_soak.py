@@ -99,7 +99,8 @@ def test_released_device_frees_framebuffer_and_renderbuffers_at_once() -> None:
     device = make_device(32, 32)
     grown = gl_objects(probe)
     added = {kind: grown[kind] - before[kind] for kind in before}
-    assert added == {"buffers": 0, "renderbuffers": 2, "framebuffers": 1, "vertex_arrays": 0, "programs": 0}
+    assert added == {"buffers": 0, "renderbuffers": 2, "framebuffers": 1, "vertex_arrays": 0, "programs": 0,
+                     "textures": 0, "samplers": 0}
     device.Release()
     assert probe.emu.renderer.gl_objects() == before  # no collection needed
 
@@ -125,7 +126,8 @@ def test_released_vertex_buffer_frees_its_gl_buffer_and_vertex_arrays_at_once() 
     device.SetStreamSource(0, None, 0, 0)
     drawn = device.emu.renderer.gl_objects()
     added = {kind: drawn[kind] - before[kind] for kind in before}
-    assert added == {"buffers": 1, "renderbuffers": 0, "framebuffers": 0, "vertex_arrays": 1, "programs": 0}
+    assert added == {"buffers": 1, "renderbuffers": 0, "framebuffers": 0, "vertex_arrays": 1, "programs": 0,
+                     "textures": 0, "samplers": 0}
     buffer.Release()
     assert device.emu.renderer.gl_objects() == before
     del buffer  # the weak reference's callback finds the GL copy already freed
