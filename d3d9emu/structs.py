@@ -625,3 +625,18 @@ def color_value_to_tuple(c: D3DCOLORVALUE) -> tuple[float, float, float, float]:
     if not isinstance(c, D3DCOLORVALUE):
         raise TypeError(f"expected a D3DCOLORVALUE, got {type(c).__name__}")
     return (c.r, c.g, c.b, c.a)
+
+
+@d3dstruct
+class D3DXIMAGE_INFO(Struct):
+    """What D3DXGetImageInfoFromFile reports of an image file (d3dx9tex.h)."""
+
+    Width: int = 0
+    Height: int = 0
+    Depth: int = 0
+    MipLevels: int = 0
+    Format: int = 0
+    ResourceType: int = 0
+    ImageFileFormat: int = 0
+
+__all__.append("D3DXIMAGE_INFO")

@@ -11,6 +11,20 @@ from .mesh import (
     D3DXSaveSurfaceToFile,
     ID3DXMesh,
 )
+from .texture import (
+    D3DXCreateCubeTextureFromFile,
+    D3DXCreateCubeTextureFromFileEx,
+    D3DXCreateCubeTextureFromFileInMemory,
+    D3DXCreateCubeTextureFromFileInMemoryEx,
+    D3DXCreateTextureFromFile,
+    D3DXCreateTextureFromFileEx,
+    D3DXCreateTextureFromFileInMemory,
+    D3DXCreateTextureFromFileInMemoryEx,
+    D3DXFilterTexture,
+    D3DXGetImageInfoFromFile,
+    D3DXGetImageInfoFromFileInMemory,
+    D3DXSaveTextureToFile,
+)
 
 __all__ = [
     *_math_all,
@@ -21,4 +35,16 @@ __all__ = [
     "D3DXCreateTorus",
     "D3DXSaveSurfaceToFile",
     "ID3DXMesh",
+    "D3DXCreateCubeTextureFromFile",
+    "D3DXCreateCubeTextureFromFileEx",
+    "D3DXCreateCubeTextureFromFileInMemory",
+    "D3DXCreateCubeTextureFromFileInMemoryEx",
+    "D3DXCreateTextureFromFile",
+    "D3DXCreateTextureFromFileEx",
+    "D3DXCreateTextureFromFileInMemory",
+    "D3DXCreateTextureFromFileInMemoryEx",
+    "D3DXFilterTexture",
+    "D3DXGetImageInfoFromFile",
+    "D3DXGetImageInfoFromFileInMemory",
+    "D3DXSaveTextureToFile",
 ]
