@@ -28,21 +28,29 @@ import numpy as np
 
 from ...color import d3dcolor_to_floats
 from ...ffp.drawcall import DrawCall
+from .cascade import StageInputs
 from .memory import allocating, reserve
 from .output import Batch, ReferenceTarget, merge, quantize_depth, to_unorm8
-from .pixel import alpha_passes, shade, used_columns, viewport_depth
-from .primitives import ATTRIBUTES, CLIP_COLUMNS, draws_nothing, primitive_chunks
+from .pixel import alpha_passes, quad_columns, shade, used_columns, viewport_depth
+from .primitives import ATTRIBUTES, CLIP_COLUMNS, draws_nothing, primitive_chunks, texture_columns
 from .raster import CHUNK, Scissor
 from .rasterise import Fragments, rasterise
+from .texture import Levels
 
 
-def shaded(call: DrawCall, fragments: Fragments, first_id: int, width: int) -> Batch | None:
+def shaded(
+    call: DrawCall, fragments: Fragments, first_id: int, width: int, levels: Levels | None = None
+) -> Batch | None:
     """Shaded, alpha-tested fragments of ``call`` on a target ``width`` pixels wide: (flat pixel index,
-    quantised depth, RGBA, primitive id), or None where none remain."""
+    quantised depth, RGBA, primitive id), or None where none remain. ``levels`` caches the texture
+    levels the draw reads."""
     if fragments.x.size == 0:
         return None
     depth = viewport_depth(call.raster, fragments.z)
-    color = shade(call.key, call.constants, fragments.attributes, depth, fragments.w)
+    stages = None
+    if call.key.stages:
+        stages = StageInputs(call.textures, call.samplers, fragments.quad, levels or Levels())
+    color = shade(call.key, call.constants, fragments.attributes, depth, fragments.w, stages)
     depth = quantize_depth(depth)
     px, py, ids = fragments.x, fragments.y, first_id + fragments.primitive
     if call.key.alpha_test:
@@ -119,10 +127,12 @@ class ReferenceBackend:
         if scissor.x1 <= scissor.x0 or scissor.y1 <= scissor.y0:
             return  # a viewport 0 wide or high: no pixel to draw (and no division by its size)
         columns = used_columns(call.key)
+        quad = quad_columns(call.key)
+        levels = Levels()
         with allocating(what, nbytes):
             for first, rows in primitive_chunks(call, PRIMITIVES_PER_CHUNK):
-                for fragments in rasterise(rows, call.raster, scissor, columns):
-                    batch = shaded(call, fragments, first_id + first, target.width)
+                for fragments in rasterise(rows, call.raster, scissor, columns, quad_columns=quad):
+                    batch = shaded(call, fragments, first_id + first, target.width, levels)
                     if batch is not None:
                         merge(target, call.raster, *batch)
 
@@ -135,10 +145,20 @@ PRIMITIVES_PER_CHUNK = 1 << 14
 # tracemalloc, about 3.5 KB a small unlit triangle and 1.1 KB a candidate pixel lit per pixel.
 BYTES_PER_PRIMITIVE = 8 * (CLIP_COLUMNS + ATTRIBUTES) * 3 * 12
 BYTES_PER_FRAGMENT = 8 * ATTRIBUTES * 8
+# A textured draw adds per texture column what a fixed column costs, four times over (its values at the
+# quad's pixels), and per sampling stage the texels fetched and filtered: 8 fetches of 4 float64 with
+# their temporaries, from above.
+BYTES_PER_TEXTURE_COLUMN = 8 * 8 * 4
+BYTES_PER_SAMPLING_STAGE = 8 * 4 * 8 * 6
 
 
 def draw_bytes(call: DrawCall, target: ReferenceTarget) -> int:
-    """The memory ``draw`` takes at most for ``call`` on ``target`` (an estimate from above)."""
+    """The memory ``draw`` takes at most for ``call`` on ``target`` (an estimate from above); the texel
+    arrays of the textures it samples are the textures' own and not counted."""
     primitives = min(call.primitive_count, PRIMITIVES_PER_CHUNK)
     fragments = min(CHUNK, target.width * target.height * max(primitives, 1))
-    return primitives * BYTES_PER_PRIMITIVE + fragments * BYTES_PER_FRAGMENT
+    columns = texture_columns(call.key)
+    per_primitive = BYTES_PER_PRIMITIVE + 8 * columns * 3 * 12
+    per_fragment = BYTES_PER_FRAGMENT + columns * BYTES_PER_TEXTURE_COLUMN
+    per_fragment += (columns // 4) * BYTES_PER_SAMPLING_STAGE
+    return primitives * per_primitive + fragments * per_fragment

@@ -1,4 +1,5 @@
-"""The pixel stage: the viewport's depth range, per-pixel lighting, the specular add, fog and the alpha test.
+"""The pixel stage: the viewport's depth range, per-pixel lighting, the texture cascade, the specular add,
+fog and the alpha test.
 
 Rows here are interpolated attribute rows (the layout of ``primitives``, without the clip columns).
 """
@@ -10,7 +11,18 @@ import numpy as np
 from ...ffp.constants import FFConstants
 from ...ffp.drawcall import RasterState
 from ...ffp.key import FogSource, ShaderKey
-from .primitives import COLOR0, COLOR1, FOG, NORMAL, VERTEX_DIFFUSE, VERTEX_SPECULAR, VIEW_POSITION
+from .cascade import StageInputs, run_cascade
+from .primitives import (
+    COLOR0,
+    COLOR1,
+    FOG,
+    NORMAL,
+    TEXCOORDS,
+    VERTEX_DIFFUSE,
+    VERTEX_SPECULAR,
+    VIEW_POSITION,
+    texture_columns,
+)
 from .raster import compare
 from .vertex import fog_from_distance, light_vertices, saturate
 
@@ -21,7 +33,13 @@ def used_columns(key: ShaderKey) -> np.ndarray:
     columns = [c for part in parts for c in range(part.start, part.stop)]
     if key.fog_source in (FogSource.SPECULAR_ALPHA, FogSource.VERTEX_DEPTH, FogSource.VERTEX_RANGE):
         columns.append(FOG)
+    columns.extend(quad_columns(key))
     return np.array(columns)
+
+
+def quad_columns(key: ShaderKey) -> np.ndarray:
+    """The texture columns of ``key``'s rows (their derivatives choose mip levels); empty untextured."""
+    return TEXCOORDS + np.arange(texture_columns(key))
 
 
 def viewport_depth(raster: RasterState, z: np.ndarray) -> np.ndarray:
@@ -31,8 +49,11 @@ def viewport_depth(raster: RasterState, z: np.ndarray) -> np.ndarray:
     return min_z + np.clip(z, 0.0, 1.0) * (max_z - min_z)
 
 
-def unfogged_color(key: ShaderKey, constants: FFConstants, rows: np.ndarray) -> np.ndarray:
-    """(F, 4) fragment colours before fog: colour0, lit here with per-pixel lighting, plus colour1."""
+def unfogged_color(
+    key: ShaderKey, constants: FFConstants, rows: np.ndarray, stages: StageInputs | None = None
+) -> np.ndarray:
+    """(F, 4) fragment colours before fog: colour0 (lit here with per-pixel lighting) through the texture
+    stages of ``key``, plus colour1. ``stages`` gives the textures sampled (None: none bound)."""
     if key.per_pixel:
         color0, color1 = light_vertices(
             key,
@@ -44,7 +65,11 @@ def unfogged_color(key: ShaderKey, constants: FFConstants, rows: np.ndarray) -> 
         )
     else:
         color0, color1 = rows[:, COLOR0], rows[:, COLOR1]
-    color = np.array(color0)
+    if key.stages:
+        coords = rows[:, TEXCOORDS:] if texture_columns(key) else None
+        color = run_cascade(key, constants, color0, color1, coords, stages or StageInputs())
+    else:
+        color = np.array(color0)
     if key.specular:
         # D3D9: SPECULARENABLE adds the specular rgb after the texture stages, before fog; wined3d and
         # DXVK add it unsaturated, the render target clamps at the end.
@@ -70,10 +95,16 @@ def fog_factor(
 
 
 def shade(
-    key: ShaderKey, constants: FFConstants, rows: np.ndarray, depth: np.ndarray, w: np.ndarray
+    key: ShaderKey,
+    constants: FFConstants,
+    rows: np.ndarray,
+    depth: np.ndarray,
+    w: np.ndarray,
+    stages: StageInputs | None = None,
 ) -> np.ndarray:
-    """(F, 4) fragment colours from interpolated rows, at ``depth`` and clip ``w``."""
-    color = unfogged_color(key, constants, rows)
+    """(F, 4) fragment colours from interpolated rows, at ``depth`` and clip ``w``; ``stages``: the
+    textures the stages sample and the fragments' quad values (see ``unfogged_color``)."""
+    color = unfogged_color(key, constants, rows, stages)
     fog = fog_factor(key, constants, rows, depth, w)
     if fog is None:
         return color

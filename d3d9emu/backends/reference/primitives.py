@@ -1,7 +1,9 @@
 """Primitive assembly: a draw call's vertices through the vertex stage, as rows grouped into its primitives.
 
 A vertex row holds clip x, y, z, w and then the attributes (the column slices below count from the
-first attribute). Clipping and interpolation treat every attribute column alike.
+first attribute). Clipping and interpolation treat every attribute column alike. A key whose stages
+sample textures adds four columns (s, t, r, q) per sampling stage after the ATTRIBUTES fixed ones,
+from TEXCOORDS on; an untextured key's rows are exactly the fixed ones.
 """
 
 from __future__ import annotations
@@ -19,6 +21,8 @@ from ...constants import (
     D3DPT_TRIANGLESTRIP,
 )
 from ...ffp.drawcall import DrawCall, vertex_indices
+from ...ffp.key import ShaderKey
+from .texcoord import sampling_stages, stage_coordinates
 from .vertex import VertexOutput, process_vertices
 
 CLIP_COLUMNS = 4
@@ -30,6 +34,7 @@ VERTEX_SPECULAR = slice(13, 17)
 VIEW_POSITION = slice(17, 20)
 NORMAL = slice(20, 23)
 ATTRIBUTES = 23
+TEXCOORDS = ATTRIBUTES  # the first texture column: 4 per sampling stage from here
 # Flat shading copies the colours; in per-pixel lighting those are the unlit vertex colours.
 FLAT_COLUMNS = [
     CLIP_COLUMNS + c
@@ -38,9 +43,16 @@ FLAT_COLUMNS = [
 ]
 
 
+def texture_columns(key: ShaderKey) -> int:
+    """How many texture columns the rows of ``key`` carry (4 per sampling stage)."""
+    return 4 * len(sampling_stages(key)) if key.stages else 0
+
+
 def vertex_rows(out: VertexOutput) -> np.ndarray:
-    """(N, CLIP_COLUMNS + ATTRIBUTES) rows of the vertex stage's output; absent attributes are zero."""
-    rows = np.zeros((out.clip.shape[0], CLIP_COLUMNS + ATTRIBUTES))
+    """(N, CLIP_COLUMNS + ATTRIBUTES + texture columns) rows of the vertex stage's output; absent
+    attributes are zero."""
+    extra = 0 if out.texcoords is None else out.texcoords.shape[1]
+    rows = np.zeros((out.clip.shape[0], CLIP_COLUMNS + ATTRIBUTES + extra))
     rows[:, :CLIP_COLUMNS] = out.clip
     attributes = rows[:, CLIP_COLUMNS:]
     attributes[:, COLOR0] = out.color0
@@ -53,6 +65,8 @@ def vertex_rows(out: VertexOutput) -> np.ndarray:
         attributes[:, VIEW_POSITION] = out.view_positions
     if out.normals is not None:
         attributes[:, NORMAL] = out.normals
+    if out.texcoords is not None:
+        attributes[:, TEXCOORDS:] = out.texcoords
     return rows
 
 
@@ -99,7 +113,12 @@ def _vertex_stage(call: DrawCall, used: np.ndarray | None = None) -> VertexOutpu
         data, stride, count = _gathered(call, used), call.layout.size, used.size
     # D3D9 accepts NaN and Inf inputs; the guards downstream keep them to their own primitives
     with np.errstate(invalid="ignore", over="ignore"):
-        return process_vertices(call.key, call.constants, call.layout, data, stride, count)
+        out = process_vertices(call.key, call.constants, call.layout, data, stride, count)
+        if call.key.stages:
+            out.texcoords = stage_coordinates(
+                call.key, call.constants, out.texcoord_sets, out.view_positions, out.object_normals, count
+            )
+    return out
 
 
 def _gathered(call: DrawCall, used: np.ndarray) -> np.ndarray:

@@ -3,6 +3,12 @@ culling, the fill mode, coverage and perspective-correct interpolation.
 
 The reference backend draws with it, and d3d9emu.lab.explain evaluates one primitive at one pixel
 with it, so an explanation takes exactly the steps the rendering took.
+
+Derivatives (for texture LOD) come as a GPU takes them, in 2x2 quads: asked for ``quad_columns``, a
+triangle's fragment at (x, y) also carries those columns, perspective-correct, at the centres of its
+quad's top-left pixel (x & ~1, y & ~1), of the pixel right of that and of the pixel below it, from the
+triangle's plane equations (covered or not), so that ddx and ddy are coarse differences shared by the
+quad, as llvmpipe takes them. Points and lines carry their own values three times (no derivatives).
 """
 
 from __future__ import annotations
@@ -18,6 +24,7 @@ from .clip import clip_lines, clip_points, clip_triangles
 from .primitives import CLIP_COLUMNS
 from .raster import (
     CHUNK,
+    SUBPIXEL,
     Scissor,
     front_kept,
     line_fragments,
@@ -40,6 +47,7 @@ class Fragments:
     w: np.ndarray  # (F,) clip-space w, perspective-correct
     attributes: np.ndarray  # (F, A) the attribute columns, perspective-correct
     weights: np.ndarray | None = None  # (F, k) perspective-correct weights of the primitive's own vertices
+    quad: np.ndarray | None = None  # (F, 3, Q) the quad columns at the quad's top-left, right, below
 
 
 def rasterise(
@@ -48,22 +56,27 @@ def rasterise(
     scissor: Scissor,
     columns: np.ndarray | None = None,
     with_weights: bool = False,
+    quad_columns: np.ndarray | None = None,
 ) -> Iterator[Fragments]:
     """The fragments of (P, k, CLIP_COLUMNS + A) primitives (k = 1 points, 2 lines, 3 triangles).
 
     ``columns`` names the attribute columns the caller reads (all when None); of the others a
     fragment may hold zero. ``with_weights`` adds to each fragment the weights of its primitive's own
-    k vertices (before clipping), as the attributes were interpolated.
+    k vertices (before clipping), as the attributes were interpolated. ``quad_columns`` (among
+    ``columns``) adds ``Fragments.quad``, the values at the fragment's quad's pixels.
     """
     count, k, width = vertices.shape
     n_attributes = width - CLIP_COLUMNS
     columns = np.arange(n_attributes) if columns is None else np.asarray(columns)
+    quad = None if quad_columns is None or len(quad_columns) == 0 else np.asarray(quad_columns)
     if with_weights:
         # Columns of the identity travel through clipping and interpolation beside the attributes, so
         # that they come out as the weights of the primitive's own vertices.
         vertices = np.concatenate([vertices, np.broadcast_to(np.eye(k), (count, k, k))], axis=2)
         columns = np.concatenate([columns, n_attributes + np.arange(k)])
-    for batch in _primitive_fragments(vertices, raster, scissor, columns):
+    for batch in _primitive_fragments(vertices, raster, scissor, columns, quad):
+        if quad is not None and batch.quad is None:
+            batch.quad = np.repeat(batch.attributes[:, None, quad], 3, axis=1)
         if with_weights:
             batch.weights = batch.attributes[:, n_attributes:]
             batch.attributes = batch.attributes[:, :n_attributes]
@@ -71,10 +84,10 @@ def rasterise(
 
 
 def _primitive_fragments(
-    vertices: np.ndarray, raster: RasterState, scissor: Scissor, columns: np.ndarray
+    vertices: np.ndarray, raster: RasterState, scissor: Scissor, columns: np.ndarray, quad: np.ndarray | None
 ) -> Iterator[Fragments]:
     if vertices.shape[1] == 3:
-        yield from _triangles(vertices, raster, scissor, columns)
+        yield from _triangles(vertices, raster, scissor, columns, quad)
     elif vertices.shape[1] == 2:
         segments, parent = clip_lines(vertices, raster.z_clip)
         yield from _lines(segments, parent, raster, scissor, columns)
@@ -85,7 +98,7 @@ def _primitive_fragments(
 
 
 def _triangles(
-    vertices: np.ndarray, raster: RasterState, scissor: Scissor, columns: np.ndarray
+    vertices: np.ndarray, raster: RasterState, scissor: Scissor, columns: np.ndarray, quad: np.ndarray | None
 ) -> Iterator[Fragments]:
     clipped = clip_triangles(vertices, raster.z_clip)
     tri = clipped.vertices
@@ -105,7 +118,7 @@ def _triangles(
         edge_primitive = np.repeat(primitive, 3)[edges.reshape(-1)]
         yield from _lines(segments[edges], edge_primitive, raster, scissor, columns)
     else:
-        yield from _filled_triangles(tri, x, y, area, primitive, raster, scissor, columns)
+        yield from _filled_triangles(tri, x, y, area, primitive, raster, scissor, columns, quad)
 
 
 def _filled_triangles(
@@ -117,6 +130,7 @@ def _filled_triangles(
     raster: RasterState,
     scissor: Scissor,
     columns: np.ndarray,
+    quad: np.ndarray | None = None,
 ) -> Iterator[Fragments]:
     # Make every triangle clockwise so that one edge-function sign and one top-left test serve all.
     flip = area < 0
@@ -136,7 +150,35 @@ def _filled_triangles(
             zt[:, 0] + frag.weights[:, 1] * (zt[:, 1] - zt[:, 0]) + frag.weights[:, 2] * (zt[:, 2] - zt[:, 0])
         )
         q = frag.weights * inv_w[t]
-        yield _perspective_correct(primitive[t], frag.x, frag.y, depth, q, values[t], columns, n_attributes)
+        batch = _perspective_correct(primitive[t], frag.x, frag.y, depth, q, values[t], columns, n_attributes)
+        if quad is not None:
+            batch.quad = _quad_values(x[t], y[t], inv_w[t], tri[t][:, :, CLIP_COLUMNS + quad], batch, quad)
+        yield batch
+
+
+def _quad_values(
+    x: np.ndarray, y: np.ndarray, inv_w: np.ndarray, values: np.ndarray, batch: Fragments, quad: np.ndarray
+) -> np.ndarray:
+    """(F, 3, Q) perspective-correct ``values`` (F, 3, Q) of the fragments' triangles (snapped (F, 3)
+    ``x``, ``y``, clockwise) at their quads' top-left pixel centre, the one right of it and the one below."""
+    s = SUBPIXEL
+    dx = np.roll(x, -1, axis=1) - x
+    dy = np.roll(y, -1, axis=1) - y
+    area = signed_area(x, y).astype(np.float64)
+    x0, y0 = batch.x & ~1, batch.y & ~1
+    out = np.empty((x.shape[0], 3, values.shape[2]))
+    own = batch.attributes[:, quad]
+    for k, (px, py) in enumerate(((x0, y0), (x0 + 1, y0), (x0, y0 + 1))):
+        # The edge functions of raster.triangle_fragments, evaluated at any pixel centre.
+        edges = dx * (py[:, None] * s - y) - dy * (px[:, None] * s - x)
+        q = edges[:, [1, 2, 0]].astype(np.float64) / area[:, None] * inv_w
+        total = q.sum(axis=1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            at = np.einsum("fi,fic->fc", q, values) / total[:, None]
+        # Beyond the horizon of a steep perspective the plane has no value: no derivative there.
+        usable = (total > 0) & np.isfinite(at).all(axis=1)
+        out[:, k] = np.where(usable[:, None], at, own)
+    return out
 
 
 def _lines(

@@ -25,6 +25,7 @@ class VertexData:
     normals: np.ndarray | None  # (N, 3), object space
     diffuse: np.ndarray | None  # (N, 4) RGBA in [0, 1]
     specular: np.ndarray | None  # (N, 4) RGBA in [0, 1]
+    texcoords: dict[int, np.ndarray] = field(default_factory=dict)  # set -> (N, floats), those asked for
 
 
 @dataclass
@@ -39,6 +40,9 @@ class VertexOutput:
     normals: np.ndarray | None  # (N, 3) view space, for per-pixel lighting
     vertex_diffuse: np.ndarray  # (N, 4) the unlit vertex colours, for per-pixel lighting
     vertex_specular: np.ndarray  # (N, 4)
+    texcoord_sets: dict[int, np.ndarray] = field(default_factory=dict)  # the sets the stages read
+    object_normals: np.ndarray | None = None  # (N, 3) as decoded, for generated coordinates
+    texcoords: np.ndarray | None = None  # (N, 4 S) the S sampling stages' coordinates (primitives fills it)
 
 
 @dataclass
@@ -107,8 +111,11 @@ def _colors(rows: np.ndarray, offset: int) -> np.ndarray:
     return rows[:, offset : offset + 4][:, [2, 1, 0, 3]].astype(np.float64) / 255.0
 
 
-def decode_vertices(layout: VertexLayout, data: np.ndarray, stride: int, count: int) -> VertexData:
-    """Positions, normals and colours of ``count`` vertices of ``layout`` from raw bytes."""
+def decode_vertices(
+    layout: VertexLayout, data: np.ndarray, stride: int, count: int, sets: tuple[int, ...] = ()
+) -> VertexData:
+    """Positions, normals and colours of ``count`` vertices of ``layout`` from raw bytes, and the
+    texture coordinate ``sets`` named that the layout has."""
     raw = np.asarray(data, dtype=np.uint8).reshape(-1)
     padded = np.zeros(count * stride, dtype=np.uint8)
     take = min(raw.size, count * stride)
@@ -127,6 +134,7 @@ def decode_vertices(layout: VertexLayout, data: np.ndarray, stride: int, count: 
         normals=_floats(rows, layout.normal, 3) if layout.has_normal else None,
         diffuse=_colors(rows, layout.diffuse) if layout.has_diffuse else None,
         specular=_colors(rows, layout.specular) if layout.has_specular else None,
+        texcoords={i: _floats(rows, *layout.texcoords[i]) for i in sets if i < len(layout.texcoords)},
     )
 
 
@@ -467,7 +475,8 @@ def process_vertices(
 
     ``saturate_outputs=False`` (for tools, never for drawing) leaves colours and fog factors unclamped.
     """
-    decoded = decode_vertices(layout, data, stride, count)
+    sets = tuple(sorted({s.texcoord.index for s in key.stages if s.texcoord is not None}))
+    decoded = decode_vertices(layout, data, stride, count, sets)
     vertex_diffuse = decoded.diffuse if decoded.diffuse is not None else np.ones((count, 4))
     vertex_specular = decoded.specular if decoded.specular is not None else np.zeros((count, 4))
     if not key.has_specular:
@@ -500,4 +509,6 @@ def process_vertices(
         normals=normals,
         vertex_diffuse=vertex_diffuse,
         vertex_specular=vertex_specular,
+        texcoord_sets=decoded.texcoords,
+        object_normals=decoded.normals,
     )
