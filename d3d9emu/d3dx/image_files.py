@@ -105,19 +105,25 @@ def _field(words: np.ndarray, mask: int) -> np.ndarray | None:
     shift = (mask & -mask).bit_length() - 1
     top = mask >> shift
     value = (words >> shift) & top
-    # the nearest 8-bit value (for 5 and 6 bits the same as bit replication)
-    return ((value * 255 + top // 2) // top).astype(np.uint8)
+    bits = top.bit_length()
+    # D3D9: narrow fields widen by repeating their bits (6-bit 31 reads 125, not the nearest 126:
+    # d3dx_texture_probe ex:r5g6b5_to_argb)
+    out = np.zeros_like(value)
+    filled = 0
+    while filled < 8:
+        out |= (value << (8 - bits)) >> filled if bits <= 8 else value >> (bits - 8)
+        filled += bits
+    return (out & 0xFF).astype(np.uint8)
 
 
 def decode(raw: np.ndarray, fmt: int, width: int, height: int) -> np.ndarray:
-    """A level's texels as RGBA uint8 (height, width, 4); absent colour reads 0 (1 for the missing alpha),
-    luminance replicates to r, g and b."""
+    """A level's texels as RGBA uint8 (height, width, 4); absent channels read 1 (D3D9: the oracle's D3DX
+    turns A8 into white A8R8G8B8: d3dx_texture_probe ex:a8_to_argb), luminance replicates to r, g and b."""
     if is_dxt(fmt):
         return decode_dxt(raw, fmt, width, height)
     words = _words(raw, fmt, width, height)
     masks = MASKS[fmt][1]
-    out = np.zeros((height, width, 4), np.uint8)
-    out[..., 3] = 255
+    out = np.full((height, width, 4), 255, np.uint8)
     channels = [_field(words, mask) for mask in masks]
     if fmt in LUMINANCE:
         channels[1] = channels[2] = channels[0]
@@ -128,8 +134,9 @@ def decode(raw: np.ndarray, fmt: int, width: int, height: int) -> np.ndarray:
 
 
 def quantize(value: np.ndarray, top: int) -> np.ndarray:
-    """8-bit channel values to ``top``-maxed fields, to the nearest."""
-    return (value.astype(np.uint32) * top + 127) // 255
+    """8-bit channel values to fields of ``top + 1`` steps (a power of two): their top bits (D3D9: the
+    oracle's D3DX truncates, 168 becomes 5-bit 21: d3dx_texture_probe ex:fmt_r5g6b5_from_rgb_none)."""
+    return value.astype(np.uint32) >> (8 - top.bit_length())
 
 
 def encode(rgba: np.ndarray, fmt: int) -> np.ndarray:
@@ -197,7 +204,8 @@ def _colour_block(blocks: np.ndarray, four_colour: bool | None) -> tuple[np.ndar
     index = (bits[..., None] >> (2 * np.arange(16, dtype=np.uint32))) & 3
     rgb = np.take_along_axis(palette, index[..., None].astype(np.intp), -2)
     transparent = (~four[..., None]) & (index == 3)
-    return np.floor(rgb + 0.5), transparent
+    # D3D9: the interpolated colours are rounded down (d3dx_texture_probe ex:dxt1_to_argb, dxt3_to_argb)
+    return np.floor(rgb), transparent
 
 
 def decode_dxt(raw: np.ndarray, fmt: int, width: int, height: int) -> np.ndarray:
@@ -234,7 +242,7 @@ def decode_dxt(raw: np.ndarray, fmt: int, width: int, height: int) -> np.ndarray
                 [a0e, a1e, interp6[..., 2:6], np.zeros_like(a0e), np.full_like(a0e, 255)], -1
             )
             table = np.where(eight, table8, table6)
-            alpha = np.floor(np.take_along_axis(table, index, -1) + 0.5)
+            alpha = np.floor(np.take_along_axis(table, index, -1))  # rounded down, as the colours
     texels = np.concatenate([rgb, alpha[..., None]], -1).reshape(by, bx, 4, 4, 4)
     image = texels.transpose(0, 2, 1, 3, 4).reshape(by * 4, bx * 4, 4)
     return np.clip(image[:height, :width], 0, 255).astype(np.uint8)

@@ -269,7 +269,9 @@ def _face_levels(
         # the file's own levels as stored (DXT blocks untouched), the rest filtered from them
         return build_levels(image.faces[face], count, fmt, mip_kind, width, height)
     levels: list[np.ndarray] = []
-    sources = 1 if is_rgba or not same_size else min(image.levels, count)
+    # D3D9: a DDS file's level i becomes texture level i, scaled to its size when the sizes differ
+    # (d3dx_texture_probe ex:dds_mips_to_4x4: level 1 is the file's level 1 point-sampled)
+    sources = 1 if is_rgba else min(image.levels, count)
     for level in range(sources):
         rgba = image.faces[face][0] if is_rgba else image.rgba(face, level)
         w, h = max(width >> level, 1), max(height >> level, 1)
