@@ -900,3 +900,264 @@ def test_clear_ignores_unknown_flag_bits(backend: str) -> None:
     assert device.Clear(0, None, 0xFFFFFFFF, 0xFF0000FF, 0.5, 0) == D3D_OK
     assert tuple(device.GetRenderTarget(0).to_array()[3, 3]) == (0, 0, 255, 255)
     device.Release()
+
+
+# --- issue 12: texture stages, samplers, textures (probe block "issue 12") -------------------------
+TSS_UNKNOWN_TYPES = [
+    0,
+    12,
+    13,
+    14,
+    15,
+    16,
+    17,
+    18,
+    19,
+    20,
+    21,
+    25,
+    29,
+    30,
+    31,
+    33,
+    34,
+    0x100,
+    0x7FFFFFFF,
+    0xFFFFFFFF,
+]
+
+
+def _name(value: int) -> str:
+    return f"0x{value:x}" if value > 0xFFFF else str(value)
+
+
+def test_texture_stage_beyond_7_is_rejected() -> None:
+    """SetTextureStageState(8 / 31 / 0xFFFFFFFF, ...): Wine returns D3D_OK and stores nothing (tss_stage_8,
+    gtss_stage_8_value 0, stage 0 unchanged); the reference page allows stages 0..7 and the issue asks
+    for a rejection naming the stage: d3d9emu rejects, Get too (Wine crashes on stage 0xFFFFFFFF)."""
+    for stage in (8, 31, 0xFFFFFFFF):
+        assert oracle(f"tss_stage_{_name(stage)}") == D3D_OK
+    assert oracle("gtss_stage_8") == D3D_OK and oracle("gtss_stage_8_value") == 0
+    assert "gtss_stage_0xffffffff" in CRASHED
+    assert oracle("gtss_stage_0_colorop_after_bad_stages_value") == 4  # D3DTOP_MODULATE, unchanged
+    for stage in (8, 31, 0xFFFFFFFF):
+        assert_rejected(lambda s, st=stage: s.device.SetTextureStageState(st, 1, 2), f"Stage {stage}")
+        assert_rejected(lambda s, st=stage: s.device.GetTextureStageState(st, 1), f"Stage {stage}")
+
+
+@pytest.mark.parametrize("state", TSS_UNKNOWN_TYPES, ids=_name)
+def test_unknown_texture_stage_state_types_are_accepted_and_ignored(state: int) -> None:
+    """SetTextureStageState with a Type D3D9 does not define (0, 12..21, 25, 29..31, 33, 34, huge): D3D_OK on
+    the oracle, nothing stored (tss_type_N D3D_OK; gtss_type_N D3D_OK but the output is left unwritten,
+    gtss_type_N_value 0xdeadbeef). d3d9emu: Set returns D3D_OK and changes nothing (with a warning);
+    Get has no defined value to return, so it is rejected naming the Type."""
+    assert oracle(f"tss_type_{_name(state)}") == D3D_OK
+    assert oracle(f"gtss_type_{_name(state)}_value") == 0xDEADBEEF
+    scene = Scene(errors="return")
+    before = scene.snapshot()
+    with pytest.warns(Warning):
+        assert scene.device.SetTextureStageState(0, state, 0x12345678) == D3D_OK
+    assert scene.snapshot() == before
+    assert_rejected(lambda s: s.device.GetTextureStageState(0, state), f"Type {state}")
+
+
+TSS_UNDEFINED_VALUES = [
+    ("colorop_0", 1, 0),
+    ("colorop_27", 1, 27),
+    ("colorarg1_7", 2, 7),
+    ("resultarg_texture", 28, 2),
+    ("texcoordindex_8", 11, 8),
+    ("ttff_0xffffffff", 24, 0xFFFFFFFF),
+]
+
+
+@pytest.mark.parametrize(
+    ("check", "state", "value"), TSS_UNDEFINED_VALUES, ids=[c for c, _, _ in TSS_UNDEFINED_VALUES]
+)
+def test_undefined_values_of_texture_stage_states_are_stored(check: str, state: int, value: int) -> None:
+    """COLOROP 0 or 27, COLORARG1 7, RESULTARG TEXTURE, TEXCOORDINDEX 8, TEXTURETRANSFORMFLAGS 0xFFFFFFFF on
+    stage 1: the oracle returns D3D_OK and GetTextureStageState returns the value as set; so does d3d9emu."""
+    assert oracle(f"tss_{check}") == D3D_OK and oracle(f"gtss_{check}_value") == value
+    device = make_device()
+    assert device.SetTextureStageState(1, state, value) == D3D_OK
+    assert device.GetTextureStageState(1, state) == value
+
+
+def test_texture_stage_defaults_of_stage_7() -> None:
+    """Stage 7 defaults on the oracle: COLOROP DISABLE, TEXCOORDINDEX 7; d3d9emu's alike."""
+    assert oracle("gtss_stage_7_colorop_default_value") == 1
+    assert oracle("gtss_stage_7_texcoordindex_default_value") == 7
+    device = make_device()
+    assert device.GetTextureStageState(7, 1) == 1 and device.GetTextureStageState(7, 11) == 7
+
+
+SAMPLERS_STORED = [15, 257, 258, 259, 260]
+
+
+@pytest.mark.parametrize("sampler", SAMPLERS_STORED)
+def test_sampler_slots_of_d3d9_are_accepted_and_stored(sampler: int) -> None:
+    """SetSamplerState on samplers 15 and D3DVERTEXTEXTURESAMPLER0..3 (257..260): D3D_OK and stored on the
+    oracle (gsamp_sampler_N_value 2 = D3DTEXF_LINEAR); d3d9emu alike. D3DDMAPSAMPLER (256) is accepted by
+    both; Wine stores nothing there (gsamp_sampler_256_value 0), d3d9emu stores it."""
+    assert oracle(f"samp_sampler_{sampler}") == D3D_OK and oracle(f"gsamp_sampler_{sampler}_value") == 2
+    assert oracle("samp_sampler_256") == D3D_OK
+    device = make_device()
+    assert device.SetSamplerState(sampler, 5, 2) == D3D_OK
+    assert device.GetSamplerState(sampler, 5) == 2
+    assert device.GetSamplerState(0, 5) == 1
+
+
+@pytest.mark.parametrize("sampler", [16, 255, 261, 0xFFFFFFFF], ids=_name)
+def test_samplers_d3d9_does_not_have_are_rejected(sampler: int) -> None:
+    """Samplers 16, 255, 261, 0xFFFFFFFF: Wine returns D3D_OK; for 255, 261 and 0xFFFFFFFF it stores nothing
+    (value 0), and 16 aliases Wine's first vertex sampler (gsamp_sampler_16_value 2, an artefact of its
+    sampler numbering). No D3D9 sampler has these numbers: d3d9emu rejects them naming the Sampler."""
+    assert oracle(f"samp_sampler_{_name(sampler)}") == D3D_OK
+    assert_rejected(lambda s: s.device.SetSamplerState(sampler, 5, 2), f"Sampler {sampler}")
+    assert_rejected(lambda s: s.device.GetSamplerState(sampler, 5), f"Sampler {sampler}")
+
+
+@pytest.mark.parametrize("state", [0, 14, 0x100], ids=_name)
+def test_unknown_sampler_state_types_are_stored(state: int) -> None:
+    """SetSamplerState(0, Type 0 / 14 / 256, 0x12345678): the oracle returns D3D_OK AND stores the value
+    (gsamp_type_N_value 0x12345678), unlike texture stage states (Wine crashes on Type 0xFFFFFFFF). The
+    issue: "store, as D3D9 does, if D3D9 accepts them"."""
+    assert oracle(f"samp_type_{_name(state)}") == D3D_OK
+    assert oracle(f"gsamp_type_{_name(state)}_value") == 0x12345678
+    assert "samp_type_0xffffffff" in CRASHED
+    device = make_device()
+    with pytest.warns(Warning):
+        assert device.SetSamplerState(0, state, 0x12345678) == D3D_OK
+    assert device.GetSamplerState(0, state) == 0x12345678
+
+
+def test_undefined_sampler_state_values_are_stored() -> None:
+    """MAGFILTER 99 and ADDRESSU 0: stored and returned on the oracle; d3d9emu alike."""
+    assert oracle("gsamp_magfilter_99_value") == 99 and oracle("gsamp_addressu_0_value") == 0
+    device = make_device()
+    device.SetSamplerState(0, 5, 99)
+    device.SetSamplerState(0, 1, 0)
+    assert device.GetSamplerState(0, 5) == 99 and device.GetSamplerState(0, 1) == 0
+
+
+def _texture(device: Any) -> Any:
+    return device.CreateTexture(4, 4, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, None)
+
+
+@pytest.mark.parametrize("stage", [0, 8, 15, 257, 258, 259, 260])
+def test_set_texture_on_d3d9_samplers_is_stored(stage: int) -> None:
+    """SetTexture on stages 0, 8..15 (pixel samplers) and 257..260 (vertex samplers): D3D_OK and GetTexture
+    returns the texture on the oracle (gettex_stage_N_is 1); d3d9emu alike."""
+    assert oracle(f"settex_stage_{stage}") == D3D_OK and oracle(f"gettex_stage_{stage}_is") == 1
+    device = make_device()
+    texture = _texture(device)
+    assert device.SetTexture(stage, texture) == D3D_OK
+    assert device.GetTexture(stage) is texture
+    assert device.SetTexture(stage, None) == D3D_OK and device.GetTexture(stage) is None
+
+
+@pytest.mark.parametrize("stage", [16, 255, 261, 0xFFFFFFFF], ids=_name)
+def test_set_texture_on_stages_d3d9_does_not_have_is_rejected(stage: int) -> None:
+    """SetTexture on 16, 255, 261, 0xFFFFFFFF: Wine returns D3D_OK (16 aliases its vertex sampler 0,
+    gettex_stage_16_is 1; 255 and 261 store nothing). No D3D9 sampler: rejected naming the Stage."""
+    assert oracle(f"settex_stage_{_name(stage)}") == D3D_OK
+    assert_rejected(lambda s: s.device.SetTexture(stage, _texture(s.device)), f"Stage {stage}")
+    assert_rejected(lambda s: s.device.GetTexture(stage), f"Stage {stage}")
+
+
+def test_set_texture_of_another_device_is_rejected() -> None:
+    """A texture created by another device: Wine returns D3D_OK and binds it (settex_other_device,
+    gettex_other_device_is 1); a resource of another device cannot be sampled (the reference page: the
+    texture must belong to this device): d3d9emu rejects naming pTexture."""
+    assert oracle("settex_other_device") == D3D_OK and oracle("gettex_other_device_is") == 1
+    other = make_device()
+    assert_rejected(lambda s: s.device.SetTexture(1, _texture(other)), "pTexture")
+
+
+def test_draw_with_a_locked_sampled_texture_is_rejected() -> None:
+    """A draw while the texture stage 0 samples is locked: Wine returns D3D_OK and draws the texture's
+    content (dpup_texture_locked, _renders); the issue asks for a rejection (the texels are being written):
+    d3d9emu rejects the draw. With stage 0 reading only the diffuse colour (colour and alpha) the locked
+    texture is not sampled and d3d9emu draws (the probe's dpup_texture_locked_unsampled changed only the
+    colour; Wine accepts every draw anyway)."""
+    assert oracle("dpup_texture_locked") == D3D_OK and oracle("dpup_texture_locked_renders") == D3D_OK
+    assert oracle("dpup_texture_locked_unsampled") == D3D_OK
+
+    def bind_locked(s: Scene) -> None:
+        texture = _texture(s.device)
+        s.device.SetTexture(0, texture)
+        texture.LockRect(0, None, 0)
+
+    assert_rejected(
+        lambda s: s.device.DrawPrimitiveUP(TRIANGLESTRIP, 2, QUAD, 24), "locked", setup=bind_locked
+    )
+    scene = Scene()
+    bind_locked(scene)
+    scene.device.SetTextureStageState(0, 1, 2)  # COLOROP SELECTARG1
+    scene.device.SetTextureStageState(0, 2, 0)  # COLORARG1 DIFFUSE
+    scene.device.SetTextureStageState(0, 5, 0)  # ALPHAARG1 DIFFUSE
+    assert scene.device.DrawPrimitiveUP(TRIANGLESTRIP, 2, QUAD, 24) == D3D_OK
+
+
+@pytest.mark.parametrize("state", range(16, 24))
+def test_texture_transforms_are_accepted(state: int) -> None:
+    """SetTransform/GetTransform D3DTS_TEXTURE0..7 (16..23): D3D_OK on the oracle and in d3d9emu."""
+    assert oracle(f"xform_{state}") == D3D_OK and oracle(f"get_xform_{state}") == D3D_OK
+    device = make_device()
+    assert device.SetTransform(state, np.diag([2.0, 1.0, 1.0, 1.0])) == D3D_OK
+    assert device.GetTransform(state)._11 == 2.0
+
+
+@pytest.mark.parametrize("state", [15, 24, 25, 255])
+def test_transform_states_between_the_defined_ones_are_rejected(state: int) -> None:
+    """SetTransform 15, 24, 25, 255: Wine returns D3D_OK (xform_N); no D3DTRANSFORMSTATETYPE has these
+    numbers and Windows rejects the undefined state 4 (test_undefined_transform_state_is_rejected):
+    d3d9emu rejects them naming the State."""
+    assert oracle(f"xform_{state}") == D3D_OK
+    assert_rejected(lambda s: s.device.SetTransform(state, np.eye(4)), f"State {state}")
+
+
+def test_texture_factor_default_and_value() -> None:
+    """D3DRS_TEXTUREFACTOR defaults to 0xFFFFFFFF and returns what was set (tfactor_*); d3d9emu alike."""
+    assert oracle("tfactor_default_value") == 0xFFFFFFFF and oracle("tfactor_value") == 0x12345678
+    device = make_device()
+    assert device.GetRenderState(60) == 0xFFFFFFFF
+    device.SetRenderState(60, 0x12345678)
+    assert device.GetRenderState(60) == 0x12345678
+
+
+TEXTURE_CREATION_REJECTED = [
+    ("tex_create_width_0", (0, 4, 1, 0, 21, 1), "Width|size"),
+    ("tex_create_height_0", (4, 0, 1, 0, 21, 1), "Height|size"),
+    ("tex_create_format_unknown", (4, 4, 1, 0, 0, 1), "Format"),
+    ("tex_create_usage_rendertarget_managed", (4, 4, 1, 1, 21, 1), "Usage"),
+    ("tex_create_huge", (65536, 65536, 1, 0, 21, 1), "Width|size"),
+]
+
+
+@pytest.mark.parametrize(
+    ("check", "args", "argument"), TEXTURE_CREATION_REJECTED, ids=[c for c, _, _ in TEXTURE_CREATION_REJECTED]
+)
+def test_texture_creation_d3d9_rejects_is_rejected(check: str, args: tuple[int, ...], argument: str) -> None:
+    """CreateTexture of width or height 0, D3DFMT_UNKNOWN, RENDERTARGET usage in MANAGED, 65536 texels:
+    D3DERR_INVALIDCALL on the oracle; d3d9emu alike, naming the argument."""
+    assert oracle(check) == D3DERR_INVALIDCALL
+    assert_rejected(lambda s: s.device.CreateTexture(*args, None), argument)
+
+
+def test_texture_lock_errors() -> None:
+    """LockRect of a level that does not exist, UnlockRect of one, and a second LockRect of a locked level:
+    D3DERR_INVALIDCALL on the oracle (tex_lock_level_1_of_1, tex_unlock_level_5, tex_lock_twice); d3d9emu
+    alike. UnlockRect of an unlocked level is D3D_OK on the oracle (tex_unlock_not_locked)."""
+    assert oracle("tex_lock_level_1_of_1") == D3DERR_INVALIDCALL
+    assert (
+        oracle("tex_unlock_level_5") == D3DERR_INVALIDCALL and oracle("tex_lock_twice") == D3DERR_INVALIDCALL
+    )
+    assert oracle("tex_unlock_not_locked") == D3D_OK
+    device = make_device(errors="return")
+    texture = _texture(device)
+    assert texture.LockRect(1, None, 0) == D3DERR_INVALIDCALL
+    assert texture.UnlockRect(5) == D3DERR_INVALIDCALL
+    assert texture.UnlockRect(0) == D3D_OK
+    texture.LockRect(0, None, 0)
+    assert texture.LockRect(0, None, 0) == D3DERR_INVALIDCALL

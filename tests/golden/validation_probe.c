@@ -173,6 +173,97 @@ static const float quad8[8][6] = {
   {-1, -1, 0.5f, 0, 0, -1}, {-1, 1, 0.5f, 0, 0, -1}, {1, -1, 0.5f, 0, 0, -1}, {1, 1, 0.5f, 0, 0, -1},
   {-1, -1, 0.5f, 0, 0, -1}, {-1, 1, 0.5f, 0, 0, -1}, {1, -1, 0.5f, 0, 0, -1}, {1, 1, 0.5f, 0, 0, -1}};
 
+/* --- issue 12 helpers: texture stages, samplers, textures --- */
+static HRESULT set_tss(DWORD stage, DWORD type, DWORD value) {
+  return IDirect3DDevice9_SetTextureStageState(dev, stage, (D3DTEXTURESTAGESTATETYPE)type, value);
+}
+
+static HRESULT get_tss_hr(DWORD stage, DWORD type) {
+  DWORD v = 0xdeadbeef;
+  return IDirect3DDevice9_GetTextureStageState(dev, stage, (D3DTEXTURESTAGESTATETYPE)type, &v);
+}
+
+/* The value GetTextureStageState writes (0xdeadbeef where it writes none), printed as the check's value. */
+static DWORD get_tss_value(DWORD stage, DWORD type) {
+  DWORD v = 0xdeadbeef;
+  IDirect3DDevice9_GetTextureStageState(dev, stage, (D3DTEXTURESTAGESTATETYPE)type, &v);
+  return v;
+}
+
+static HRESULT set_samp(DWORD sampler, DWORD type, DWORD value) {
+  return IDirect3DDevice9_SetSamplerState(dev, sampler, (D3DSAMPLERSTATETYPE)type, value);
+}
+
+static HRESULT get_samp_hr(DWORD sampler, DWORD type) {
+  DWORD v = 0xdeadbeef;
+  return IDirect3DDevice9_GetSamplerState(dev, sampler, (D3DSAMPLERSTATETYPE)type, &v);
+}
+
+static DWORD get_samp_value(DWORD sampler, DWORD type) {
+  DWORD v = 0xdeadbeef;
+  IDirect3DDevice9_GetSamplerState(dev, sampler, (D3DSAMPLERSTATETYPE)type, &v);
+  return v;
+}
+
+static HRESULT get_tex_hr(DWORD stage) {
+  IDirect3DBaseTexture9 *t = (IDirect3DBaseTexture9 *)0x1;
+  HRESULT hr = IDirect3DDevice9_GetTexture(dev, stage, &t);
+  if (SUCCEEDED(hr) && t && t != (IDirect3DBaseTexture9 *)0x1) IDirect3DBaseTexture9_Release(t);
+  return hr;
+}
+
+/* What GetTexture writes: 0 for NULL, 1 for `expected`, 2 for another texture, 0xdeadbeef for nothing. */
+static DWORD get_tex_is(DWORD stage, IDirect3DBaseTexture9 *expected) {
+  IDirect3DBaseTexture9 *t = (IDirect3DBaseTexture9 *)0x1;
+  IDirect3DDevice9_GetTexture(dev, stage, &t);
+  if (t == (IDirect3DBaseTexture9 *)0x1) return 0xdeadbeef;
+  if (!t) return 0;
+  IDirect3DBaseTexture9_Release(t);
+  return t == expected ? 1 : 2;
+}
+
+static HRESULT create_tex(UINT w, UINT h, UINT levels, DWORD usage, D3DFORMAT format, D3DPOOL pool) {
+  IDirect3DTexture9 *t = NULL;
+  HRESULT hr = IDirect3DDevice9_CreateTexture(dev, w, h, levels, usage, format, pool, &t, NULL);
+  if (SUCCEEDED(hr)) IDirect3DTexture9_Release(t);
+  return hr;
+}
+
+static DWORD tex_levels(UINT w, UINT h, UINT levels) {
+  IDirect3DTexture9 *t = NULL;
+  DWORD n;
+  if (FAILED(IDirect3DDevice9_CreateTexture(dev, w, h, levels, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, &t, NULL)))
+    return 0xdeadbeef;
+  n = IDirect3DTexture9_GetLevelCount(t);
+  IDirect3DTexture9_Release(t);
+  return n;
+}
+
+static HRESULT lock_level(IDirect3DTexture9 *t, UINT level) {
+  D3DLOCKED_RECT lr;
+  HRESULT hr = IDirect3DTexture9_LockRect(t, level, &lr, NULL, 0);
+  if (SUCCEEDED(hr)) IDirect3DTexture9_UnlockRect(t, level);
+  return hr;
+}
+
+static HRESULT set_xform(DWORD state) {
+  D3DMATRIX m;
+  memset(&m, 0, sizeof(m));
+  m._11 = m._22 = m._33 = m._44 = 1.0f;
+  return IDirect3DDevice9_SetTransform(dev, (D3DTRANSFORMSTATETYPE)state, &m);
+}
+
+static HRESULT get_xform(DWORD state) {
+  D3DMATRIX m;
+  return IDirect3DDevice9_GetTransform(dev, (D3DTRANSFORMSTATETYPE)state, &m);
+}
+
+static DWORD render_state(D3DRENDERSTATETYPE state) {
+  DWORD v = 0xdeadbeef;
+  IDirect3DDevice9_GetRenderState(dev, state, &v);
+  return v;
+}
+
 int main(int argc, char **argv) {
   WNDCLASSA wc;
   IDirect3DVertexBuffer9 *vb = NULL;
@@ -436,6 +527,307 @@ int main(int argc, char **argv) {
   CHECK("clear_flags_unknown_bit", IDirect3DDevice9_Clear(dev, 0, NULL, D3DCLEAR_TARGET | 0x10, 0, 1.0f, 0));
   CHECK("clear_flags_only_unknown_bits", IDirect3DDevice9_Clear(dev, 0, NULL, 0xFFFFFFF0u, 0, 1.0f, 0));
   CHECK("clear_flags_all_bits", IDirect3DDevice9_Clear(dev, 0, NULL, 0xFFFFFFFFu, 0, 1.0f, 0));
+
+  /* --- issue 12: texture stage states, sampler states, textures. `*_value` checks print the DWORD a Get
+   * wrote (0xdeadbeef: it wrote none), `gettex_*_is` what GetTexture wrote (0 NULL, 1 the texture). --- */
+  {
+    unsigned int i;
+    IDirect3DTexture9 *tex = NULL, *other_tex = NULL;
+    IDirect3DDevice9 *other = NULL;
+    D3DLOCKED_RECT lr;
+    float tquad[4][5] = {{-1, -1, 0.5f, 0, 1}, {-1, 1, 0.5f, 0, 0}, {1, -1, 0.5f, 1, 1}, {1, 1, 0.5f, 1, 0}};
+
+    CHECK("tss_stage_8", set_tss(8, D3DTSS_COLOROP, D3DTOP_SELECTARG1));
+    CHECK("gtss_stage_8", get_tss_hr(8, D3DTSS_COLOROP));
+    CHECK("gtss_stage_8_value", get_tss_value(8, D3DTSS_COLOROP));
+    CHECK("tss_stage_31", set_tss(31, D3DTSS_COLOROP, D3DTOP_SELECTARG1));
+    CHECK("gtss_stage_31", get_tss_hr(31, D3DTSS_COLOROP));
+    CHECK("gtss_stage_31_value", get_tss_value(31, D3DTSS_COLOROP));
+    CHECK("tss_stage_0xffffffff", set_tss(0xFFFFFFFFu, D3DTSS_COLOROP, D3DTOP_SELECTARG1));
+    CHECK("gtss_stage_0xffffffff", get_tss_hr(0xFFFFFFFFu, D3DTSS_COLOROP));
+    CHECK("gtss_stage_0xffffffff_value", get_tss_value(0xFFFFFFFFu, D3DTSS_COLOROP));
+    CHECK("gtss_stage_0_colorop_after_bad_stages_value", get_tss_value(0, D3DTSS_COLOROP));
+    CHECK("tss_type_0", set_tss(0, 0, 0x12345678));
+    CHECK("gtss_type_0", get_tss_hr(0, 0));
+    CHECK("gtss_type_0_value", get_tss_value(0, 0));
+    CHECK("tss_type_12", set_tss(0, 12, 0x12345678));
+    CHECK("gtss_type_12", get_tss_hr(0, 12));
+    CHECK("gtss_type_12_value", get_tss_value(0, 12));
+    CHECK("tss_type_13", set_tss(0, 13, 0x12345678));
+    CHECK("gtss_type_13", get_tss_hr(0, 13));
+    CHECK("gtss_type_13_value", get_tss_value(0, 13));
+    CHECK("tss_type_14", set_tss(0, 14, 0x12345678));
+    CHECK("gtss_type_14", get_tss_hr(0, 14));
+    CHECK("gtss_type_14_value", get_tss_value(0, 14));
+    CHECK("tss_type_15", set_tss(0, 15, 0x12345678));
+    CHECK("gtss_type_15", get_tss_hr(0, 15));
+    CHECK("gtss_type_15_value", get_tss_value(0, 15));
+    CHECK("tss_type_16", set_tss(0, 16, 0x12345678));
+    CHECK("gtss_type_16", get_tss_hr(0, 16));
+    CHECK("gtss_type_16_value", get_tss_value(0, 16));
+    CHECK("tss_type_17", set_tss(0, 17, 0x12345678));
+    CHECK("gtss_type_17", get_tss_hr(0, 17));
+    CHECK("gtss_type_17_value", get_tss_value(0, 17));
+    CHECK("tss_type_18", set_tss(0, 18, 0x12345678));
+    CHECK("gtss_type_18", get_tss_hr(0, 18));
+    CHECK("gtss_type_18_value", get_tss_value(0, 18));
+    CHECK("tss_type_19", set_tss(0, 19, 0x12345678));
+    CHECK("gtss_type_19", get_tss_hr(0, 19));
+    CHECK("gtss_type_19_value", get_tss_value(0, 19));
+    CHECK("tss_type_20", set_tss(0, 20, 0x12345678));
+    CHECK("gtss_type_20", get_tss_hr(0, 20));
+    CHECK("gtss_type_20_value", get_tss_value(0, 20));
+    CHECK("tss_type_21", set_tss(0, 21, 0x12345678));
+    CHECK("gtss_type_21", get_tss_hr(0, 21));
+    CHECK("gtss_type_21_value", get_tss_value(0, 21));
+    CHECK("tss_type_25", set_tss(0, 25, 0x12345678));
+    CHECK("gtss_type_25", get_tss_hr(0, 25));
+    CHECK("gtss_type_25_value", get_tss_value(0, 25));
+    CHECK("tss_type_29", set_tss(0, 29, 0x12345678));
+    CHECK("gtss_type_29", get_tss_hr(0, 29));
+    CHECK("gtss_type_29_value", get_tss_value(0, 29));
+    CHECK("tss_type_30", set_tss(0, 30, 0x12345678));
+    CHECK("gtss_type_30", get_tss_hr(0, 30));
+    CHECK("gtss_type_30_value", get_tss_value(0, 30));
+    CHECK("tss_type_31", set_tss(0, 31, 0x12345678));
+    CHECK("gtss_type_31", get_tss_hr(0, 31));
+    CHECK("gtss_type_31_value", get_tss_value(0, 31));
+    CHECK("tss_type_33", set_tss(0, 33, 0x12345678));
+    CHECK("gtss_type_33", get_tss_hr(0, 33));
+    CHECK("gtss_type_33_value", get_tss_value(0, 33));
+    CHECK("tss_type_34", set_tss(0, 34, 0x12345678));
+    CHECK("gtss_type_34", get_tss_hr(0, 34));
+    CHECK("gtss_type_34_value", get_tss_value(0, 34));
+    CHECK("tss_type_256", set_tss(0, 256, 0x12345678));
+    CHECK("gtss_type_256", get_tss_hr(0, 256));
+    CHECK("gtss_type_256_value", get_tss_value(0, 256));
+    CHECK("tss_type_0x7fffffff", set_tss(0, 0x7FFFFFFFu, 0x12345678));
+    CHECK("gtss_type_0x7fffffff", get_tss_hr(0, 0x7FFFFFFFu));
+    CHECK("gtss_type_0x7fffffff_value", get_tss_value(0, 0x7FFFFFFFu));
+    CHECK("tss_type_0xffffffff", set_tss(0, 0xFFFFFFFFu, 0x12345678));
+    CHECK("gtss_type_0xffffffff", get_tss_hr(0, 0xFFFFFFFFu));
+    CHECK("gtss_type_0xffffffff_value", get_tss_value(0, 0xFFFFFFFFu));
+    /* values D3D9 does not define for a defined state */
+    CHECK("tss_colorop_0", set_tss(1, D3DTSS_COLOROP, 0));
+    CHECK("gtss_colorop_0_value", get_tss_value(1, D3DTSS_COLOROP));
+    CHECK("tss_colorop_27", set_tss(1, D3DTSS_COLOROP, 27));
+    CHECK("gtss_colorop_27_value", get_tss_value(1, D3DTSS_COLOROP));
+    CHECK("tss_colorarg1_7", set_tss(1, D3DTSS_COLORARG1, 7));
+    CHECK("gtss_colorarg1_7_value", get_tss_value(1, D3DTSS_COLORARG1));
+    CHECK("tss_resultarg_texture", set_tss(1, D3DTSS_RESULTARG, D3DTA_TEXTURE));
+    CHECK("gtss_resultarg_texture_value", get_tss_value(1, D3DTSS_RESULTARG));
+    CHECK("tss_texcoordindex_8", set_tss(1, D3DTSS_TEXCOORDINDEX, 8));
+    CHECK("gtss_texcoordindex_8_value", get_tss_value(1, D3DTSS_TEXCOORDINDEX));
+    CHECK("tss_ttff_0xffffffff", set_tss(1, D3DTSS_TEXTURETRANSFORMFLAGS, 0xFFFFFFFFu));
+    CHECK("gtss_ttff_0xffffffff_value", get_tss_value(1, D3DTSS_TEXTURETRANSFORMFLAGS));
+    CHECK("gtss_stage_7_colorop_default_value", get_tss_value(7, D3DTSS_COLOROP));
+    CHECK("gtss_stage_7_texcoordindex_default_value", get_tss_value(7, D3DTSS_TEXCOORDINDEX));
+    set_tss(1, D3DTSS_COLOROP, D3DTOP_DISABLE);
+    set_tss(1, D3DTSS_COLORARG1, D3DTA_TEXTURE);
+    set_tss(1, D3DTSS_RESULTARG, D3DTA_CURRENT);
+    set_tss(1, D3DTSS_TEXCOORDINDEX, 1);
+    set_tss(1, D3DTSS_TEXTURETRANSFORMFLAGS, 0);
+    set_tss(0, D3DTSS_COLOROP, D3DTOP_MODULATE);
+
+    CHECK("samp_sampler_15", set_samp(15, D3DSAMP_MAGFILTER, D3DTEXF_LINEAR));
+    CHECK("gsamp_sampler_15", get_samp_hr(15, D3DSAMP_MAGFILTER));
+    CHECK("gsamp_sampler_15_value", get_samp_value(15, D3DSAMP_MAGFILTER));
+    CHECK("samp_sampler_16", set_samp(16, D3DSAMP_MAGFILTER, D3DTEXF_LINEAR));
+    CHECK("gsamp_sampler_16", get_samp_hr(16, D3DSAMP_MAGFILTER));
+    CHECK("gsamp_sampler_16_value", get_samp_value(16, D3DSAMP_MAGFILTER));
+    CHECK("samp_sampler_255", set_samp(255, D3DSAMP_MAGFILTER, D3DTEXF_LINEAR));
+    CHECK("gsamp_sampler_255", get_samp_hr(255, D3DSAMP_MAGFILTER));
+    CHECK("gsamp_sampler_255_value", get_samp_value(255, D3DSAMP_MAGFILTER));
+    CHECK("samp_sampler_256", set_samp(256, D3DSAMP_MAGFILTER, D3DTEXF_LINEAR));
+    CHECK("gsamp_sampler_256", get_samp_hr(256, D3DSAMP_MAGFILTER));
+    CHECK("gsamp_sampler_256_value", get_samp_value(256, D3DSAMP_MAGFILTER));
+    CHECK("samp_sampler_257", set_samp(257, D3DSAMP_MAGFILTER, D3DTEXF_LINEAR));
+    CHECK("gsamp_sampler_257", get_samp_hr(257, D3DSAMP_MAGFILTER));
+    CHECK("gsamp_sampler_257_value", get_samp_value(257, D3DSAMP_MAGFILTER));
+    CHECK("samp_sampler_258", set_samp(258, D3DSAMP_MAGFILTER, D3DTEXF_LINEAR));
+    CHECK("gsamp_sampler_258", get_samp_hr(258, D3DSAMP_MAGFILTER));
+    CHECK("gsamp_sampler_258_value", get_samp_value(258, D3DSAMP_MAGFILTER));
+    CHECK("samp_sampler_259", set_samp(259, D3DSAMP_MAGFILTER, D3DTEXF_LINEAR));
+    CHECK("gsamp_sampler_259", get_samp_hr(259, D3DSAMP_MAGFILTER));
+    CHECK("gsamp_sampler_259_value", get_samp_value(259, D3DSAMP_MAGFILTER));
+    CHECK("samp_sampler_260", set_samp(260, D3DSAMP_MAGFILTER, D3DTEXF_LINEAR));
+    CHECK("gsamp_sampler_260", get_samp_hr(260, D3DSAMP_MAGFILTER));
+    CHECK("gsamp_sampler_260_value", get_samp_value(260, D3DSAMP_MAGFILTER));
+    CHECK("samp_sampler_261", set_samp(261, D3DSAMP_MAGFILTER, D3DTEXF_LINEAR));
+    CHECK("gsamp_sampler_261", get_samp_hr(261, D3DSAMP_MAGFILTER));
+    CHECK("gsamp_sampler_261_value", get_samp_value(261, D3DSAMP_MAGFILTER));
+    CHECK("samp_sampler_0xffffffff", set_samp(0xFFFFFFFFu, D3DSAMP_MAGFILTER, D3DTEXF_LINEAR));
+    CHECK("gsamp_sampler_0xffffffff", get_samp_hr(0xFFFFFFFFu, D3DSAMP_MAGFILTER));
+    CHECK("gsamp_sampler_0xffffffff_value", get_samp_value(0xFFFFFFFFu, D3DSAMP_MAGFILTER));
+    CHECK("gsamp_sampler_0_magfilter_after_bad_samplers_value", get_samp_value(0, D3DSAMP_MAGFILTER));
+    CHECK("samp_type_0", set_samp(0, 0, 0x12345678));
+    CHECK("gsamp_type_0", get_samp_hr(0, 0));
+    CHECK("gsamp_type_0_value", get_samp_value(0, 0));
+    CHECK("samp_type_14", set_samp(0, 14, 0x12345678));
+    CHECK("gsamp_type_14", get_samp_hr(0, 14));
+    CHECK("gsamp_type_14_value", get_samp_value(0, 14));
+    CHECK("samp_type_256", set_samp(0, 256, 0x12345678));
+    CHECK("gsamp_type_256", get_samp_hr(0, 256));
+    CHECK("gsamp_type_256_value", get_samp_value(0, 256));
+    CHECK("samp_type_0xffffffff", set_samp(0, 0xFFFFFFFFu, 0x12345678));
+    CHECK("gsamp_type_0xffffffff", get_samp_hr(0, 0xFFFFFFFFu));
+    CHECK("gsamp_type_0xffffffff_value", get_samp_value(0, 0xFFFFFFFFu));
+    CHECK("samp_magfilter_99", set_samp(0, D3DSAMP_MAGFILTER, 99));
+    CHECK("gsamp_magfilter_99_value", get_samp_value(0, D3DSAMP_MAGFILTER));
+    CHECK("samp_addressu_0", set_samp(0, D3DSAMP_ADDRESSU, 0));
+    CHECK("gsamp_addressu_0_value", get_samp_value(0, D3DSAMP_ADDRESSU));
+    set_samp(0, D3DSAMP_MAGFILTER, D3DTEXF_POINT);
+    set_samp(0, D3DSAMP_ADDRESSU, D3DTADDRESS_WRAP);
+
+    /* textures: creation and locks */
+    CHECK("tex_create_width_0", create_tex(0, 4, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED));
+    CHECK("tex_create_height_0", create_tex(4, 0, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED));
+    CHECK("tex_create_levels_beyond_chain", create_tex(4, 4, 4, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED));
+    CHECK("tex_levels_4x4_levels_0_value", tex_levels(4, 4, 0));
+    CHECK("tex_levels_8x2_levels_0_value", tex_levels(8, 2, 0));
+    CHECK("tex_levels_4x4_levels_9_value", tex_levels(4, 4, 9));
+    CHECK("tex_create_format_unknown", create_tex(4, 4, 1, 0, D3DFMT_UNKNOWN, D3DPOOL_MANAGED));
+    CHECK("tex_create_format_index16", create_tex(4, 4, 1, 0, D3DFMT_INDEX16, D3DPOOL_MANAGED));
+    CHECK("tex_create_format_d24s8_managed", create_tex(4, 4, 1, 0, D3DFMT_D24S8, D3DPOOL_MANAGED));
+    CHECK("tex_create_pool_7", create_tex(4, 4, 1, 0, D3DFMT_A8R8G8B8, (D3DPOOL)7));
+    CHECK("tex_create_pool_scratch", create_tex(4, 4, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_SCRATCH));
+    CHECK("tex_create_pool_systemmem", create_tex(4, 4, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_SYSTEMMEM));
+    CHECK("tex_create_usage_rendertarget_managed", create_tex(4, 4, 1, D3DUSAGE_RENDERTARGET, D3DFMT_A8R8G8B8,
+                                                              D3DPOOL_MANAGED));
+    CHECK("tex_create_usage_bogus", create_tex(4, 4, 1, 0x80000000u, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED));
+    CHECK("tex_create_npot", create_tex(3, 5, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED));
+    CHECK("tex_create_dxt1_2x2", create_tex(2, 2, 1, 0, D3DFMT_DXT1, D3DPOOL_MANAGED));
+    CHECK("tex_create_dxt1_6x6", create_tex(6, 6, 1, 0, D3DFMT_DXT1, D3DPOOL_MANAGED));
+    CHECK("tex_create_huge", create_tex(65536, 65536, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED));
+    CHECK("tex_create_16384", create_tex(16384, 1, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED));
+    CHECK("tex_create_16385", create_tex(16385, 1, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED));
+    IDirect3DDevice9_CreateTexture(dev, 4, 4, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, &tex, NULL);
+    CHECK("tex_lock_level_1_of_1", lock_level(tex, 1));
+    CHECK("tex_unlock_not_locked", IDirect3DTexture9_UnlockRect(tex, 0));
+    CHECK("tex_unlock_level_5", IDirect3DTexture9_UnlockRect(tex, 5));
+    CHECK("tex_lock_twice", (IDirect3DTexture9_LockRect(tex, 0, &lr, NULL, 0),
+                             IDirect3DTexture9_LockRect(tex, 0, &lr, NULL, 0)));
+    IDirect3DTexture9_UnlockRect(tex, 0);
+    IDirect3DTexture9_UnlockRect(tex, 0);
+    IDirect3DTexture9_LockRect(tex, 0, &lr, NULL, 0);
+    for (i = 0; i < 4; ++i) memset((BYTE *)lr.pBits + i * lr.Pitch, 0xff, 16);
+    IDirect3DTexture9_UnlockRect(tex, 0);
+
+    /* SetTexture/GetTexture on stages beyond 0..7 */
+    CHECK("settex_stage_0", IDirect3DDevice9_SetTexture(dev, 0, (IDirect3DBaseTexture9 *)tex));
+    CHECK("gettex_stage_0_is", get_tex_is(0, (IDirect3DBaseTexture9 *)tex));
+    CHECK("settex_stage_8", IDirect3DDevice9_SetTexture(dev, 8, (IDirect3DBaseTexture9 *)tex));
+    CHECK("gettex_stage_8", get_tex_hr(8));
+    CHECK("gettex_stage_8_is", get_tex_is(8, (IDirect3DBaseTexture9 *)tex));
+    CHECK("settex_stage_8_null", IDirect3DDevice9_SetTexture(dev, 8, NULL));
+    CHECK("settex_stage_15", IDirect3DDevice9_SetTexture(dev, 15, (IDirect3DBaseTexture9 *)tex));
+    CHECK("gettex_stage_15", get_tex_hr(15));
+    CHECK("gettex_stage_15_is", get_tex_is(15, (IDirect3DBaseTexture9 *)tex));
+    CHECK("settex_stage_15_null", IDirect3DDevice9_SetTexture(dev, 15, NULL));
+    CHECK("settex_stage_16", IDirect3DDevice9_SetTexture(dev, 16, (IDirect3DBaseTexture9 *)tex));
+    CHECK("gettex_stage_16", get_tex_hr(16));
+    CHECK("gettex_stage_16_is", get_tex_is(16, (IDirect3DBaseTexture9 *)tex));
+    CHECK("settex_stage_16_null", IDirect3DDevice9_SetTexture(dev, 16, NULL));
+    CHECK("settex_stage_255", IDirect3DDevice9_SetTexture(dev, 255, (IDirect3DBaseTexture9 *)tex));
+    CHECK("gettex_stage_255", get_tex_hr(255));
+    CHECK("gettex_stage_255_is", get_tex_is(255, (IDirect3DBaseTexture9 *)tex));
+    CHECK("settex_stage_255_null", IDirect3DDevice9_SetTexture(dev, 255, NULL));
+    CHECK("settex_stage_256", IDirect3DDevice9_SetTexture(dev, 256, (IDirect3DBaseTexture9 *)tex));
+    CHECK("gettex_stage_256", get_tex_hr(256));
+    CHECK("gettex_stage_256_is", get_tex_is(256, (IDirect3DBaseTexture9 *)tex));
+    CHECK("settex_stage_256_null", IDirect3DDevice9_SetTexture(dev, 256, NULL));
+    CHECK("settex_stage_257", IDirect3DDevice9_SetTexture(dev, 257, (IDirect3DBaseTexture9 *)tex));
+    CHECK("gettex_stage_257", get_tex_hr(257));
+    CHECK("gettex_stage_257_is", get_tex_is(257, (IDirect3DBaseTexture9 *)tex));
+    CHECK("settex_stage_257_null", IDirect3DDevice9_SetTexture(dev, 257, NULL));
+    CHECK("settex_stage_258", IDirect3DDevice9_SetTexture(dev, 258, (IDirect3DBaseTexture9 *)tex));
+    CHECK("gettex_stage_258", get_tex_hr(258));
+    CHECK("gettex_stage_258_is", get_tex_is(258, (IDirect3DBaseTexture9 *)tex));
+    CHECK("settex_stage_258_null", IDirect3DDevice9_SetTexture(dev, 258, NULL));
+    CHECK("settex_stage_259", IDirect3DDevice9_SetTexture(dev, 259, (IDirect3DBaseTexture9 *)tex));
+    CHECK("gettex_stage_259", get_tex_hr(259));
+    CHECK("gettex_stage_259_is", get_tex_is(259, (IDirect3DBaseTexture9 *)tex));
+    CHECK("settex_stage_259_null", IDirect3DDevice9_SetTexture(dev, 259, NULL));
+    CHECK("settex_stage_260", IDirect3DDevice9_SetTexture(dev, 260, (IDirect3DBaseTexture9 *)tex));
+    CHECK("gettex_stage_260", get_tex_hr(260));
+    CHECK("gettex_stage_260_is", get_tex_is(260, (IDirect3DBaseTexture9 *)tex));
+    CHECK("settex_stage_260_null", IDirect3DDevice9_SetTexture(dev, 260, NULL));
+    CHECK("settex_stage_261", IDirect3DDevice9_SetTexture(dev, 261, (IDirect3DBaseTexture9 *)tex));
+    CHECK("gettex_stage_261", get_tex_hr(261));
+    CHECK("gettex_stage_261_is", get_tex_is(261, (IDirect3DBaseTexture9 *)tex));
+    CHECK("settex_stage_261_null", IDirect3DDevice9_SetTexture(dev, 261, NULL));
+    CHECK("settex_stage_0xffffffff", IDirect3DDevice9_SetTexture(dev, 0xFFFFFFFFu, (IDirect3DBaseTexture9 *)tex));
+    CHECK("gettex_stage_0xffffffff", get_tex_hr(0xFFFFFFFFu));
+
+    /* a texture of another device */
+    {
+      D3DPRESENT_PARAMETERS pp = params(64, 64);
+      IDirect3D9_CreateDevice(d3d, 0, D3DDEVTYPE_HAL, window, D3DCREATE_SOFTWARE_VERTEXPROCESSING, &pp, &other);
+      if (other)
+        IDirect3DDevice9_CreateTexture(other, 4, 4, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, &other_tex, NULL);
+      CHECK("settex_other_device", other_tex ? IDirect3DDevice9_SetTexture(dev, 1, (IDirect3DBaseTexture9 *)other_tex)
+                                             : E_FAIL);
+      CHECK("gettex_other_device_is", get_tex_is(1, (IDirect3DBaseTexture9 *)other_tex));
+      IDirect3DDevice9_SetTexture(dev, 1, NULL);
+      if (other_tex) IDirect3DTexture9_Release(other_tex);
+      if (other) IDirect3DDevice9_Release(other);
+    }
+
+    /* a draw while the bound texture is locked (stage 0 MODULATE of the white texture and the white quad) */
+    IDirect3DDevice9_SetRenderState(dev, D3DRS_LIGHTING, FALSE);
+    IDirect3DDevice9_SetFVF(dev, D3DFVF_XYZ | D3DFVF_TEX1);
+    IDirect3DDevice9_SetTexture(dev, 0, (IDirect3DBaseTexture9 *)tex);
+    IDirect3DDevice9_BeginScene(dev);
+    empty = image_hash();
+    IDirect3DDevice9_DrawPrimitiveUP(dev, D3DPT_TRIANGLESTRIP, 2, tquad, 20);
+    quad_image = image_hash();
+    IDirect3DTexture9_LockRect(tex, 0, &lr, NULL, 0);
+    CHECK("dpup_texture_locked", IDirect3DDevice9_DrawPrimitiveUP(dev, D3DPT_TRIANGLESTRIP, 2, tquad, 20));
+    CHECK("dpup_texture_locked_renders", renders(quad_image, empty));
+    IDirect3DTexture9_UnlockRect(tex, 0);
+    IDirect3DDevice9_SetTextureStageState(dev, 0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+    IDirect3DDevice9_SetTextureStageState(dev, 0, D3DTSS_COLORARG1, D3DTA_DIFFUSE);
+    IDirect3DTexture9_LockRect(tex, 0, &lr, NULL, 0);
+    CHECK("dpup_texture_locked_unsampled", IDirect3DDevice9_DrawPrimitiveUP(dev, D3DPT_TRIANGLESTRIP, 2, tquad, 20));
+    IDirect3DTexture9_UnlockRect(tex, 0);
+    IDirect3DDevice9_SetTextureStageState(dev, 0, D3DTSS_COLOROP, D3DTOP_MODULATE);
+    IDirect3DDevice9_SetTextureStageState(dev, 0, D3DTSS_COLORARG1, D3DTA_TEXTURE);
+    image_hash();
+    IDirect3DDevice9_EndScene(dev);
+    IDirect3DDevice9_SetTexture(dev, 0, NULL);
+    IDirect3DTexture9_Release(tex);
+    IDirect3DDevice9_SetFVF(dev, D3DFVF_XYZ | D3DFVF_NORMAL);
+
+    /* texture transforms and the texture factor */
+    CHECK("xform_15", set_xform(15));
+    CHECK("get_xform_15", get_xform(15));
+    CHECK("xform_16", set_xform(16));
+    CHECK("get_xform_16", get_xform(16));
+    CHECK("xform_17", set_xform(17));
+    CHECK("get_xform_17", get_xform(17));
+    CHECK("xform_18", set_xform(18));
+    CHECK("get_xform_18", get_xform(18));
+    CHECK("xform_19", set_xform(19));
+    CHECK("get_xform_19", get_xform(19));
+    CHECK("xform_20", set_xform(20));
+    CHECK("get_xform_20", get_xform(20));
+    CHECK("xform_21", set_xform(21));
+    CHECK("get_xform_21", get_xform(21));
+    CHECK("xform_22", set_xform(22));
+    CHECK("get_xform_22", get_xform(22));
+    CHECK("xform_23", set_xform(23));
+    CHECK("get_xform_23", get_xform(23));
+    CHECK("xform_24", set_xform(24));
+    CHECK("get_xform_24", get_xform(24));
+    CHECK("xform_25", set_xform(25));
+    CHECK("get_xform_25", get_xform(25));
+    CHECK("xform_255", set_xform(255));
+    CHECK("get_xform_255", get_xform(255));
+    CHECK("tfactor_default_value", render_state(D3DRS_TEXTUREFACTOR));
+    CHECK("tfactor_set", IDirect3DDevice9_SetRenderState(dev, D3DRS_TEXTUREFACTOR, 0x12345678));
+    CHECK("tfactor_value", render_state(D3DRS_TEXTUREFACTOR));
+    IDirect3DDevice9_SetRenderState(dev, D3DRS_TEXTUREFACTOR, 0xFFFFFFFFu);
+  }
 
   /* --- NULL pointers, last: Wine dereferences them (Windows' runtime returns D3DERR_INVALIDCALL) --- */
   CHECK("dpup_null_data", IDirect3DDevice9_DrawPrimitiveUP(dev, D3DPT_TRIANGLESTRIP, 2, NULL, 24));
