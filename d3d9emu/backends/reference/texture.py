@@ -15,11 +15,13 @@ Conventions (D3D9's, which GL shares):
   ddx = c(x0 + 1, y0) - c(x0, y0), ddy = c(x0, y0 + 1) - c(x0, y0) and the LOD is one per quad, as
   llvmpipe computes it. Points and lines have zero derivatives (magnification, the base level).
 - The LOD: lambda = log2(rho) + MIPMAPLODBIAS, rho = max(|d(u w_b, v h_b)/dx|, |d(u w_b, v h_b)/dy|)
-  (Euclidean lengths) with w_b x h_b the base level's size; the base level b is the most detailed
-  level sampled, max(SetLOD's lod, MAXMIPLEVEL) within the chain. lambda <= 0 magnifies (MAGFILTER on
-  level b); otherwise MINFILTER on level b (MIPFILTER NONE), on level b + round(lambda) (POINT: the
-  nearer level, a tie to the more detailed one), or between levels b + floor(lambda) and the next
-  (LINEAR), clamped to the last level.
+  (Euclidean lengths, exact log2) with w_b x h_b the base level's size; the base level b is the most
+  detailed level sampled, max(SetLOD's lod, MAXMIPLEVEL) within the chain (MAXMIPLEVEL only with a
+  MIPFILTER). lambda <= 0 magnifies (MAGFILTER on level b); otherwise MINFILTER on level b (MIPFILTER
+  NONE), on level b + round(lambda) (POINT: the nearer level, a tie to the more detailed one), or
+  between levels b + floor(lambda) and the next (LINEAR), clamped to the last level. llvmpipe takes
+  lambda as half a piecewise-linear log2 of the squared length (up to 0.043 below the exact value)
+  and blends levels with 8-bit weights: trilinear results differ by up to 11/255 there.
 - Cube maps: the major axis of (r_x, r_y, r_z) picks the face (ties go to x, then y), and the face
   coordinates are GL's table (D3DCUBEMAP_FACES share its order and orientation); each face is
   addressed CLAMP (no filtering across faces). The quad's faces are the top-left pixel's.
@@ -163,8 +165,12 @@ def filter_level(
 
 
 def base_level(texture: TextureSource, sampler: SamplerState) -> int:
-    """The most detailed level sampled: SetLOD's lod or MAXMIPLEVEL, whichever is less detailed."""
-    return int(min(max(texture.lod, sampler.max_mip_level, 0), texture.level_count - 1))
+    """The most detailed level sampled: SetLOD's lod or MAXMIPLEVEL, whichever is less detailed;
+    without a MIPFILTER, SetLOD's lod alone."""
+    # D3D9: MAXMIPLEVEL limits mipmapping only: with MIPFILTER NONE the top level (after SetLOD) is
+    # sampled whatever MAXMIPLEVEL says (oracle scene texture_mips, dump none_maxmiplevel_2).
+    max_mip_level = sampler.max_mip_level if sampler.mip_filter != D3DTEXF_NONE else 0
+    return int(min(max(texture.lod, max_mip_level, 0), texture.level_count - 1))
 
 
 def lod(quad: np.ndarray | None, width: int, height: int, bias: float, count: int) -> np.ndarray:
