@@ -910,14 +910,17 @@ class IDirect3DDevice9(D3DObject):
         number = dword("Type", Type)
         value = dword("Value", Value)
         info = SAMPLER_STATES.get(number)
+        states = self._state.sampler_states[slot]
         if info is None:
+            # D3D9: an undefined Type is accepted and stored: GetSamplerState returns it (oracle validation
+            # probe: samp_type_0, samp_type_14, samp_type_256 and their gsamp_type_*_value); it draws nothing.
             self._warn_once(
                 ("SetSamplerState", number),
-                f"SetSamplerState: Type {number} is not a D3DSAMPLERSTATETYPE; D3D9 ignores it and "
-                "returns D3D_OK",
+                f"SetSamplerState: Type {number} is not a D3DSAMPLERSTATETYPE; D3D9 stores it and draws "
+                "nothing different",
             )
+            states[number] = value
             return D3D_OK
-        states = self._state.sampler_states[slot]
         if states[number] != value:
             states[number] = value
             self._state.changed(info.feeds)
@@ -927,10 +930,7 @@ class IDirect3DDevice9(D3DObject):
     def GetSamplerState(self, Sampler: int, Type: int) -> int:
         """HRESULT GetSamplerState(DWORD Sampler, D3DSAMPLERSTATETYPE Type, DWORD *pValue)"""
         slot = self._sampler_slot("Sampler", Sampler)
-        number = dword("Type", Type)
-        if number not in SAMPLER_STATES:
-            raise fail(f"Type {number} is not a D3DSAMPLERSTATETYPE")
-        return self._state.sampler_states[slot][number]
+        return self._state.sampler_states[slot].get(dword("Type", Type), 0)
 
     def _stage_bindings(
         self, key: ShaderKey
