@@ -17,6 +17,7 @@ from helpers import make_device
 from d3d9emu import (
     D3DCLEAR_TARGET,
     D3DFMT_A8R8G8B8,
+    D3DFMT_V8U8,
     D3DFVF_DIFFUSE,
     D3DFVF_SPECULAR,
     D3DFVF_TEX1,
@@ -60,6 +61,8 @@ from d3d9emu import (
     D3DTOP_BLENDFACTORALPHA,
     D3DTOP_BLENDTEXTUREALPHA,
     D3DTOP_BLENDTEXTUREALPHAPM,
+    D3DTOP_BUMPENVMAP,
+    D3DTOP_BUMPENVMAPLUMINANCE,
     D3DTOP_DISABLE,
     D3DTOP_DOTPRODUCT3,
     D3DTOP_LERP,
@@ -79,6 +82,12 @@ from d3d9emu import (
     D3DTSS_ALPHAARG1,
     D3DTSS_ALPHAARG2,
     D3DTSS_ALPHAOP,
+    D3DTSS_BUMPENVLOFFSET,
+    D3DTSS_BUMPENVLSCALE,
+    D3DTSS_BUMPENVMAT00,
+    D3DTSS_BUMPENVMAT01,
+    D3DTSS_BUMPENVMAT10,
+    D3DTSS_BUMPENVMAT11,
     D3DTSS_COLORARG0,
     D3DTSS_COLORARG1,
     D3DTSS_COLORARG2,
@@ -92,6 +101,7 @@ from d3d9emu import (
     D3DTTFF_COUNT2,
     D3DTTFF_COUNT3,
     D3DTTFF_PROJECTED,
+    F2DW,
     IDirect3DDevice9,
 )
 
@@ -575,4 +585,39 @@ def test_gl_texture_of_a_collected_d3d_texture_is_freed() -> None:
     del texture
     gc.collect()
     assert renderer.gl_objects()["textures"] == before
+    device.Release()
+
+
+# --- bump mapping ---------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+@pytest.mark.parametrize("luminance", [False, True], ids=["BUMPENVMAP", "BUMPENVMAPLUMINANCE"])
+def test_bump_env_map_moves_the_next_stage_coordinates(backend: str, luminance: bool) -> None:
+    # D3D9: u += du M00 + dv M10, v += du M01 + dv M11 (D3DTOP_BUMPENVMAP page); LUMINANCE scales the
+    # next stage's texel by L LSCALE + LOFFSET, L of V8U8 reading 1 (the format has no luminance)
+    device = make_device(4, 4, backend=backend)
+    device.SetRenderState(D3DRS_LIGHTING, 0)
+    bump = device.CreateTexture(1, 1, 1, 0, D3DFMT_V8U8, D3DPOOL_MANAGED, None)
+    locked = bump.LockRect(0, None, 0)
+    locked.pBits[0, :2] = np.array([127, 0], dtype=np.int8).view(np.uint8)  # du 1, dv 0
+    bump.UnlockRect(0)
+    device.SetTexture(0, bump)
+    device.SetTexture(1, make_texture(device, [GRID]))
+    for sampler in (0, 1):
+        for state in (D3DSAMP_MAGFILTER, D3DSAMP_MINFILTER):
+            device.SetSamplerState(sampler, state, D3DTEXF_POINT)
+    op = D3DTOP_BUMPENVMAPLUMINANCE if luminance else D3DTOP_BUMPENVMAP
+    device.SetTextureStageState(0, D3DTSS_COLOROP, op)
+    for state, value in ((D3DTSS_BUMPENVMAT00, 0.25), (D3DTSS_BUMPENVMAT01, 0.5), (D3DTSS_BUMPENVMAT10, 3.0),
+                         (D3DTSS_BUMPENVMAT11, 3.0), (D3DTSS_BUMPENVLSCALE, 0.5),
+                         (D3DTSS_BUMPENVLOFFSET, 0.25)):
+        device.SetTextureStageState(0, state, F2DW(value))
+    stage(device, 1, D3DTOP_SELECTARG1, (D3DTA_CURRENT, D3DTA_TEXTURE, D3DTA_CURRENT))
+    image = draw_quad(device, size=4)
+    scale = 0.75 if luminance else 1.0
+    for y in range(4):
+        for x in range(4):
+            want = np.array(_grid_color((x + 1) % 4, (y + 2) % 4)) / 255.0 * scale
+            expect(image[y, x], want)
     device.Release()

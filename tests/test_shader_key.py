@@ -11,10 +11,12 @@ from helpers import make_device
 from d3d9emu import (
     D3DCMP_GREATER,
     D3DCOLORVALUE,
+    D3DFMT_A8R8G8B8,
     D3DFOG_LINEAR,
     D3DFOGMODE,
     D3DFVF_DIFFUSE,
     D3DFVF_NORMAL,
+    D3DFVF_TEX2,
     D3DFVF_XYZ,
     D3DFVF_XYZRHW,
     D3DLIGHT9,
@@ -25,7 +27,9 @@ from d3d9emu import (
     D3DMATERIALCOLORSOURCE,
     D3DMCS_COLOR1,
     D3DMCS_COLOR2,
+    D3DPOOL_MANAGED,
     D3DPT_TRIANGLELIST,
+    D3DPT_TRIANGLESTRIP,
     D3DRS_ALPHAFUNC,
     D3DRS_ALPHATESTENABLE,
     D3DRS_AMBIENT,
@@ -38,7 +42,30 @@ from d3d9emu import (
     D3DRS_LOCALVIEWER,
     D3DRS_NORMALIZENORMALS,
     D3DRS_SPECULARENABLE,
+    D3DRS_TEXTUREFACTOR,
+    D3DSAMP_ADDRESSU,
+    D3DSAMP_MIPMAPLODBIAS,
+    D3DTA_CURRENT,
+    D3DTA_DIFFUSE,
+    D3DTA_TEXTURE,
+    D3DTA_TFACTOR,
+    D3DTADDRESS_MIRROR,
+    D3DTOP_ADD,
+    D3DTOP_BLENDFACTORALPHA,
+    D3DTOP_DISABLE,
+    D3DTOP_LERP,
+    D3DTOP_MODULATE,
+    D3DTOP_SELECTARG1,
+    D3DTOP_SELECTARG2,
+    D3DTSS_COLORARG0,
+    D3DTSS_COLORARG1,
+    D3DTSS_COLORARG2,
+    D3DTSS_COLOROP,
+    D3DTSS_CONSTANT,
+    D3DTSS_TEXTURETRANSFORMFLAGS,
+    D3DTTFF_COUNT2,
     D3DVECTOR,
+    IDirect3DDevice9,
 )
 from d3d9emu.ffp.constants import PART_OF_FIELD, FFConstants, LightConstants
 from d3d9emu.ffp.glsl import fragment_shader, fragment_stage, stage_uniforms, vertex_shader, vertex_stage
@@ -246,3 +273,73 @@ def test_per_light_uniforms_pack_the_lights_of_their_group() -> None:
     diffuse = np.frombuffer(UNIFORM_BY_NAME["spot_diffuse"].data(prepared.constants), np.float32)
     assert np.array_equal(diffuse, np.float32([1, 0.5, 0.25]))
     assert UNIFORM_BY_NAME["spot_diffuse"].count(prepared.key) == 1
+
+
+# --- the texture stages ---------------------------------------------------------------------------
+
+
+def _textured_device() -> IDirect3DDevice9:
+    device = make_device(8, 8, backend="gl")
+    device.SetFVF(D3DFVF_XYZRHW | D3DFVF_DIFFUSE | D3DFVF_TEX2)
+    device.SetRenderState(D3DRS_LIGHTING, 0)
+    for stage in (0, 1):
+        texture = device.CreateTexture(2, 2, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, None)
+        device.SetTexture(stage, texture)
+    return device
+
+
+def _key_after(*states: tuple[int, int, int]) -> ShaderKey:
+    device = _textured_device()
+    for stage, state, value in states:
+        device.SetTextureStageState(stage, state, value)
+    return device.emu.current_key()
+
+
+def test_equivalent_cascades_give_equal_keys() -> None:
+    modulate = (0, D3DTSS_COLOROP, D3DTOP_MODULATE)
+    # the arguments of a commutative op in either order; an unread ARG0
+    diffuse_texture = ((0, D3DTSS_COLORARG1, D3DTA_DIFFUSE), (0, D3DTSS_COLORARG2, D3DTA_TEXTURE))
+    texture_diffuse = ((0, D3DTSS_COLORARG1, D3DTA_TEXTURE), (0, D3DTSS_COLORARG2, D3DTA_DIFFUSE))
+    assert _key_after(modulate, *diffuse_texture) == \
+        _key_after(modulate, *texture_diffuse, (0, D3DTSS_COLORARG0, D3DTA_TFACTOR))
+    # SELECTARG2 of x is SELECTARG1 of x
+    assert _key_after((0, D3DTSS_COLOROP, D3DTOP_SELECTARG2), (0, D3DTSS_COLORARG2, D3DTA_TFACTOR)) == \
+        _key_after((0, D3DTSS_COLOROP, D3DTOP_SELECTARG1), (0, D3DTSS_COLORARG1, D3DTA_TFACTOR))
+    # what follows the first DISABLE
+    assert _key_after((2, D3DTSS_COLOROP, D3DTOP_ADD), (3, D3DTSS_COLOROP, D3DTOP_LERP)) == _key_after()
+    # CURRENT before any stage wrote it is the diffuse colour
+    current = _key_after((0, D3DTSS_COLORARG2, D3DTA_CURRENT))
+    assert current == _key_after((0, D3DTSS_COLORARG2, D3DTA_DIFFUSE))
+
+
+def test_unused_stages_and_arguments_leave_no_trace_in_the_code() -> None:
+    key = _key_after((1, D3DTSS_COLOROP, D3DTOP_DISABLE), (2, D3DTSS_COLOROP, D3DTOP_LERP),
+                     (0, D3DTSS_COLORARG0, D3DTA_TFACTOR), (0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_COUNT2))
+    source = vertex_shader(key) + fragment_shader(key)
+    assert len(key.stages) == 1
+    absent_names = ("texture_1", "texcoord_1", "in_texcoord1", "stage 2", "texture_factor", "texture_matrix",
+                    "color_arg0", "temp")
+    for absent in absent_names:
+        assert absent not in source, absent
+    assert "uniform sampler2D texture_0;" in source and "texcoord_0" in source
+
+
+def test_binding_another_texture_or_changing_sampler_states_and_tfactor_compiles_nothing() -> None:
+    device = _textured_device()
+    device.SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_BLENDFACTORALPHA)
+    device.SetTextureStageState(0, D3DTSS_COLORARG2, D3DTA_TFACTOR)
+    device.SetTextureStageState(1, D3DTSS_COLOROP, D3DTOP_MODULATE)
+    vertices = np.zeros((4, 9), np.float32)  # XYZRHW, DIFFUSE, two 2-float sets
+    device.BeginScene()
+    device.DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, vertices, 36)
+    key, compiled = device.emu.current_key(), device.emu.cache_info()["compilations"]
+    for value in range(3):
+        device.SetTexture(1, device.CreateTexture(4, 4, 0, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, None))
+        device.SetSamplerState(1, D3DSAMP_ADDRESSU, D3DTADDRESS_MIRROR + value)
+        device.SetSamplerState(0, D3DSAMP_MIPMAPLODBIAS, value)
+        device.SetRenderState(D3DRS_TEXTUREFACTOR, 0x10203040 * value)
+        device.SetTextureStageState(0, D3DTSS_CONSTANT, value)
+        device.DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, vertices, 36)
+        assert device.emu.current_key() == key
+    device.EndScene()
+    assert device.emu.cache_info()["compilations"] == compiled
