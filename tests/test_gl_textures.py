@@ -543,6 +543,7 @@ def test_gl_binding_another_texture_or_changing_sampler_states_compiles_and_uplo
     draw_quad(device)
     device.SetTexture(0, second)
     draw_quad(device)
+    device.SetSamplerState(0, D3DSAMP_BORDERCOLOR, 0x13579BDF)  # a sampler state no other test makes
     before = device.emu.cache_info()
     for _ in range(3):
         for texture in (first, second):
@@ -555,7 +556,7 @@ def test_gl_binding_another_texture_or_changing_sampler_states_compiles_and_uplo
     after = device.emu.cache_info()
     assert after["compilations"] == before["compilations"]
     assert after["texture_uploads"] == before["texture_uploads"]
-    assert after["sampler_objects"] == before["sampler_objects"] + 1  # the MIRROR one, once
+    assert after["sampler_objects"] == before["sampler_objects"] + 2  # MIRROR and WRAP ones, once each
     expect(image[3, 3], (unit(D) * unit(D))[:3])  # the default MODULATE of the second texture
     # an UnlockRect uploads that level once
     locked = first.LockRect(0, None, 0)
