@@ -151,7 +151,9 @@ def _redirect_dumps(text: str, folder: Path) -> tuple[str, dict[str, Path]]:
     return "\n".join(lines) + "\n", files
 
 
-def run_oracle(text: str, timeout: float = 120, check: bool = True) -> OracleResult:
+def run_oracle(
+    text: str, timeout: float = 120, check: bool = True, folder: str | os.PathLike[str] | None = None
+) -> OracleResult:
     """Plays a scene script on the real D3D9 (the oracle's player under Wine).
 
     The script must have one command a line, as SceneScript writes it. The dumps go to a temporary
@@ -159,7 +161,8 @@ def run_oracle(text: str, timeout: float = 120, check: bool = True) -> OracleRes
     any other) and come back as ``images[NAME]``. With ``check`` (the default) an OracleError is
     raised unless the player ran every command and exited with 0; without it a crash (how wined3d
     answers some calls Windows rejects) comes back as a nonzero ``returncode`` with the calls and
-    images made before it. A run past ``timeout`` seconds raises OracleError either way.
+    images made before it. A run past ``timeout`` seconds raises OracleError either way. The player runs
+    in ``folder`` (default: the current directory): relative ``texfile`` paths are read from there.
     """
     player = oracle_player()
     wine = wine_command()
@@ -178,6 +181,7 @@ def run_oracle(text: str, timeout: float = 120, check: bool = True) -> OracleRes
                 text=True,
                 env=oracle_env(player),
                 timeout=timeout,
+                cwd=folder,
             )
         except subprocess.TimeoutExpired as exc:
             out = exc.stdout.decode(errors="replace") if isinstance(exc.stdout, bytes) else exc.stdout or ""

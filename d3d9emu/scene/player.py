@@ -68,10 +68,13 @@ class Player:
                 elif isinstance(value, FileTexture):
                     path = local_path(value.path, self.folder)
                     try:
-                        args[i] = d3dx.D3DXCreateTextureFromFile(self.device, path)
+                        loaded = d3dx.D3DXCreateTextureFromFile(self.device, path)
                     except D3DError as error:
                         return error.hr
-                    made.append(args[i])
+                    if isinstance(loaded, int):  # the HRESULT of an errors="return" device
+                        return loaded
+                    args[i] = loaded
+                    made.append(loaded)
             return method(*args)
         finally:
             # as the oracle's player does: the device holds the texture SetTexture was given

@@ -46,7 +46,7 @@ def capture(name: str) -> None:
     """Writes the scene's script, plays it on the oracle and stores its images and HRESULTs."""
     text = write_script(name)
     IMAGES_DIR.mkdir(parents=True, exist_ok=True)
-    result = run_oracle(text)
+    result = run_oracle(text, folder=HERE)  # texture files: relative to tests/golden
     (SCENES_DIR / f"{name}.hr").write_text(result.stdout)
     for old in IMAGES_DIR.glob(f"{name}__*.png"):
         old.unlink()
