@@ -71,6 +71,7 @@ from .constants import (
     D3DPTFILTERCAPS_MINFPOINT,
     D3DPTFILTERCAPS_MIPFLINEAR,
     D3DPTFILTERCAPS_MIPFPOINT,
+    D3DTEXOPCAPS_PREMODULATE,
     D3DVTXPCAPS_DIRECTIONALLIGHTS,
     D3DVTXPCAPS_LOCALVIEWER,
     D3DVTXPCAPS_MATERIALSOURCE7,
@@ -573,7 +574,8 @@ def emulator_caps() -> D3DCAPS9:
         MaxTextureRepeat=32768,
         MaxTextureAspectRatio=16384,
         MaxAnisotropy=16,
-        TextureOpCaps=(1 << 26) - 1,  # every D3DTOP: DISABLE (bit 0) .. LERP (bit 25)
+        # every D3DTOP, DISABLE (bit 0) .. LERP (bit 25), but PREMODULATE (ffp/stages.py says why)
+        TextureOpCaps=((1 << 26) - 1) & ~D3DTEXOPCAPS_PREMODULATE,
         MaxTextureBlendStages=8,
         # the D3DFVFCAPS_TEXCOORDCOUNTMASK field: 8 texture coordinate sets; DONOTSTRIPELEMENTS clear
         FVFCaps=8,

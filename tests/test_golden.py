@@ -86,10 +86,6 @@ KNOWN_DIFFERENCES: dict[tuple[str, str], str] = {
     "(black in one script, the colour in another): a Wine bug; d3d9emu computes the D3DTOP formula",
     ("texture_ops", "dotproduct3_alpha"): "DOTPRODUCT3 as ALPHAOP: Wine dots the arguments' rgb, d3d9emu "
     "their alphas; which Windows does is not recorded",
-    ("texture_ops", "premodulate_color"): "PREMODULATE: Wine passes CURRENT on (no implementation), d3d9emu "
-    "outputs ARG1",
-    ("texture_ops", "premodulate_alpha"): "PREMODULATE as ALPHAOP, as premodulate_color",
-    ("texture_premodulate_bump", "premodulate"): "PREMODULATE, as texture_ops premodulate_color",
     ("texture_files", "gradient_level1_color"): "Wine's D3DX builds the PNG's mip chain by point sampling; "
     "D3DX's documented default (D3DX_FILTER_BOX) averages, as d3d9emu does",
     ("texture_files", "gradient_level1_alpha"): "as gradient_level1_color",

@@ -233,7 +233,7 @@ def test_emulator_caps() -> None:
     assert caps.MaxPointSize == 1.0
     assert caps.VertexShaderVersion == 0 and caps.PixelShaderVersion == 0
     assert caps.MaxSimultaneousTextures == 8 and caps.MaxTextureBlendStages == 8
-    assert caps.TextureOpCaps == 0x3FFFFFF  # every D3DTOP, DISABLE (bit 0) to LERP (bit 25)
+    assert caps.TextureOpCaps == 0x3FFFFFF & ~0x10000  # every D3DTOP, DISABLE .. LERP, but PREMODULATE
     assert caps.TextureAddressCaps == 0x01 | 0x02 | 0x04 | 0x08 | 0x10 | 0x20
     min_filters = 0x100 | 0x200 | 0x400
     mip_filters = 0x10000 | 0x20000

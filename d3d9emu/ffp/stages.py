@@ -36,6 +36,7 @@ from ..constants import (
     D3DTOP_MODULATE2X,
     D3DTOP_MODULATE4X,
     D3DTOP_MULTIPLYADD,
+    D3DTOP_PREMODULATE,
     D3DTOP_SELECTARG1,
     D3DTOP_SELECTARG2,
     D3DTSS_ALPHAARG0,
@@ -207,6 +208,10 @@ def _operation(
     triple = (args[0], args[1], args[2])
     if op == D3DTOP_SELECTARG2:
         op, triple = D3DTOP_SELECTARG1, (NO_ARG, triple[2], NO_ARG)
+    if op == D3DTOP_PREMODULATE:
+        # D3D9: no driver this emulator follows implements PREMODULATE; the oracle passes the current colour
+        # on (scene texture_premodulate_bump), and GetDeviceCaps leaves D3DTEXOPCAPS_PREMODULATE out.
+        op, triple = D3DTOP_SELECTARG1, (NO_ARG, current, NO_ARG)
     if op in _COMMUTATIVE and triple[2] < triple[1]:
         triple = (triple[0], triple[2], triple[1])
     if not has_texture and reads_texture(op, triple):
