@@ -97,8 +97,9 @@ KNOWN_DIFFERENCES: dict[tuple[str, str], str] = {
     ("texture_texgen", "reflectionvector"): "GL: half the sphere differs",
     ("texture_texgen", "reflectionvector_nonlocal"): "GL: half the sphere differs",
     ("texture_texgen", "spheremap"): "GL and reference: the sphere map's coordinates differ",
-    ("texture_lit", "selecttexture_specular"): "lit, SELECTARG1 TEXTURE, SPECULARENABLE: a third of the "
-    "pixels differ on both backends",
+    ("texture_lit", "selecttexture_specular"): "lit, SELECTARG1 TEXTURE, SPECULARENABLE: the oracle draws "
+    "the bare texels (no highlight) while with MODULATE it adds the specular; D3D9 adds the specular colour "
+    "after the texture cascade whatever the stages do (D3DRS_SPECULARENABLE page), as d3d9emu does",
 }
 for _dump in ("tc1_count2_projected", "tc1_count3_projected", "tc1_count4_projected", "tc2_count2_projected",
               "tc2_count3_projected", "tc2_count4_projected", "tc3_count2_projected", "tc4_count2_projected"):
