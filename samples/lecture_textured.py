@@ -95,18 +95,25 @@ def next_level(texels: np.ndarray) -> np.ndarray:
     return ((wide.reshape(h, 2, w, 2, 3).sum(axis=(1, 3)) + 2) // 4).astype(np.uint8)
 
 
-def FillTexture(texture: IDirect3DTexture9) -> None:
-    """Draws the crate into every level: LockRect(level), one row of DWORD texels per Pitch bytes."""
-    texels = crate_texels()
-    for level in range(texture.GetLevelCount()):
-        desc = texture.GetLevelDesc(level)  # D3DSURFACE_DESC desc; texture->GetLevelDesc(level, &desc);
-        rect = texture.LockRect(level, NULL, 0)  # D3DLOCKED_RECT rect; texture->LockRect(level, &rect, 0, 0);
-        rows = rect.pBits.view(np.uint32)  # DWORD* row = (DWORD*)((BYTE*)rect.pBits + y * rect.Pitch);
-        for y in range(desc.Height):
-            r, g, b = (texels[y, : desc.Width, c].astype(np.uint32) for c in range(3))
-            rows[y, : desc.Width] = 0xFF000000 | (r << 16) | (g << 8) | b  # row[x] = D3DCOLOR_XRGB(r, g, b);
-        texture.UnlockRect(level)
+def crate_levels(count: int) -> list[np.ndarray]:
+    """The crate's first ``count`` mip levels as D3DCOLORs, (h, w) uint32 each, level 0 first."""
+    levels, texels = [], crate_texels()
+    for _ in range(count):
+        r, g, b = (texels[..., c].astype(np.uint32) for c in range(3))
+        levels.append(0xFF000000 | (r << 16) | (g << 8) | b)  # D3DCOLOR_XRGB(r, g, b)
         texels = next_level(texels)
+    return levels
+
+
+def FillTexture(texture: IDirect3DTexture9) -> None:
+    """Draws the crate into every level: LockRect(level), then one row of DWORD texels every Pitch bytes."""
+    for level, texels in enumerate(crate_levels(texture.GetLevelCount())):
+        rect = texture.LockRect(level, NULL, 0)  # D3DLOCKED_RECT rect; texture->LockRect(level, &rect, 0, 0);
+        height, width = texels.shape
+        rows = rect.pBits.view(np.uint32)  # DWORD* row = (DWORD*)((BYTE*)rect.pBits + y * rect.Pitch);
+        for y in range(height):
+            rows[y, :width] = texels[y]  # for (x...) row[x] = ...;
+        texture.UnlockRect(level)
 
 
 def Setup() -> bool:
@@ -125,7 +132,7 @@ def Setup() -> bool:
     IB.Unlock()
 
     # The texture: a whole mip chain (Levels 0), filled level by level.
-    Tex = Device.CreateTexture(TEXTURE_SIZE, TEXTURE_SIZE, 0, 0, D3DFMT_X8R8G8B8, D3DPOOL_MANAGED, NULL)
+    Tex = Device.CreateTexture(TEXTURE_SIZE, TEXTURE_SIZE, 0, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, NULL)
     FillTexture(Tex)
     Device.SetTexture(0, Tex)
     # Stage 0: texture times the lit colour (the defaults say so too; written out as the lecture does).
