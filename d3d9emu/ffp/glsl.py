@@ -441,15 +441,18 @@ def vertex_texcoords(w: GlslWriter, key: ShaderKey) -> None:
             stage.texcoord is not None and stage.texcoord.source is not TexCoordSource.CAMERASPACENORMAL
             for stage in stages
         ):
-            # D3D9: the reflection vector is 2 (E.N) N - E with E the unit vector to the eye from the
-            # vertex (D3DTSS_TCI_CAMERASPACEREFLECTIONVECTOR page); reflect() of the unit vector from
-            # the eye is the same vector
+            # D3D9: the reflection vector is 2 (E.N) N - E with E the unit vector from the vertex to the
+            # eye, whatever D3DRS_LOCALVIEWER says (oracle scene texture_texgen, dumps reflectionvector
+            # and reflectionvector_nonlocal); reflect() of the unit vector from the eye is that vector
             w.line("vec3 reflection = reflect(safe_normalize(view_position), normal);")
     for stage in stages:
         tc = stage.texcoord
         assert tc is not None
         s = stage.stage
-        if tc.source is TexCoordSource.PASSTHRU:
+        if tc.source is TexCoordSource.PASSTHRU and tc.projected and _applies_matrix(tc):
+            w.line(f"// stage {s}: vertex coordinate set {tc.index} ({tc.components} floats), projected")
+            generated = f"in_texcoord{tc.index}" if tc.components else "vec4(0.0, 0.0, 0.0, 1.0)"
+        elif tc.source is TexCoordSource.PASSTHRU:
             w.line(f"// stage {s}: vertex coordinate set {tc.index} ({tc.components} floats)")
             generated = _padded_set(tc) if _applies_matrix(tc) else (
                 f"in_texcoord{tc.index}" if tc.components else "vec4(0.0, 0.0, 0.0, 1.0)"
@@ -463,15 +466,23 @@ def vertex_texcoords(w: GlslWriter, key: ShaderKey) -> None:
                 TexCoordSource.SPHEREMAP: f"sphere_map_{s}",
             }[tc.source]
             if tc.source is TexCoordSource.SPHEREMAP:
-                # D3D9's view space looks along +z: the vertex facing the eye reflects to (0, 0, -1),
-                # the sphere map's centre; v grows downwards
-                w.line(f"float sphere_m_{s} = 2.0 * length(vec3(reflection.xy, reflection.z - 1.0));")
+                # D3D9: SPHEREMAP is (r.x / m + 0.5, r.y / m + 0.5), m = 2 |r + (0, 0, 1)|, on the view-space
+                # reflection vector r, as GL's sphere map (oracle scene texture_texgen, dump spheremap:
+                # 99.9% of the pixels exact; not checked against Windows)
+                w.line(f"float sphere_m_{s} = 2.0 * length(vec3(reflection.xy, reflection.z + 1.0));")
                 w.line(
                     f"vec4 sphere_map_{s} = vec4(reflection.x / sphere_m_{s} + 0.5,"
-                    f" -reflection.y / sphere_m_{s} + 0.5, 0.0, 1.0);"
+                    f" reflection.y / sphere_m_{s} + 0.5, 0.0, 1.0);"
                 )
         if _applies_matrix(tc):
             w.line(f"texcoord_{s} = {generated} * texture_matrix[{s}];")
+            if tc.count < 4 and not tc.projected:
+                # D3D9: COUNTn keeps n components of the product and zeroes the others (Windows in
+                # visual.c texture_transform_flags_test: COUNT2 on a volume texture loses w, "an output
+                # modification")
+                kept = "xyzw"[tc.count:]
+                w.line(f"texcoord_{s}.{kept} = vec{len(kept)}(0.0);" if len(kept) > 1
+                       else f"texcoord_{s}.{kept} = 0.0;")
         else:
             w.line(f"texcoord_{s} = {generated};")
 
@@ -579,10 +590,12 @@ def _stage_coords(w: GlslWriter, key: ShaderKey, stage: StageKey) -> str:
         dims = "xyz" if stage.texture is TextureKind.VOLUME else "xy"
         vec = "vec3" if stage.texture is TextureKind.VOLUME else "vec2"
         if tc is not None and tc.projected and (tc.count != 1 or not tc.transform):
-            # D3D9: PROJECTED divides by the last component COUNTn names (D3DTEXTURETRANSFORMFLAGS
-            # page); without a count (no matrix, or pretransformed vertices) by the fourth. Divided
-            # here, after interpolation, as the rasteriser does.
-            divisor = "xyzw"[tc.count - 1] if tc.count >= 2 else "w"
+            # D3D9: PROJECTED divides by the third component under COUNT3 and by the fourth otherwise
+            # (COUNT2, COUNT4, no count), the coordinate set entering the matrix as (u, v, 0, 1) (oracle
+            # scene texture_transform, the 8 *_projected dumps exact; an environment map of
+            # CAMERASPACENORMAL with COUNT2 | PROJECTED is then an affine one, as programs written for
+            # Windows expect). Divided here, after interpolation, as the rasteriser does.
+            divisor = "z" if tc.count == 3 else "w"
             w.line(f"{vec} coords_{s} = texcoord_{s}.{dims} / texcoord_{s}.{divisor};")
         else:
             w.line(f"{vec} coords_{s} = texcoord_{s}.{dims};")
