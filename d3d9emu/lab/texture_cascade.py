@@ -1,13 +1,13 @@
 """The texture cascade lab's figures: what each D3DTOP makes of a texture and the diffuse colour, rendered.
 
-``python -m d3d9emu.lab.texture_cascade [--out docs/labs/images] [--backend gl|reference]`` writes one
-64 x 64 image per case (``cascade_<label>.png``) and a labelled contact sheet (``texture_cascade.png``)
-for docs/labs/texture_cascade.md. Every case draws one pretransformed quad: stage 0's COLORARG1 is the
-texture (an orange and blue checker whose alpha rises from 0 at the left to 1 at the right), COLORARG2
-the diffuse colour (white with alpha 1 at the top to magenta with alpha 0 at the bottom), COLORARG0 and
-the BLENDFACTORALPHA factor D3DRS_TEXTUREFACTOR (grey 0x40 with alpha 0x80). ``expected_rgb`` computes
-each case's image from the same inputs with the D3DTEXTUREOP equations in float64, independently of the
-shader code, for the lab's test.
+``python -m d3d9emu.lab.texture_cascade [--out docs/labs/images] [--backend gl|reference]`` writes
+one 64 x 64 image per case (``cascade_<label>.png``), a labelled contact sheet
+(``texture_cascade.png``) and the lab page docs/labs/texture_cascade.md. Every case draws one
+pretransformed quad: stage 0's COLORARG1 is the texture (an orange and blue checker whose alpha rises
+from 0 at the left to 1 at the right), COLORARG2 the diffuse colour (white with alpha 1 at the top to
+magenta with alpha 0 at the bottom), COLORARG0 and the BLENDFACTORALPHA factor D3DRS_TEXTUREFACTOR
+(grey 0x40 with alpha 0x80). ``expected_rgb`` computes each case's image from the same inputs with the
+D3DTEXTUREOP equations in float64, independently of the shader code, for the lab's test.
 """
 
 from __future__ import annotations
@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+import textwrap
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -146,7 +147,8 @@ OPERATIONS: tuple[Case, ...] = (
     Case("blendcurrentalpha", "BLENDCURRENTALPHA",
          "R = A1 C.a + A2 (1 - C.a), C the current colour (at stage 0, the diffuse colour)",
          D3DTOP_BLENDCURRENTALPHA),  # fmt: skip
-    Case("premodulate", "PREMODULATE", "R = A1 (no Windows D3D9 driver offers it: the stage passes A1 on)",
+    Case("premodulate", "PREMODULATE", "R = CURRENT: no D3D9 driver offers it (TextureOpCaps), and real D3D9"
+         " passes the current colour on (the oracle's scene texture_premodulate_bump)",
          D3DTOP_PREMODULATE),  # fmt: skip
     Case("modulatealpha_addcolor", "MODULATEALPHA_ADDCOLOR", "R = A1 + A1.a A2",
          D3DTOP_MODULATEALPHA_ADDCOLOR),  # fmt: skip
@@ -231,7 +233,7 @@ def expected_rgb(case: Case) -> np.ndarray:
         result = {
             D3DTOP_DISABLE: diffuse[..., :3],
             D3DTOP_SELECTARG1: a1,
-            D3DTOP_PREMODULATE: a1,
+            D3DTOP_PREMODULATE: diffuse[..., :3],  # CURRENT, which is the diffuse colour at stage 0
             D3DTOP_SELECTARG2: a2,
             D3DTOP_MODULATE: a1 * a2,
             D3DTOP_MODULATE2X: 2 * a1 * a2,
@@ -328,18 +330,123 @@ def write_figures(out: str, backend: str | None = None) -> dict[str, np.ndarray]
     return images
 
 
+PAGE = os.path.join("docs", "labs", "texture_cascade.md")
+
+
+def _cell(text: str) -> str:
+    return text.replace("|", "\\|")
+
+
+def _paragraph(*parts: str) -> list[str]:
+    """One markdown paragraph from its parts, wrapped at 104 columns."""
+    return [*textwrap.wrap(" ".join(parts), 104), ""]
+
+
+def cascade_markdown() -> str:
+    """docs/labs/texture_cascade.md: the lab's steps and one table row per case, with its equation."""
+    def rows(cases: tuple[Case, ...]) -> list[str]:
+        return [f"| {_cell(c.title)} | {_cell(c.equation)} | ![{c.label}](images/cascade_{c.label}.png) |"
+                for c in cases]  # fmt: skip
+
+    steps = (
+        "Before rendering, predict the colour of the top-left square (orange texel, alpha near 0; white "
+        "diffuse) and of the bottom-right square (blue texel, alpha near 1; magenta diffuse, alpha near 0) "
+        "for `MODULATE`, `ADD`, `ADDSIGNED`, `BLENDTEXTUREALPHA` and `BLENDDIFFUSEALPHA`. Where does "
+        "saturation change the answer?",
+        "Render a case with `render(make_device(), case)` (`d3d9emu.lab.texture_cascade`) and compare a "
+        "pixel with your prediction; `device.emu.shader_source()` shows the stage's generated code.",
+        "`SUBTRACT` of (TEXTURE, DIFFUSE) is almost black: why? Swap the arguments (ARG1 = DIFFUSE).",
+        "`DOTPRODUCT3` treats colours as vectors in [-1, 1]: which inputs give white? (It is the operation "
+        "of normal-map lighting: a normal map as the texture, the light direction in TFACTOR.)",
+        "Build the last row's three-stage cascade yourself, then change stage 2 to `D3DTOP_MODULATE`.",
+    )
+    lines = [
+        "# Lab 5: the texture cascade",
+        "",
+        *_paragraph(
+            "**Goal.** See what each texture operation (`D3DTOP_*`) of a texture stage makes of its",
+            "arguments, and predict a pixel from the equation before rendering it.",
+        ),
+        *_paragraph(
+            "Generated by `python -m d3d9emu.lab.texture_cascade`, which renders",
+            "every image below with the",
+            "emulator and writes this page; tests/test_texture_cascade_lab.py renders each case on both",
+            "backends and checks it against the equation evaluated in float64 (measured: within 1/255).",
+        ),
+        "## How a stage computes",
+        "",
+        *_paragraph(
+            "Each of the eight stages computes `R = OP(ARG1, ARG2)` (with `ARG0` too for `MULTIPLYADD` and",
+            "`LERP`) on rgb with `D3DTSS_COLOROP` and on alpha with",
+            "`D3DTSS_ALPHAOP`, saturates R to [0, 1]",
+            "and writes it to CURRENT (or to TEMP with `D3DTSS_RESULTARG`). CURRENT starts as the diffuse",
+            "colour: the vertex colour, or the lit colour when lighting is on. The",
+            "first stage whose `COLOROP`",
+            "is `D3DTOP_DISABLE` ends the cascade; then the specular colour is added",
+            "(`D3DRS_SPECULARENABLE`), then fog. The arguments are",
+            "`D3DTA_DIFFUSE`, `CURRENT`, `TEXTURE` (this",
+            "stage's texel), `TFACTOR` (`D3DRS_TEXTUREFACTOR`), `SPECULAR`, `TEMP` and `CONSTANT`",
+            "(`D3DTSS_CONSTANT`), each optionally with `D3DTA_COMPLEMENT` (1 - x)",
+            "or `D3DTA_ALPHAREPLICATE`",
+            "(x.a in every channel).",
+        ),
+        "## The inputs",
+        "",
+        *_paragraph(
+            f"Every image is one {SIZE} x {SIZE} quad, pretransformed and unlit. Unless its row says",
+            "otherwise, stage 0 has ARG1 = `D3DTA_TEXTURE`: a checker of orange (255, 140, 0) and blue",
+            f"(30, 110, 230) squares, {TEXTURE_SIZE} x {TEXTURE_SIZE} texels,",
+            "point-sampled, its alpha rising",
+            "from 0 at the left edge to 1 at the right; ARG2 = `D3DTA_DIFFUSE`:",
+            "white with alpha 1 at the top",
+            "to magenta (200, 30, 120) with alpha 0 at the bottom; ARG0 = `D3DTA_TFACTOR` = 0x80404040",
+            "(grey 0.25, alpha 0.5). In the equations T is the texel, D the diffuse colour, F the texture",
+            "factor and `.a` an alpha.",
+        ),
+        "| argument | what it reads | image |",
+        "| --- | --- | --- |",
+        *rows(INPUTS),
+        "",
+        "## The operations",
+        "",
+        "| operation | equation (per channel, then saturated) | image |",
+        "| --- | --- | --- |",
+        *rows(OPERATIONS),
+        "",
+        "All of them at once:",
+        "",
+        "![the contact sheet](images/texture_cascade.png)",
+        "",
+        "## Steps",
+        "",
+        *(line for k, step in enumerate(steps, 1)
+          for line in textwrap.wrap(step, 104, initial_indent=f"{k}. ", subsequent_indent="   ")),
+        "",
+        "## How the teacher grades it",
+        "",
+        *_paragraph(
+            "Give the student a case (an operation and its arguments) and a pixel; the answer is",
+            "`expected_rgb(case)` at that pixel, which the emulator's image matches within 1/255.",
+        ),
+    ]
+    return "\n".join(lines).rstrip("\n") + "\n"
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=os.path.join("docs", "labs", "images"))
     parser.add_argument("--backend", default=None, help='"gl" (default) or "reference"')
+    parser.add_argument("--page", default=PAGE, help="the lab page to write")
     args = parser.parse_args(argv)
     images = write_figures(args.out, args.backend)
+    with open(args.page, "w", encoding="utf-8") as page:
+        page.write(cascade_markdown())
     worst = max(
         int(np.abs(images[c.label].astype(np.int16) - np.rint(expected_rgb(c) * 255).astype(np.int16)).max())
         for c in CASES
     )
-    print(f"wrote {len(images)} images and texture_cascade.png to {args.out}; largest difference from the "
-          f"float64 equations: {worst}/255")  # fmt: skip
+    print(f"wrote {args.page}, and {len(images)} images and texture_cascade.png to {args.out}; largest "
+          f"difference from the float64 equations: {worst}/255")  # fmt: skip
     return 0
 
 
