@@ -52,6 +52,7 @@ CUBE_FACES = 6
 MAX_TEXTURE_BYTES = 1 << 30
 """The most memory one texture may take (all faces and levels): beyond it, D3DERR_OUTOFVIDEOMEMORY."""
 
+ADDRESSABLE_BYTES = 0xFFFFFFFF
 _CAPS = emulator_caps()
 
 
@@ -259,9 +260,13 @@ class IDirect3DBaseTexture9(Resource):
     def _unlock(self, face: int, level: int) -> HRESULT:
         record = self._levels[face][level]
         if not record.locked:
-            # D3D9: Windows fails an unlock of an unlocked surface (Wine's surface.c
-            # test_surface_double_unlock); the oracle returns D3D_OK (texture_probe unlock_not_locked)
-            raise fail(f"level {level} is not locked")
+            # D3D9: an unlock of an unlocked level is D3D_OK for a 2D texture (texture_probe
+            # unlock_not_locked; Wine's d3d9 returns it for 2D texture levels only, as Windows does) and
+            # D3DERR_INVALIDCALL for a cube face (cube_unlock_face_5_again) and for plain surfaces (Wine's
+            # surface.c test_surface_double_unlock, Windows)
+            if self._resource_type == D3DRTYPE_TEXTURE:
+                return D3D_OK
+            raise fail(f"level {level} of face {face} is not locked")
         record.locked = False
         self._locks -= 1
         # D3D9: READONLY and NO_DIRTY_UPDATE locks leave the texture clean (D3DLOCK page): what the GPU
@@ -545,7 +550,10 @@ def _check_pool_and_usage(usage: int, fmt: int, pool: int) -> None:
         # D3D9: render-target textures exist only in the default pool (usage_rendertarget_managed) and
         # never DYNAMIC (usage_dynamic_rendertarget) or compressed (usage_rendertarget_dxt1)
         if pool != D3DPOOL_DEFAULT or usage & D3DUSAGE_DYNAMIC or texformats.FORMATS[fmt].block:
-            raise fail("D3DUSAGE_RENDERTARGET needs D3DPOOL_DEFAULT, an uncompressed format and no DYNAMIC")
+            raise fail(
+                f"Usage {usage:#x}: D3DUSAGE_RENDERTARGET needs D3DPOOL_DEFAULT, an uncompressed format "
+                "and no DYNAMIC"
+            )
         raise fail(
             "render-target textures are not emulated (SetRenderTarget draws only to the back buffer)",
             D3DERR_NOTAVAILABLE,
@@ -570,6 +578,11 @@ def _levels_and_size(width: int, height: int, Levels: Any, usage: int, fmt: int,
     if width == 0 or height == 0:
         # D3D9: texture_probe tex_width_0, cube_edge_0
         raise fail(f"the size {width}x{height} is empty")
+    chain = texformats.chain_length(width, height)
+    if texformats.level_bytes(fmt, width, height) > ADDRESSABLE_BYTES:
+        # D3D9: a level no 32-bit size can hold is D3DERR_INVALIDCALL before the caps are read
+        # (validation_probe tex_create_huge: 65536x65536; tex_create_16385 gets D3DERR_NOTAVAILABLE)
+        raise fail(f"the size {width}x{height} takes more than 4 GiB")
     limit_w, limit_h = _CAPS.MaxTextureWidth, _CAPS.MaxTextureHeight
     # D3D9: beyond D3DCAPS9.MaxTextureWidth/Height is D3DERR_NOTAVAILABLE in the pools a device samples;
     # scratch and system-memory textures may be larger (texture_probe tex_width_max_plus_1,
@@ -580,7 +593,6 @@ def _levels_and_size(width: int, height: int, Levels: Any, usage: int, fmt: int,
         # D3D9: DXT textures are whole 4x4 blocks at level 0, in every pool, 1x1 and 2x2 included
         # (texture_probe dxt1_5x5_*, dxt1_1x1_managed); their smaller sublevels exist (dxt1_16x16_pitch_4)
         raise fail(f"a {texformats.FORMATS[fmt].name} texture of {width}x{height} is not whole 4x4 blocks")
-    chain = texformats.chain_length(width, height)
     if usage & D3DUSAGE_AUTOGENMIPMAP:
         # D3D9: Levels 0 or 1 (texture_probe autogen_managed_levels_1, autogen_managed_levels_2)
         if levels > 1:

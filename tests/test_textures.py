@@ -336,8 +336,6 @@ DIFFERENT: dict[str, tuple[int, str]] = {
     "pool_7": (INVALID, "no D3DPOOL has the value 7"),
     "usage_rendertarget_default": (D3DERR_NOTAVAILABLE, "render-target textures are not emulated"),
     "cube_rendertarget_default": (D3DERR_NOTAVAILABLE, "render-target textures are not emulated"),
-    "unlock_not_locked": (INVALID, "Windows (Wine's surface.c test_surface_double_unlock)"),
-    "unlock_level_0_again": (INVALID, "Windows (Wine's surface.c test_surface_double_unlock)"),
     "lock_rect_outside": (INVALID, "Windows 7 (Wine's surface.c test_lockrect_invalid)"),
     "lock_rect_empty": (INVALID, "Windows 7 (Wine's surface.c test_lockrect_invalid)"),
     "lock_rect_inverted": (INVALID, "Windows 7 (Wine's surface.c test_lockrect_invalid)"),
@@ -379,12 +377,20 @@ def test_d3d9_levels_beyond_the_chain_are_rejected(device: Any) -> None:
         raising.CreateTexture(64, 64, 8, 0, ARGB, MANAGED, None)
 
 
-def test_d3d9_unlock_of_an_unlocked_level_fails(device: Any) -> None:
+def test_d3d9_unlock_of_an_unlocked_level_is_ok_for_2d_textures_only(device: Any) -> None:
+    """D3D_OK for a 2D texture's level (unlock_not_locked, unlock_level_0_again), and nothing changes;
+    D3DERR_INVALIDCALL for a cube face (cube_unlock_face_5_again)."""
+    assert oracle("unlock_not_locked") == oracle("unlock_level_0_again") == D3D_OK
+    assert oracle("cube_unlock_face_5_again") == INVALID
     t = device.CreateTexture(4, 4, 1, 0, ARGB, MANAGED, None)
-    assert t.UnlockRect(0) == INVALID
+    assert t.UnlockRect(0) == D3D_OK and t.level_version(0, 0) == 0 and not t.locked
     assert t.LockRect(0, None, 0).Pitch == 16
-    assert t.UnlockRect(0) == D3D_OK
-    assert t.UnlockRect(0) == INVALID
+    assert t.UnlockRect(0) == D3D_OK and t.level_version(0, 0) == 1
+    assert t.UnlockRect(0) == D3D_OK and t.level_version(0, 0) == 1
+    assert t.GetSurfaceLevel(0).UnlockRect() == D3D_OK
+    c = device.CreateCubeTexture(4, 1, 0, ARGB, MANAGED, None)
+    assert c.UnlockRect(D3DCUBEMAP_FACE_POSITIVE_X, 0) == INVALID
+    assert c.GetCubeMapSurface(D3DCUBEMAP_FACE_POSITIVE_X, 0).UnlockRect() == INVALID
 
 
 def test_d3d9_invalid_lock_rectangles_fail(device: Any) -> None:
