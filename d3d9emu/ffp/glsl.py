@@ -537,8 +537,9 @@ def _operation(op: int, s: int, a0: str, a1: str, a2: str, alpha: bool) -> str:
     alpha1 = a1 if alpha else f"{a1}.a"
     one = "1.0"
     if op in (D3DTOP_SELECTARG1, D3DTOP_PREMODULATE):
-        # D3D9: PREMODULATE (modulate with the next stage's texture) is in no Windows driver's
-        # TextureOpCaps for D3D9 devices; the stage passes ARG1 on.
+        # D3D9: PREMODULATE passes ARG1 on, the next stage unchanged (oracle scene
+        # texture_premodulate_bump, dump premodulate; the D3DTEXTUREOP page's "modulate with the next
+        # stage's texture" is not what it draws; not recorded on Windows)
         return x1
     if op == D3DTOP_MODULATE:
         return f"{x1} * {x2}"
@@ -570,8 +571,6 @@ def _operation(op: int, s: int, a0: str, a1: str, a2: str, alpha: bool) -> str:
     if op == D3DTOP_MODULATEINVCOLOR_ADDALPHA:
         return f"({one} - {x1}) * {x2} + {alpha1}"
     if op == D3DTOP_DOTPRODUCT3:
-        if alpha:
-            return f"4.0 * ({x1} - 0.5) * ({x2} - 0.5)"
         return f"vec3(4.0 * dot({x1} - 0.5, {x2} - 0.5))"
     if op == D3DTOP_MULTIPLYADD:
         return f"{x0} + {x1} * {x2}"
@@ -656,9 +655,13 @@ def pixel_cascade(w: GlslWriter, key: ShaderKey, diffuse: str, specular: str) ->
         for k, arg in enumerate(stage.color_args):
             if arg != NO_ARG:
                 w.line(f"vec4 color_arg{k}_{s} = {_argument(stage, arg, False)};")
+        # D3D9: DOTPRODUCT3 as the alpha operation dots the arguments' rgb, as the colour operation does
+        # (oracle scene texture_ops, dump dotproduct3_alpha; not recorded on Windows)
+        alpha_dot = stage.alpha_op == D3DTOP_DOTPRODUCT3
         for k, arg in enumerate(stage.alpha_args):
             if arg != NO_ARG:
-                w.line(f"float alpha_arg{k}_{s} = {_argument(stage, arg, True)};")
+                kind = "vec4" if alpha_dot else "float"
+                w.line(f"{kind} alpha_arg{k}_{s} = {_argument(stage, arg, not alpha_dot)};")
         color_names = [f"color_arg{k}_{s}" for k in range(3)]
         alpha_names = [f"alpha_arg{k}_{s}" for k in range(3)]
         w.line(f"vec3 color_result_{s} = {_operation(stage.color_op, s, *color_names, False)};")
@@ -666,6 +669,8 @@ def pixel_cascade(w: GlslWriter, key: ShaderKey, diffuse: str, specular: str) ->
             # D3D9: DOTPRODUCT3 as the colour operation replicates its result to alpha too, whatever
             # the alpha operation (D3DTEXTUREOP page)
             w.line(f"float alpha_result_{s} = color_result_{s}.r;")
+        elif alpha_dot:
+            w.line(f"float alpha_result_{s} = {_operation(stage.alpha_op, s, *alpha_names, False)}.r;")
         else:
             w.line(f"float alpha_result_{s} = {_operation(stage.alpha_op, s, *alpha_names, True)};")
         target = "temp" if stage.result_temp else "current"
