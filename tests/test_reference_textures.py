@@ -37,7 +37,7 @@ from d3d9emu import (
     D3DTSS_COLORARG2,
     D3DTSS_COLOROP,
 )
-from d3d9emu.backends.reference.cascade import StageInputs, _operate, run_cascade, stage_samples
+from d3d9emu.backends.reference.cascade import StageInputs, operate, run_cascade, stage_samples
 from d3d9emu.backends.reference.primitives import ATTRIBUTES, CLIP_COLUMNS, TEXCOORDS, vertex_rows
 from d3d9emu.backends.reference.raster import Scissor
 from d3d9emu.backends.reference.rasterise import rasterise
@@ -465,7 +465,7 @@ TFACTOR = np.array([0.0, 0.0, 0.0, 0.9])
 )
 def test_every_texture_op_by_hand(op: int, expected: list[list[float]]) -> None:
     """The D3DTEXTUREOP page's equations, unsaturated (the cascade saturates each stage's result)."""
-    got = _operate(op, (A0, A1, A2), DIFFUSE, TEXTURE, CURRENT, TFACTOR, TEXTURE)
+    got = operate(op, (A0, A1, A2), DIFFUSE, TEXTURE, CURRENT, TFACTOR, TEXTURE)
     assert np.abs(got - np.asarray(expected)).max() < 1e-12
 
 
@@ -631,3 +631,13 @@ def test_mip_level_from_the_texel_to_pixel_ratio_through_the_device(backend: str
     assert (image[17:31, 17:31] == [0, 255, 0]).all()
     texture.Release()
     device.Release()
+
+
+def test_d3d9_sampler_coordinates_are_float32() -> None:
+    """D3D9 (oracle scene texture_transform, dump tc2_count0): u = 0.4999999944 (halfway between the
+    float32 values 0.05f and 0.95f) is 0.5f to the sampler: texel 2 of 4, not texel 1."""
+    row = np.zeros((1, 4, 4), np.uint8)
+    row[0, :, 0] = [0, 85, 170, 255]
+    coords = np.array([[0.49999999441206455, 0.5, 0.0, 1.0]])
+    out = sample(StandIn([[row]]), SamplerState(), TextureKind.TEX2D, coords, None, Levels())
+    assert round(out[0, 0] * 255) == 170

@@ -134,7 +134,7 @@ def stage_samples(
     return samples
 
 
-def _operate(
+def operate(
     op: int,
     args: tuple[np.ndarray | None, np.ndarray | None, np.ndarray | None],
     diffuse: np.ndarray,
@@ -224,7 +224,7 @@ def _result(
 ) -> np.ndarray:
     values = (argument(args[0], registers), argument(args[1], registers), argument(args[2], registers))
     # D3D9: every stage's result is clamped to [0, 1] before the next stage reads it.
-    return saturate(_operate(op, values, *context))
+    return saturate(operate(op, values, *context))
 
 
 def run_cascade(

@@ -296,6 +296,11 @@ def sample(
     u and v (the LOD is the unperturbed coordinates').
     """
     count = coords.shape[0]
+    # D3D9 hardware hands the sampler float32 coordinates: a coordinate within float32 round-off of a
+    # texel boundary falls where its float32 value does (oracle scene texture_transform: u = 0.4999999944
+    # from float32 vertex data reads texel 2 of 4, as 0.5f does).
+    with np.errstate(over="ignore"):
+        coords = coords.astype(np.float32).astype(np.float64)
     if kind is TextureKind.TEX2D:
         u, v = coords[:, 0], coords[:, 1]
         if offset is not None:
