@@ -622,3 +622,26 @@ def test_bump_env_map_moves_the_next_stage_coordinates(backend: str, luminance: 
             want = np.array(_grid_color((x + 1) % 4, (y + 2) % 4)) / 255.0 * scale
             expect(image[y, x], want)
     device.Release()
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_setlod_sets_the_most_detailed_level_with_and_without_mip_filtering(backend: str) -> None:
+    device = make_device(16, 16, backend=backend)
+    device.SetRenderState(D3DRS_LIGHTING, 0)
+    levels = [solid(color, 16 >> i, 16 >> i) for i, color in enumerate(LEVEL_COLORS)]
+    texture = make_texture(device, levels)
+    texture.SetLOD(1)
+    device.SetTexture(0, texture)
+    for state in (D3DSAMP_MAGFILTER, D3DSAMP_MINFILTER):
+        device.SetSamplerState(0, state, D3DTEXF_POINT)
+    stage(device, 0, D3DTOP_SELECTARG1, (D3DTA_CURRENT, D3DTA_TEXTURE, D3DTA_CURRENT))
+    # MIPFILTER NONE samples the LOD-th level, whatever MAXMIPLEVEL says
+    device.SetSamplerState(0, D3DSAMP_MAXMIPLEVEL, 3)
+    assert draw_quad(device, size=16)[7, 7].tolist() == list(LEVEL_COLORS[1][:3])
+    # with mip filtering the most detailed level is the larger of LOD and MAXMIPLEVEL
+    device.SetSamplerState(0, D3DSAMP_MIPFILTER, D3DTEXF_POINT)
+    assert draw_quad(device, size=16)[7, 7].tolist() == list(LEVEL_COLORS[3][:3])
+    device.SetSamplerState(0, D3DSAMP_MAXMIPLEVEL, 0)
+    assert draw_quad(device, size=16)[7, 7].tolist() == list(LEVEL_COLORS[1][:3])
+    assert draw_quad(device, size=4)[1, 1].tolist() == list(LEVEL_COLORS[2][:3])  # LOD 2 by minification
+    device.Release()
