@@ -23,7 +23,7 @@ from .state import DeviceState
 from .structs import D3DLIGHT9
 
 if TYPE_CHECKING:
-    from .lab.explain import Explainer, PixelExplanation
+    from .lab.explain import Explainer, PixelExplanation, StageExplanation
 
 Rect = tuple[int, int, int, int]
 
@@ -128,6 +128,13 @@ class EmuExtras:
         if self._explainer is None:
             raise ValueError("explain_pixel: nothing was recorded; set device.emu.record_explanations = True")
         return self._explainer.explain(x, y)
+
+    def stage_outputs(self, x: int, y: int) -> tuple[StageExplanation, ...]:
+        """The texture cascade at pixel (x, y), for the primitive last drawn there: per active stage its
+        D3D9 stage number, colour and alpha ops, each argument with its modifiers and value, the texture
+        coordinates, the texels read and the filtered sample, and the result written to CURRENT or TEMP
+        (``explain_pixel(x, y).stages``; needs ``record_explanations``). Empty where no stage is active."""
+        return self.explain_pixel(x, y).stages
 
     # --- what renders ---------------------------------------------------------------------------
     @property

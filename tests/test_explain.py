@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 import pytest
@@ -12,23 +13,31 @@ from d3d9emu import (
     D3DCLEAR_TARGET,
     D3DCLEAR_ZBUFFER,
     D3DCMP_ALWAYS,
+    D3DCMP_GREATEREQUAL,
     D3DCOLORVALUE,
     D3DCULL_NONE,
     D3DFILL_POINT,
     D3DFILL_WIREFRAME,
+    D3DFMT_A8R8G8B8,
     D3DFOG_LINEAR,
     D3DFVF_DIFFUSE,
+    D3DFVF_TEX1,
     D3DFVF_XYZ,
+    D3DFVF_XYZRHW,
     D3DLIGHT9,
     D3DLIGHT_DIRECTIONAL,
     D3DLIGHT_POINT,
     D3DLIGHT_SPOT,
     D3DMATERIAL9,
+    D3DPOOL_MANAGED,
     D3DPT_LINELIST,
     D3DPT_LINESTRIP,
     D3DPT_POINTLIST,
     D3DPT_TRIANGLESTRIP,
     D3DRECT,
+    D3DRS_ALPHAFUNC,
+    D3DRS_ALPHAREF,
+    D3DRS_ALPHATESTENABLE,
     D3DRS_AMBIENT,
     D3DRS_CULLMODE,
     D3DRS_FILLMODE,
@@ -40,10 +49,26 @@ from d3d9emu import (
     D3DRS_LIGHTING,
     D3DRS_SHADEMODE,
     D3DRS_SPECULARENABLE,
+    D3DRS_TEXTUREFACTOR,
     D3DRS_ZFUNC,
+    D3DSAMP_MAGFILTER,
+    D3DSAMP_MINFILTER,
+    D3DSAMP_MIPFILTER,
     D3DSHADE_FLAT,
+    D3DTA_CURRENT,
+    D3DTA_DIFFUSE,
+    D3DTA_TEXTURE,
+    D3DTA_TFACTOR,
+    D3DTEXF_LINEAR,
+    D3DTEXF_POINT,
+    D3DTOP_ADD,
+    D3DTOP_MODULATE,
+    D3DTOP_SELECTARG1,
     D3DTS_PROJECTION,
     D3DTS_VIEW,
+    D3DTSS_COLORARG1,
+    D3DTSS_COLORARG2,
+    D3DTSS_COLOROP,
     D3DXVECTOR3,
     F2DW,
     D3DXCreateSphere,
@@ -55,7 +80,7 @@ from d3d9emu import (
 from d3d9emu.backends.reference.vertex import LightingBreakdown, light_vertices
 from d3d9emu.ffp.constants import FFConstants, LightConstants
 from d3d9emu.ffp.key import LIGHT_GROUPS, ShaderKey
-from d3d9emu.lab.explain import PixelExplanation, VertexLighting
+from d3d9emu.lab.explain import AlphaTest, PixelExplanation, StageArgument, VertexLighting
 
 BACKENDS = ["gl", "reference"]
 QUAD_VERTEX = np.dtype([("position", "<f4", (3,)), ("diffuse", "<u4")])
@@ -458,3 +483,193 @@ def test_points_and_lines_are_explained(backend: str, primitive_type: int) -> No
         assert sum(e.weights) == pytest.approx(1.0, abs=1e-12)
         assert e.color == _read_back(device, x, y)
         assert e.computed8 == e.reference_color
+
+
+# --- the texture cascade ----------------------------------------------------------------------------
+TEXTURED_VERTEX = np.dtype([("position", "<f4", (4,)), ("diffuse", "<u4"), ("uv", "<f4", (2,))])
+DIFFUSE = 0xFFCC6633  # (0.8, 0.4, 0.2, 1.0)
+TFACTOR = 0xFF2040C0  # (32, 64, 192) / 255
+
+
+def _texel(i: int, j: int) -> int:
+    """The A8R8G8B8 texel (i, j) of the 4x4 test texture: r 40 + 40 i, g 50 + 50 j, b 200, a 128 + 20 i."""
+    return ((128 + 20 * i) << 24) | ((40 + 40 * i) << 16) | ((50 + 50 * j) << 8) | 200
+
+
+def _texture(device: IDirect3DDevice9, size: int = 4, levels: int = 1) -> Any:
+    texture = device.CreateTexture(size, size, levels, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, None)
+    for level in range(levels):
+        n = max(size >> level, 1)
+        texels = np.array([[_texel(i, j) + 16 * level for i in range(n)] for j in range(n)], dtype="<u4")
+        locked = texture.LockRect(level, None, 0)
+        locked.pBits[:n, : 4 * n] = texels.view(np.uint8).reshape(n, 4 * n)
+        texture.UnlockRect(level)
+    return texture
+
+
+def _two_stage_cascade(backend: str, filter_: int = D3DTEXF_POINT, uv1: float = 1.0) -> IDirect3DDevice9:
+    """A 32x32 XYZRHW quad with the 4x4 texture over it (8 pixels a texel): stage 0 MODULATE of the
+    texture and the diffuse colour, stage 1 ADD of TFACTOR."""
+    device = make_device(32, 32, backend=backend)
+    device.emu.record_explanations = True
+    device.SetRenderState(D3DRS_LIGHTING, 0)
+    device.SetRenderState(D3DRS_TEXTUREFACTOR, TFACTOR)
+    device.SetTexture(0, _texture(device, levels=1 if uv1 == 1.0 else 3))
+    device.SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_MODULATE)
+    device.SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TEXTURE)
+    device.SetTextureStageState(0, D3DTSS_COLORARG2, D3DTA_DIFFUSE)
+    device.SetTextureStageState(1, D3DTSS_COLOROP, D3DTOP_ADD)
+    device.SetTextureStageState(1, D3DTSS_COLORARG1, D3DTA_CURRENT)
+    device.SetTextureStageState(1, D3DTSS_COLORARG2, D3DTA_TFACTOR)
+    for state in (D3DSAMP_MAGFILTER, D3DSAMP_MINFILTER, D3DSAMP_MIPFILTER):
+        device.SetSamplerState(0, state, filter_)
+    quad = np.zeros(4, TEXTURED_VERTEX)
+    lo, hi = -0.5, 31.5
+    quad["position"] = [(lo, lo, 0.5, 1), (hi, lo, 0.5, 1), (lo, hi, 0.5, 1), (hi, hi, 0.5, 1)]
+    quad["diffuse"] = DIFFUSE
+    quad["uv"] = [(0, 0), (uv1, 0), (0, uv1), (uv1, uv1)]
+    device.SetFVF(D3DFVF_XYZRHW | D3DFVF_DIFFUSE | D3DFVF_TEX1)
+    device.Clear(0, None, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0xFF000000, 1.0, 0)
+    device.BeginScene()
+    device.DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad, TEXTURED_VERTEX.itemsize)
+    device.EndScene()
+    return device
+
+
+def _by_source(arguments: tuple[StageArgument, ...]) -> dict[str, tuple[float, ...]]:
+    return {a.source: a.value for a in arguments}
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_two_stage_cascade_is_explained_stage_by_stage(backend: str) -> None:
+    device = _two_stage_cascade(backend)
+    # Pixel (12, 20) samples at u = 12.5 / 32, v = 20.5 / 32: texel (1, 2) of the 4x4 texture (POINT).
+    stages = device.emu.stage_outputs(12, 20)
+    assert stages == device.emu.explain_pixel(12, 20).stages
+    assert [s.stage for s in stages] == [0, 1]
+    first, second = stages
+    texel = np.array([80, 150, 200, 148]) / 255.0
+    diffuse = np.array([0.8, 0.4, 0.2, 1.0])
+    tfactor = np.array([32, 64, 192, 255]) / 255.0
+    # Stage 0: MODULATE(TEXTURE, DIFFUSE) on rgb, SELECTARG1(TEXTURE) on alpha (D3D9's defaults).
+    ops = (first.color_op, first.alpha_op, first.target)
+    assert ops == ("D3DTOP_MODULATE", "D3DTOP_SELECTARG1", "D3DTA_CURRENT")
+    assert first.texture == "TEX2D"
+    np.testing.assert_allclose(first.texcoords, (12.5 / 32, 20.5 / 32, 0.0, 1.0), atol=1e-6)
+    assert [(t.level, t.x, t.y, t.weight) for t in first.texels] == [(0, 1, 2, 1.0)]
+    np.testing.assert_allclose(first.texels[0].value, texel, atol=1e-12)
+    np.testing.assert_allclose(first.sample, texel, atol=1e-12)
+    color_args = _by_source(first.color_args)
+    assert set(color_args) == {"D3DTA_TEXTURE", "D3DTA_DIFFUSE"}
+    np.testing.assert_allclose(color_args["D3DTA_TEXTURE"], texel, atol=1e-12)
+    np.testing.assert_allclose(color_args["D3DTA_DIFFUSE"], diffuse, atol=1e-12)
+    assert [(a.slot, a.source) for a in first.alpha_args] == [("D3DTSS_ALPHAARG1", "D3DTA_TEXTURE")]
+    after_first = np.append(texel[:3] * diffuse[:3], texel[3])
+    np.testing.assert_allclose(first.result, after_first, atol=1e-12)
+    np.testing.assert_allclose(first.current, after_first, atol=1e-12)
+    # Stage 1: ADD(CURRENT, TFACTOR); its ALPHAOP DISABLE passes the alpha on.
+    assert (second.color_op, second.texture, second.texels, second.sample) == ("D3DTOP_ADD", None, (), None)
+    color_args = _by_source(second.color_args)
+    assert set(color_args) == {"D3DTA_CURRENT", "D3DTA_TFACTOR"}
+    np.testing.assert_allclose(color_args["D3DTA_CURRENT"], after_first, atol=1e-12)
+    np.testing.assert_allclose(color_args["D3DTA_TFACTOR"], tfactor, atol=1e-12)
+    after_second = np.append(after_first[:3] + tfactor[:3], after_first[3])
+    assert after_second.max() < 1.0  # nothing saturates: the sum is what the stage gives
+    np.testing.assert_allclose(second.result, after_second, atol=1e-12)
+    np.testing.assert_allclose(second.temp, (0.0, 0.0, 0.0, 0.0), atol=0.0)
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_explained_cascade_colour_is_the_rendered_pixel(backend: str) -> None:
+    device = _two_stage_cascade(backend)
+    e = device.emu.explain_pixel(12, 20)
+    assert e.after_stages == e.stages[-1].current
+    np.testing.assert_allclose(e.computed, e.after_stages, atol=1e-12)  # no specular, fog or blending
+    # (80 * 0.8 + 32, 150 * 0.4 + 64, 200 * 0.2 + 192) = (96, 124, 232) exactly, as 8 bits store it
+    assert e.computed8[:3] == (96, 124, 232)
+    assert e.color == _read_back(device, 12, 20)
+    # GL within 1/255 (float32 products of 8-bit values); the reference exactly
+    assert np.abs(np.array(e.color[:3]) - np.array(e.computed8[:3])).max() <= (1 if backend == "gl" else 0)
+    assert e.computed8 == e.reference_color
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_every_textured_pixel_matches_the_read_back(backend: str) -> None:
+    """Bilinear, wrapped and trilinear: the explanation reproduces each pixel (GL within the tolerance
+    below), and the texels read, weighted, give the filtered sample."""
+    # uv 0..12 over 32 pixels on a 4x4 texture: lod log2(1.5), levels 0 and 1 blended 0.415 : 0.585
+    for filter_, uv1 in ((D3DTEXF_LINEAR, 1.0), (D3DTEXF_POINT, 3.0), (D3DTEXF_LINEAR, 12.0)):
+        device = _two_stage_cascade(backend, filter_, uv1)
+        image = device.GetBackBuffer(0, 0, 0).to_array()
+        for y in range(1, 32, 5):
+            for x in range(1, 32, 5):
+                e = device.emu.explain_pixel(x, y)
+                assert e.color == tuple(int(v) for v in image[y, x])
+                assert np.abs(np.array(e.difference[:3])).max() <= (2.5 if backend == "gl" else 0.5)
+                first = e.stages[0]
+                assert first.sample is not None
+                weights = np.array([t.weight for t in first.texels])
+                assert weights.sum() == pytest.approx(1.0, abs=1e-12)
+                filtered = weights @ np.array([t.value for t in first.texels])
+                np.testing.assert_allclose(filtered, first.sample, atol=1e-12)
+                if uv1 == 12.0:
+                    assert first.lod == pytest.approx(np.log2(1.5), abs=1e-9)
+                    assert {t.level for t in first.texels} == {0, 1}
+
+
+def test_minified_stage_reads_the_level_its_lod_selects() -> None:
+    # uv 0..3 over 32 pixels on a 4x4 texture: 12 texels across 32 pixels, rho = 0.375, magnified
+    # (lod < 0) on level 0; uv 0..16 instead: 64 texels across 32 pixels, lod 1: level 1 (POINT mip).
+    device = _two_stage_cascade("reference", D3DTEXF_POINT, 3.0)
+    first = device.emu.stage_outputs(9, 9)[0]
+    assert first.lod == pytest.approx(np.log2(12 / 32), abs=1e-9)
+    assert {t.level for t in first.texels} == {0}
+    device = _two_stage_cascade("reference", D3DTEXF_POINT, 16.0)
+    first = device.emu.stage_outputs(9, 9)[0]
+    assert first.lod == pytest.approx(1.0, abs=1e-9)
+    assert {t.level for t in first.texels} == {1}
+
+
+def test_a_later_lock_does_not_change_the_explanation() -> None:
+    device = _two_stage_cascade("reference")
+    before = device.emu.explain_pixel(12, 20)
+    texture = device.GetTexture(0)
+    locked = texture.LockRect(0, None, 0)
+    locked.pBits[...] = 0
+    texture.UnlockRect(0)
+    after = device.emu.explain_pixel(12, 20)
+    assert after.stages == before.stages and after.computed == before.computed
+
+
+def test_the_printout_shows_the_stages() -> None:
+    device = _two_stage_cascade("reference")
+    text = str(device.emu.explain_pixel(12, 20))
+    for part in (
+        "texture stages",
+        "stage 0: colour D3DTOP_MODULATE, alpha D3DTOP_SELECTARG1 -> D3DTA_CURRENT",
+        "texel (1, 2) level 0, weight 1.0000",
+        "COLORARG1 D3DTA_",
+        "stage 1: colour D3DTOP_ADD",
+        "D3DTA_TFACTOR",
+        "after the stages (CURRENT)",
+    ):
+        assert part in text, part
+    assert "texture stages" not in str(_quads("reference", None).emu.explain_pixel(12, 16))
+
+
+def test_specular_and_alpha_test_after_the_stages() -> None:
+    def setup(device: IDirect3DDevice9) -> None:
+        device.SetRenderState(D3DRS_ALPHATESTENABLE, 1)
+        device.SetRenderState(D3DRS_ALPHAFUNC, D3DCMP_GREATEREQUAL)
+        device.SetRenderState(D3DRS_ALPHAREF, 0x10)
+        device.SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1)
+        device.SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TFACTOR)
+        device.SetRenderState(D3DRS_TEXTUREFACTOR, 0x80402010)
+
+    device = _lit_sphere("reference", setup)
+    e = _inner_pixel(device)
+    assert [s.color_op for s in e.stages] == ["D3DTOP_SELECTARG1"]
+    assert e.specular_added == e.color1[:3]
+    np.testing.assert_allclose(e.before_fog[:3], np.array(e.after_stages[:3]) + e.color1[:3], atol=1e-12)
+    assert e.alpha_test == AlphaTest("D3DCMP_GREATEREQUAL", 255, 0x10, True)  # the material's alpha 1
+    assert "alpha test: alpha 255 D3DCMP_GREATEREQUAL ALPHAREF 16: passes" in str(e)

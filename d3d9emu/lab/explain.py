@@ -28,6 +28,7 @@ from __future__ import annotations
 import bisect
 import copy
 import dataclasses
+import math
 from dataclasses import dataclass, is_dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -55,8 +56,23 @@ from ..backends.reference import (
     unfogged_color,
     viewport_depth,
 )
+from ..backends.reference.cascade import StageInputs, StageOutput, argument, run_cascade
+from ..backends.reference.pixel import alpha_passes, quad_columns
+from ..backends.reference.primitives import TEXCOORDS, texture_columns
+from ..backends.reference.texcoord import divided
+from ..backends.reference.texture import (
+    Levels,
+    address,
+    base_level,
+    cube_faces,
+    face_coordinates,
+    lod,
+    texel_floats,
+)
+from ..color import d3dcolor_to_floats
 from ..constants import (
     D3DBACKBUFFER_TYPE_MONO,
+    D3DCMPFUNC,
     D3DFMT_X8R8G8B8,
     D3DLIGHTTYPE,
     D3DPRIMITIVETYPE,
@@ -66,9 +82,30 @@ from ..constants import (
     D3DPT_TRIANGLEFAN,
     D3DPT_TRIANGLELIST,
     D3DPT_TRIANGLESTRIP,
+    D3DTA,
+    D3DTA_ALPHAREPLICATE,
+    D3DTA_COMPLEMENT,
+    D3DTA_CONSTANT,
+    D3DTA_CURRENT,
+    D3DTA_DIFFUSE,
+    D3DTA_SELECTMASK,
+    D3DTA_SPECULAR,
+    D3DTA_TEMP,
+    D3DTA_TEXTURE,
+    D3DTA_TFACTOR,
+    D3DTADDRESS_CLAMP,
+    D3DTEXF_LINEAR,
+    D3DTEXF_NONE,
+    D3DTEXF_POINT,
+    D3DTEXTUREOP,
+    D3DTOP_BUMPENVMAP,
+    D3DTOP_BUMPENVMAPLUMINANCE,
+    D3DTOP_DOTPRODUCT3,
 )
-from ..ffp.drawcall import DrawCall
-from ..ffp.key import LIGHT_GROUPS
+from ..ffp.constants import FFConstants
+from ..ffp.drawcall import DrawCall, SamplerState, TextureSource
+from ..ffp.key import LIGHT_GROUPS, ShaderKey
+from ..ffp.stages import NO_ARG, StageKey, TextureKind
 
 if TYPE_CHECKING:
     from ..device import IDirect3DDevice9
@@ -138,6 +175,59 @@ class VertexLighting:
 
 
 @dataclass(frozen=True)
+class StageArgument:
+    """One argument a texture stage's op reads: its D3DTSS_ slot, its D3DTA_ source and its value."""
+
+    slot: str  # "D3DTSS_COLORARG1", "D3DTSS_ALPHAARG0", ...
+    source: str  # "D3DTA_TEXTURE", "D3DTA_CURRENT | D3DTA_COMPLEMENT", ...
+    value: RGBA  # with the modifiers applied, before the op
+
+
+@dataclass(frozen=True)
+class TexelRead:
+    """One texel a stage's sample read, with its filter weight."""
+
+    level: int  # the mip level
+    face: int  # D3DCUBEMAP_FACES for a cube map, 0 for a 2D texture
+    x: int  # the texel column after the address mode
+    y: int  # the texel row
+    border: bool  # outside the level under D3DTADDRESS_BORDER: the value is BORDERCOLOR
+    weight: float  # its share in the filtered value (bilinear and mip weights multiplied)
+    value: RGBA  # as it reads: unorm / 255 (signed / 127), sRGB decoded under SRGBTEXTURE
+
+
+@dataclass(frozen=True)
+class StageExplanation:
+    """One stage of the texture cascade at the pixel (``key.stages``, canonical: see d3d9emu.ffp.stages)."""
+
+    stage: int  # the D3D9 stage number
+    color_op: str  # D3DTOP_ name
+    color_args: tuple[StageArgument, ...]  # the arguments the colour op reads (ARG0 first where read)
+    alpha_op: str
+    alpha_args: tuple[StageArgument, ...]
+    texture: str | None  # "TEX2D", "CUBE" or "VOLUME"; None where the stage samples nothing
+    texcoords: RGBA | None  # (s, t, r, q) interpolated at the pixel (after the texture matrix)
+    coordinates: RGBA | None  # as sampled: after PROJECTED's divide and a BUMPENVMAP offset
+    lod: float | None  # lambda (log2 of the texel:pixel ratio plus MIPMAPLODBIAS); -inf magnified
+    texels: tuple[TexelRead, ...]  # the texels the filter read (2D and cube maps)
+    sample: RGBA | None  # the filtered value (times BUMPENVMAPLUMINANCE's scale where it applies)
+    result: RGBA  # colour op on rgb and alpha op on alpha, each saturated
+    target: str  # "D3DTA_CURRENT" or "D3DTA_TEMP" (D3DTSS_RESULTARG)
+    current: RGBA  # the registers after the stage
+    temp: RGBA
+
+
+@dataclass(frozen=True)
+class AlphaTest:
+    """The alpha test of the fragment: its 8-bit alpha against D3DRS_ALPHAREF under D3DRS_ALPHAFUNC."""
+
+    func: str  # D3DCMP_ name
+    alpha: int
+    ref: int
+    passes: bool
+
+
+@dataclass(frozen=True)
 class PixelExplanation:
     """Why pixel (x, y) has its colour: the primitive last drawn there and every step to the 8 bits."""
 
@@ -168,6 +258,10 @@ class PixelExplanation:
     color: tuple[int, int, int, int]  # RGBA read back from the device's render target
     difference: RGBA  # color - computed * 255, per channel
     notes: tuple[str, ...]
+    stages: tuple[StageExplanation, ...] = ()  # the texture cascade, empty when no stage is active
+    after_stages: RGBA | None = None  # CURRENT after the last stage (None without stages)
+    specular_added: RGB | None = None  # colour1 rgb added after the stages (SPECULARENABLE), else None
+    alpha_test: AlphaTest | None = None  # None when D3DRS_ALPHATESTENABLE is FALSE
 
     def __str__(self) -> str:
         return "\n".join(_table(self))
@@ -218,6 +312,35 @@ def _lighting_rows(lighting: VertexLighting, title: str) -> list[str]:
     return lines
 
 
+def _stage_rows(e: PixelExplanation) -> list[str]:
+    """The texture stages as rows of the table (none without an active stage)."""
+    if not e.stages:
+        return []
+    lines = ["  texture stages (CURRENT starts as colour0, TEMP as 0; the cascade as its key holds it)"]
+    for s in e.stages:
+        lines.append(f"    stage {s.stage}: colour {s.color_op}, alpha {s.alpha_op} -> {s.target}")
+        if s.texture is not None:
+            lines.append(
+                f"      {'texture ' + s.texture + ': coordinates (s t r q)':<44}{_format(s.texcoords)}"
+            )
+            lines.append(f"      {'  as sampled, lod ' + _scalar(s.lod):<44}{_format(s.coordinates)}")
+            for t in s.texels:
+                where = f"level {t.level}" + (f" face {t.face}" if s.texture == "CUBE" else "")
+                texel = "border" if t.border else f"({t.x}, {t.y})"
+                lines.append(
+                    f"      {f'  texel {texel} {where}, weight {t.weight:.4f}':<44}{_format(t.value)}"
+                )
+            lines.append(f"      {'  sample (filtered)':<44}{_format(s.sample)}")
+        for a in s.color_args + s.alpha_args:
+            lines.append(f"      {a.slot.removeprefix('D3DTSS_') + ' ' + a.source:<44}{_format(a.value)}")
+        lines.append(f"      {'result -> ' + s.target:<44}{_format(s.result)}")
+    assert e.after_stages is not None
+    lines.append(f"  {'after the stages (CURRENT)':<46}{_format(e.after_stages)}")
+    if e.specular_added is not None:
+        lines.append(f"  {'+ colour1 rgb (SPECULARENABLE)':<46}{_format(e.specular_added)}")
+    return lines
+
+
 def _table(e: PixelExplanation) -> list[str]:
     kind = PRIMITIVE_NAMES.get(e.primitive_type, "primitive")
     lines = [
@@ -240,6 +363,7 @@ def _table(e: PixelExplanation) -> list[str]:
         f"{'At the pixel':<48}{'r':>8}{'g':>8}{'b':>8}{'a':>8}",
         f"  {'colour0 (' + how + ')':<46}{_format(e.color0)}",
         f"  {'colour1 (' + how + ')':<46}{_format(e.color1)}",
+        *_stage_rows(e),
         f"  {'before fog':<46}{_format(e.before_fog)}",
         f"  fog factor {fog}, fog colour {_format(e.fog_color, 7, 3)}",
         f"  {'computed (float64)':<46}{_format(e.computed)}",
@@ -248,6 +372,10 @@ def _table(e: PixelExplanation) -> list[str]:
         f"  {'color: read back (8-bit)':<46}{''.join(f'{v:8d}' for v in e.color)}",
         f"  {'difference (read back - computed x 255)':<46}{difference}",
     ]
+    if e.alpha_test is not None:
+        t = e.alpha_test
+        verdict = "passes" if t.passes else "fails"
+        lines.append(f"  alpha test: alpha {t.alpha} {t.func} ALPHAREF {t.ref}: {verdict}")
     lines += [f"  note: {note}" for note in e.notes]
     return lines
 
@@ -266,6 +394,48 @@ class _Fragment:
     weights: np.ndarray  # (k,) perspective-correct weights of the primitive's own vertices
     z: float  # z / w
     w: float
+    quad: np.ndarray | None  # (3, 4 S) texture columns at the quad's top-left, right and lower pixel
+
+
+@dataclass(frozen=True)
+class TextureCopy:
+    """A TextureSource holding the texels a texture had when a draw was recorded, so that a later
+    LockRect of the texture does not change what the replay samples."""
+
+    kind: int
+    width: int
+    height: int
+    level_count: int
+    face_count: int
+    version: int
+    lod: int
+    signed: bool
+    texels: dict[tuple[int, int], np.ndarray]  # (face, level) -> (h, w, 4) as ``rgba`` gave them
+
+    @staticmethod
+    def of(texture: TextureSource) -> TextureCopy:
+        texels = {
+            (face, level): np.array(texture.rgba(face, level))
+            for face in range(texture.face_count)
+            for level in range(texture.level_count)
+        }
+        return TextureCopy(
+            texture.kind,
+            texture.width,
+            texture.height,
+            texture.level_count,
+            texture.face_count,
+            texture.version,
+            texture.lod,
+            bool(getattr(texture, "signed", False)),
+            texels,
+        )
+
+    def level_version(self, face: int, level: int) -> int:
+        return self.version
+
+    def rgba(self, face: int, level: int) -> np.ndarray:
+        return self.texels[(face, level)]
 
 
 class Explainer:
@@ -289,6 +459,8 @@ class Explainer:
         self._first_ids: list[int] = []
         self._pending: list[_Recorded | tuple[list[tuple[int, int, int, int]], int | None, float | None]] = []
         self._sequence = 0
+        # id -> (the texture, its copy): the texture is kept so that its id is not reused meanwhile
+        self._texture_copies: dict[int, tuple[TextureSource, TextureCopy]] = {}
 
     @property
     def owner(self) -> ReferenceTarget:
@@ -316,18 +488,35 @@ class Explainer:
             lights = tuple(i for _, kind in LIGHT_GROUPS for i, light in active if light.Type == kind)
         # The fields with defaults name the buffers drawn from, for the GL backend's upload caches: the
         # copy keeps none of them alive.
-        hints = {f.name: f.default for f in dataclasses.fields(call) if f.default is not dataclasses.MISSING}
+        hints = {
+            f.name: f.default
+            for f in dataclasses.fields(call)
+            if f.default is not dataclasses.MISSING and f.name not in ("textures", "samplers")
+        }
         kept = dataclasses.replace(
             call,
             constants=_copied(call.constants),
             vertices=np.array(call.vertices[: call.vertex_count * call.stride], dtype=np.uint8),
             indices=None if call.indices is None else np.array(call.indices),
+            textures=tuple(None if t is None else self._texture_copy(t) for t in call.textures),
             **hints,
         )
         self._pending.append(_Recorded(self._sequence, kept, -1, lights))
         self._sequence += 1
         if len(self._pending) > PRUNE_AT:
             self._replay()
+
+    def _texture_copy(self, texture: TextureSource) -> TextureSource:
+        """The texels of ``texture`` as they are now (one copy per version of each texture)."""
+        if texture.kind not in (TextureKind.TEX2D, TextureKind.CUBE):
+            return texture  # the reference samples no other kind: nothing of it to keep
+        found = self._texture_copies.get(id(texture))
+        if found is not None and found[0] is texture and found[1].version == texture.version:
+            if found[1].lod == texture.lod:
+                return found[1]
+        copied = TextureCopy.of(texture)
+        self._texture_copies[id(texture)] = (texture, copied)
+        return copied
 
     def on_clear(self, rects: list[tuple[int, int, int, int]], color: int | None, z: float | None) -> None:
         """Clears the owner target like the device's; a colour clear leaves its pixels without owner."""
@@ -397,7 +586,12 @@ class Explainer:
         depth = viewport_depth(raster, np.array([fragment.z]))
         w = np.array([fragment.w])
         row = fragment.attributes[None]
-        color = np.clip(shade(key, constants, row, depth, w)[0], 0.0, 1.0)
+        inputs = None
+        if key.stages:
+            quad = None if fragment.quad is None else fragment.quad[None]
+            inputs = StageInputs(call.textures, call.samplers, quad, Levels())
+        shaded = shade(key, constants, row, depth, w, inputs)[0]
+        color = np.clip(shaded, 0.0, 1.0)
         fog = fog_factor(key, constants, row, depth, w)
         pixel_lighting = None
         if key.per_pixel:
@@ -405,6 +599,11 @@ class Explainer:
             color0, color1 = np.array(pixel_lighting.color0), np.array(pixel_lighting.color1)
         else:
             color0, color1 = row[0, COLOR0], row[0, COLOR1]
+        stages: tuple[StageExplanation, ...] = ()
+        after_stages = None
+        if key.stages:
+            stages, after = _stages(call, row, fragment.quad, color0, color1)
+            after_stages = _rgba(after)
 
         read, target_format = self._read_back(x, y)
         reference = self._target.color[y, x]
@@ -427,7 +626,7 @@ class Explainer:
             pixel_lighting=pixel_lighting,
             color0=_rgba(color0),
             color1=_rgba(color1),
-            before_fog=_rgba(unfogged_color(key, constants, row)[0]),
+            before_fog=_rgba(unfogged_color(key, constants, row, inputs)[0]),
             fog=None if fog is None else float(fog[0]),
             fog_source=key.fog_source.name.lower(),
             fog_color=_rgb(constants.fog_color),
@@ -437,6 +636,10 @@ class Explainer:
             color=read,
             difference=_rgba(np.array(read, dtype=np.float64) - color * 255.0),
             notes=_notes(call, target_format),
+            stages=stages,
+            after_stages=after_stages,
+            specular_added=_rgb(color1) if key.specular else None,
+            alpha_test=_alpha_test(constants, shaded) if key.alpha_test else None,
         )
 
     def _read_back(self, x: int, y: int) -> tuple[tuple[int, int, int, int], int]:
@@ -555,7 +758,9 @@ def _fragment(call: DrawCall, vertices: np.ndarray, x: int, y: int) -> _Fragment
     """The fragment the primitive of (k, C) ``vertices`` gives pixel (x, y): the reference rasteriser's
     last one there, as the last one drawn is the one written."""
     found = None
-    for batch in rasterise(vertices[None], call.raster, Scissor(x, y, x + 1, y + 1), with_weights=True):
+    scissor = Scissor(x, y, x + 1, y + 1)
+    quad = quad_columns(call.key)
+    for batch in rasterise(vertices[None], call.raster, scissor, with_weights=True, quad_columns=quad):
         if batch.x.size:
             found = batch
     if found is None or found.weights is None:
@@ -563,4 +768,245 @@ def _fragment(call: DrawCall, vertices: np.ndarray, x: int, y: int) -> _Fragment
             f"explain_pixel: the recorded primitive owning pixel ({x}, {y}) gives it no fragment when "
             "evaluated again; the explanation and the reference rasteriser disagree"
         )
-    return _Fragment(found.attributes[-1], found.weights[-1], float(found.z[-1]), float(found.w[-1]))
+    quad_values = None if found.quad is None else found.quad[-1]
+    return _Fragment(
+        found.attributes[-1], found.weights[-1], float(found.z[-1]), float(found.w[-1]), quad_values
+    )
+
+
+# --- the texture cascade --------------------------------------------------------------------------
+OP_NAMES = {op.value: op.name for op in D3DTEXTUREOP}
+SOURCE_NAMES = {
+    source.value: name for name, source in D3DTA.__members__.items() if source.value < D3DTA_SELECTMASK
+}
+CMP_NAMES = {func.value: func.name for func in D3DCMPFUNC}
+_BUMP_OPS = (D3DTOP_BUMPENVMAP, D3DTOP_BUMPENVMAPLUMINANCE)
+
+
+def source_name(arg: int) -> str:
+    """A D3DTA_ argument with its modifiers, as D3D9 spells it: "D3DTA_TEXTURE | D3DTA_COMPLEMENT"."""
+    selector = arg & D3DTA_SELECTMASK
+    # D3D9 defines selectors 0..6; the reference reads the others as DIFFUSE
+    parts = [SOURCE_NAMES.get(selector, f"0x{selector:X} (read as D3DTA_DIFFUSE)")]
+    if arg & D3DTA_COMPLEMENT:
+        parts.append("D3DTA_COMPLEMENT")
+    if arg & D3DTA_ALPHAREPLICATE:
+        parts.append("D3DTA_ALPHAREPLICATE")
+    return " | ".join(parts)
+
+
+def _arguments(
+    which: str, args: tuple[int, int, int], registers: dict[int, np.ndarray]
+) -> tuple[StageArgument, ...]:
+    out = []
+    for index, arg in enumerate(args):
+        if arg == NO_ARG:
+            continue
+        value = argument(arg, registers)
+        assert value is not None
+        out.append(StageArgument(f"D3DTSS_{which}ARG{index}", source_name(arg), _rgba(value[0])))
+    return tuple(out)
+
+
+def _stages(
+    call: DrawCall, row: np.ndarray, quad: np.ndarray | None, color0: np.ndarray, color1: np.ndarray
+) -> tuple[tuple[StageExplanation, ...], np.ndarray]:
+    """Each active stage at the pixel of (1, A + 4 S) ``row``, and CURRENT after the last: the
+    reference's cascade (run_cascade) run once more, its registers and arguments read per stage."""
+    key, constants = call.key, call.constants
+    diffuse, specular = np.array(color0, dtype=np.float64)[None], np.array(color1, dtype=np.float64)[None]
+    coords = row[:, TEXCOORDS:] if texture_columns(key) else None
+    levels = Levels()
+    inputs = StageInputs(call.textures, call.samplers, None if quad is None else quad[None], levels)
+    outputs: list[StageOutput] = []
+    after = run_cascade(key, constants, diffuse, specular, coords, inputs, outputs)
+    current, temp = diffuse, np.zeros((1, 4))
+    no_texture = np.array([[0.0, 0.0, 0.0, 1.0]])
+    explained = []
+    column = 0
+    previous: tuple[StageKey, np.ndarray | None] | None = None
+    for i, (stage, out) in enumerate(zip(key.stages, outputs, strict=True)):
+        registers = _registers(
+            key, constants, stage, diffuse, specular, current, temp, out.sample, no_texture
+        )
+        sampling: tuple[str | None, RGBA | None, RGBA | None, float | None, tuple[TexelRead, ...]]
+        sampling = (None, None, None, None, ())
+        if stage.texcoord is not None and coords is not None:
+            columns = slice(4 * column, 4 * column + 4)
+            column += 1
+            offset = None
+            if previous is not None and previous[0].stage == stage.stage - 1 and previous[1] is not None:
+                if previous[0].color_op in _BUMP_OPS:
+                    offset = previous[1][0, :2] @ constants.bump_env_matrices[previous[0].stage]
+            texture = call.textures[i] if i < len(call.textures) else None
+            sampler = (call.samplers[i] if i < len(call.samplers) else None) or SamplerState()
+            here = divided(stage.texcoord, coords[:, columns])[0]
+            stage_quad = None if quad is None else divided(stage.texcoord, quad[:, columns])
+            lam, texels, used = None, (), here
+            if texture is not None and stage.texture in (TextureKind.TEX2D, TextureKind.CUBE):
+                lam, texels, used = _texel_reads(
+                    texture, sampler, stage.texture, here, stage_quad, offset, levels
+                )
+            sampling = (stage.texture.name, _rgba(coords[0, columns]), _rgba(used), lam, texels)
+        dot3 = stage.color_op == D3DTOP_DOTPRODUCT3
+        kind, texcoords, used_coords, lam, texels = sampling
+        explained.append(
+            StageExplanation(
+                stage=stage.stage,
+                color_op=OP_NAMES.get(stage.color_op, str(stage.color_op)),
+                color_args=_arguments("COLOR", stage.color_args, registers),
+                # D3D9: DOTPRODUCT3 replicates its dot product into alpha (the D3DTEXTUREOP page)
+                alpha_op="D3DTOP_DOTPRODUCT3 (the colour op's result)"
+                if dot3
+                else OP_NAMES.get(stage.alpha_op, str(stage.alpha_op)),
+                alpha_args=() if dot3 else _arguments("ALPHA", stage.alpha_args, registers),
+                texture=kind,
+                texcoords=texcoords,
+                coordinates=used_coords,
+                lod=lam,
+                texels=texels,
+                sample=None if out.sample is None else _rgba(out.sample[0]),
+                result=_rgba((out.temp if stage.result_temp else out.current)[0]),
+                target="D3DTA_TEMP" if stage.result_temp else "D3DTA_CURRENT",
+                current=_rgba(out.current[0]),
+                temp=_rgba(out.temp[0]),
+            )
+        )
+        current, temp = out.current, out.temp
+        previous = (stage, out.sample)
+    return tuple(explained), after[0]
+
+
+def _registers(
+    key: ShaderKey,
+    constants: FFConstants,
+    stage: StageKey,
+    diffuse: np.ndarray,
+    specular: np.ndarray,
+    current: np.ndarray,
+    temp: np.ndarray,
+    sample: np.ndarray | None,
+    no_texture: np.ndarray,
+) -> dict[int, np.ndarray]:
+    """What each D3DTA_ source reads at this stage (as run_cascade reads them)."""
+    return {
+        D3DTA_DIFFUSE: diffuse,
+        D3DTA_CURRENT: current,
+        D3DTA_TEXTURE: sample if sample is not None else no_texture,
+        D3DTA_TFACTOR: np.asarray(constants.texture_factor, dtype=np.float64)[None],
+        D3DTA_SPECULAR: specular,
+        D3DTA_TEMP: temp,
+        D3DTA_CONSTANT: np.asarray(constants.stage_constants[stage.stage], dtype=np.float64)[None],
+    }
+
+
+def _mip_levels(lam: float, base: int, last: int, sampler: SamplerState) -> list[tuple[int, float, bool]]:
+    """(level, weight, bilinear) of the levels a sample at lambda ``lam`` reads (the reference's
+    selection: see d3d9emu.backends.reference.texture)."""
+    if not lam > 0.0:  # magnified (NaN too)
+        return [(base, 1.0, sampler.mag_filter >= D3DTEXF_LINEAR)]
+    linear = sampler.min_filter >= D3DTEXF_LINEAR
+    mip = sampler.mip_filter
+    if mip == D3DTEXF_NONE or last == base:
+        return [(base, 1.0, linear)]
+    lam = min(lam, float(last - base + 1))
+    if mip == D3DTEXF_POINT or mip < D3DTEXF_LINEAR:
+        chosen = base if lam <= 0.5 else base + math.ceil(lam + 0.5) - 1
+        return [(min(chosen, last), 1.0, linear)]
+    first = min(base + math.floor(lam), last)
+    fraction = lam - math.floor(lam)
+    if first >= last:
+        return [(first, 1.0, linear)]
+    return [(first, 1.0 - fraction, linear), (first + 1, fraction, linear)]
+
+
+# Texel coordinates are clipped to this before floor(), as the reference's sampler clips them.
+FAR_TEXELS = float(1 << 40)
+
+
+def _level_reads(
+    texels: np.ndarray,
+    where: tuple[int, int],
+    uv: tuple[float, float],
+    linear: bool,
+    modes: tuple[int, int],
+    weight: float,
+    border: np.ndarray,
+    signed: bool,
+    srgb: bool,
+) -> list[TexelRead]:
+    height, width = texels.shape[:2]
+    level, face = where
+    x, y = (
+        min(max((c if math.isfinite(c) else 0.0) * n, -FAR_TEXELS), FAR_TEXELS)
+        for c, n in zip(uv, (width, height), strict=True)
+    )
+    if linear:
+        x, y = x - 0.5, y - 0.5
+        x0, y0 = math.floor(x), math.floor(y)
+        fx, fy = x - x0, y - y0
+        corners = [
+            (x0, y0, (1.0 - fx) * (1.0 - fy)),
+            (x0 + 1, y0, fx * (1.0 - fy)),
+            (x0, y0 + 1, (1.0 - fx) * fy),
+            (x0 + 1, y0 + 1, fx * fy),
+        ]
+    else:
+        corners = [(math.floor(x), math.floor(y), 1.0)]
+    reads = []
+    for ix, iy, share in corners:
+        if share * weight == 0.0:
+            continue
+        ax, outside_x = address(np.array([ix]), width, modes[0])
+        ay, outside_y = address(np.array([iy]), height, modes[1])
+        outside = bool((outside_x is not None and outside_x[0]) or (outside_y is not None and outside_y[0]))
+        value = border if outside else texel_floats(texels[ay[0], ax[0]], signed, srgb)
+        reads.append(TexelRead(level, face, int(ax[0]), int(ay[0]), outside, share * weight, _rgba(value)))
+    return reads
+
+
+def _texel_reads(
+    texture: TextureSource,
+    sampler: SamplerState,
+    kind: TextureKind,
+    coords: np.ndarray,
+    quad: np.ndarray | None,
+    offset: np.ndarray | None,
+    levels: Levels,
+) -> tuple[float, tuple[TexelRead, ...], np.ndarray]:
+    """(lambda, the texels read with their weights, the coordinates as sampled) of one sample."""
+    used = np.array(coords, dtype=np.float64)
+    if kind is TextureKind.TEX2D:
+        if offset is not None:
+            used[:2] += offset
+        face, (u, v) = 0, (float(used[0]), float(used[1]))
+        quad_uv = None if quad is None else quad[:, :2]
+        modes = (sampler.address_u, sampler.address_v)
+    else:
+        face = int(cube_faces(used[None, :3])[0])
+        st = face_coordinates(used[None, :3], np.array([face]))[0]
+        u, v = float(st[0]), float(st[1])
+        quad_uv = None
+        if quad is not None:
+            quad_face = int(cube_faces(quad[:1, :3])[0])
+            quad_uv = face_coordinates(quad[:, :3], np.full(3, quad_face))
+        modes = (D3DTADDRESS_CLAMP, D3DTADDRESS_CLAMP)
+    signed = bool(getattr(texture, "signed", False))
+    srgb = sampler.srgb and not signed
+    border = np.array(d3dcolor_to_floats(sampler.border_color), dtype=np.float64)
+    base = base_level(texture, sampler)
+    top = levels.get(texture, face, base)
+    quads = None if quad_uv is None else quad_uv[None]
+    lam = float(lod(quads, top.shape[1], top.shape[0], sampler.mip_lod_bias, 1)[0])
+    reads: list[TexelRead] = []
+    for level, weight, linear in _mip_levels(lam, base, texture.level_count - 1, sampler):
+        texels = levels.get(texture, face, level)
+        reads += _level_reads(texels, (level, face), (u, v), linear, modes, weight, border, signed, srgb)
+    return lam, tuple(reads), used
+
+
+def _alpha_test(constants: FFConstants, color: np.ndarray) -> AlphaTest:
+    alpha = int(np.floor(np.clip(color[3], 0.0, 1.0) * 255.0 + 0.5))
+    passes = bool(alpha_passes(constants, color[None])[0])
+    func = CMP_NAMES.get(constants.alpha_func, str(constants.alpha_func))
+    return AlphaTest(func, alpha, round(constants.alpha_ref * 255.0), passes)
