@@ -42,7 +42,7 @@ from ..constants import (
 )
 from ..fvf import PositionKind, VertexLayout
 from ..state import DeviceState
-from .stages import StageKey, reads_argument, stage_keys
+from .stages import StageKey, TexCoordSource, reads_argument, stage_keys
 
 LIGHT_GROUPS: tuple[tuple[str, int], ...] = (
     ("directional", D3DLIGHT_DIRECTIONAL),
@@ -190,6 +190,12 @@ def _source(value: int, layout: VertexLayout) -> Source:
 
 
 _FOG_MODES = (Fog.EXP, Fog.EXP2, Fog.LINEAR)
+_NORMAL_TEXGEN = {
+    TexCoordSource.CAMERASPACENORMAL,
+    TexCoordSource.CAMERASPACEREFLECTIONVECTOR,
+    TexCoordSource.SPHEREMAP,
+}
+_EYE_TEXGEN = {TexCoordSource.CAMERASPACEREFLECTIONVECTOR, TexCoordSource.SPHEREMAP}
 _MATERIAL_SOURCE_STATES = (
     D3DRS_DIFFUSEMATERIALSOURCE,
     D3DRS_AMBIENTMATERIALSOURCE,
@@ -249,12 +255,19 @@ def shader_key(
     alpha_test = bool(rs[D3DRS_ALPHATESTENABLE]) and rs[D3DRS_ALPHAFUNC] != D3DCMP_ALWAYS
     fog_source, fog_mode = _fog(state, transformed)
     stages = stage_keys(state, layout, transformed)
+    generated = {stage.texcoord.source for stage in stages if stage.texcoord is not None}
+    # Generated coordinates read the view-space normal (and the eye direction) whether or not lighting is on.
+    texgen_normal = bool(generated & _NORMAL_TEXGEN) and layout.has_normal
+    texgen_eye = bool(generated & _EYE_TEXGEN)
     if not lighting:
         uses_specular_colour = (
             specular or fog_source is FogSource.SPECULAR_ALPHA or reads_argument(stages, D3DTA_SPECULAR)
         )
         return ShaderKey(
             transformed=transformed,
+            has_normal=texgen_normal,
+            local_viewer=bool(rs[D3DRS_LOCALVIEWER]) and texgen_eye,
+            normalize_normals=bool(rs[D3DRS_NORMALIZENORMALS]) and texgen_normal,
             has_diffuse=layout.has_diffuse,
             has_specular=layout.has_specular and uses_specular_colour,
             specular=specular,
@@ -268,8 +281,8 @@ def shader_key(
     counts = _light_counts(state)
     sources = _material_sources(state, layout)
     has_lights = sum(counts.values()) > 0
-    has_normal = layout.has_normal and has_lights
-    lit_specular = specular and has_normal
+    has_normal = layout.has_normal and (has_lights or texgen_normal)
+    lit_specular = specular and layout.has_normal and has_lights
     if not lit_specular:
         sources[2] = Source.MATERIAL
     # The vertex specular alpha is the fog factor when both fog modes are NONE, lit or not.
@@ -283,7 +296,7 @@ def shader_key(
         point_lights=counts["point"],
         spot_lights=counts["spot"],
         specular=specular,
-        local_viewer=bool(rs[D3DRS_LOCALVIEWER]) and lit_specular,
+        local_viewer=bool(rs[D3DRS_LOCALVIEWER]) and (lit_specular or texgen_eye),
         # Beyond D3D9, per-pixel lighting is Phong shading: the interpolated normal is normalised at every
         # pixel whatever D3DRS_NORMALIZENORMALS says (the lecture's Phong model).
         normalize_normals=bool(rs[D3DRS_NORMALIZENORMALS] or (per_pixel and has_lights)) and has_normal,
