@@ -9,7 +9,8 @@
  *                   (INTERVAL 0: one texture bound once per frame)
  *  box_draws      - textured_draws with no texture bound (the same vertex buffer and draws)
  * Each frame ends with a read-back of the render target (what a headless test does). Prints the mean
- * (ms_per_frame, as the oracle's bench.c does) and the median of the frames (median_ms_per_frame).
+ * (ms_per_frame, as the oracle's bench.c does), the median and the fastest of the frames (median_ms_per_frame,
+ * min_ms_per_frame).
  * Arguments: scene W H frames draws readback interval [dump.bmp: the last frame, to compare pictures]. */
 #include <windows.h>
 #include <d3d9.h>
@@ -158,8 +159,8 @@ int main(int argc, char **argv) {
   each[frames - 1] = now() - start;
   qsort(each, frames, sizeof(double), by_value);
   if (argc > 8) D3DXSaveSurfaceToFileA(argv[8], D3DXIFF_BMP, sys, NULL, NULL);
-  printf("scene=%s size=%dx%d frames=%d draws=%d readback=%d interval=%d ms_per_frame=%.3f median_ms_per_frame=%.3f\n",
+  printf("scene=%s size=%dx%d frames=%d draws=%d readback=%d interval=%d ms_per_frame=%.3f median_ms_per_frame=%.3f min_ms_per_frame=%.3f\n",
          scene, W, H, counted, strcmp(scene, "tut04") && !tut05 ? ndraws : 1, readback, textured ? interval : 0,
-         1000 * t / counted, 1000 * (frames % 2 ? each[frames / 2] : (each[frames / 2 - 1] + each[frames / 2]) / 2));
+         1000 * t / counted, 1000 * (frames % 2 ? each[frames / 2] : (each[frames / 2 - 1] + each[frames / 2]) / 2), 1000 * each[0]);
   return 0;
 }

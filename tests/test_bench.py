@@ -43,7 +43,9 @@ def test_textured_workloads_run_and_produce_rows() -> None:
     text = "\n".join(bench.textured_table({"backend": "test", **results}))
     assert "| tut05 640x480, ms/frame |" in text
     assert "| 20 textured box draws/frame (SetTexture every 10), ms/frame |" in text
-    assert "| texture bind (every draw - one texture), us/draw |" in text
+    assert "| tut05 640x480, fastest frame, ms |" in text
+    assert "| texture bind (every draw - one texture), us/draw (fastest frames) |" in text
+    assert results["tut05"]["emulator_best_ms_per_frame"] <= results["tut05"]["emulator_ms_per_frame"]
 
 
 def test_textured_scene_texels_are_bench_c_s() -> None:

@@ -367,6 +367,27 @@ def _peer_run(scene: str, args: list[str]) -> str | None:
     return out.stdout
 
 
+def native_frames(
+    scene: str, width: int, height: int, frames: int, draws: int = 1, interval: int = 10
+) -> dict[str, float] | None:
+    """One run of the native D3D9 peer (Wine's d3d9 on this llvmpipe): its ms per frame by statistic
+    ("mean", and from the project's peer "median" and "min"), or None when wine or the program is missing.
+    ``interval``: textured_draws' draws per texture change."""
+    args = [str(width), str(height), str(frames), str(draws)]
+    if scene not in PEER_SCENES_OF_THE_ORACLE:
+        args += ["1", str(interval)]
+    stdout = _peer_run(scene, args)
+    if stdout is None:
+        return None
+    found = {
+        name or "mean": float(value)
+        for name, value in re.findall(r"(?:^|\s)(?:(median|min)_)?ms_per_frame=([0-9.]+)", stdout)
+    }
+    if "mean" not in found:
+        raise RuntimeError(f"the native benchmark printed no ms_per_frame: {stdout!r}")
+    return found
+
+
 def native(
     scene: str,
     width: int,
@@ -375,24 +396,16 @@ def native(
     draws: int = 1,
     runs: int = 3,
     interval: int = 10,
-    median: bool = False,
+    statistic: str = "mean",
 ) -> float | None:
-    """ms per frame of the native D3D9 peer (Wine's d3d9 on this llvmpipe): the median of ``runs`` runs,
-    or None when wine or the program is missing. ``interval``: textured_draws' draws per texture change;
-    ``median``: each run's median frame (the project's peer prints it) instead of its mean frame."""
-    args = [str(width), str(height), str(frames), str(draws)]
-    if scene not in PEER_SCENES_OF_THE_ORACLE:
-        args += ["1", str(interval)]
-    pattern = r"\bmedian_ms_per_frame=([0-9.]+)" if median else r"\bms_per_frame=([0-9.]+)"
+    """ms per frame of the native D3D9 peer: the median over ``runs`` runs of each run's ``statistic``
+    (see native_frames), or None when wine or the program is missing."""
     times = []
     for _ in range(runs):
-        stdout = _peer_run(scene, args)
-        if stdout is None:
+        found = native_frames(scene, width, height, frames, draws, interval)
+        if found is None:
             return None
-        match = re.search(pattern, stdout)
-        if match is None:
-            raise RuntimeError(f"the native benchmark printed no {pattern}: {stdout!r}")
-        times.append(float(match.group(1)))
+        times.append(found[statistic])
     return statistics.median(times)
 
 
@@ -428,19 +441,48 @@ def picture_agreement(emulator: np.ndarray, peer: np.ndarray | None, tolerance: 
     return float((np.abs(emulator.astype(int) - peer.astype(int)).max(axis=2) <= tolerance).mean())
 
 
+@dataclasses.dataclass(frozen=True)
+class Paired:
+    """ms per frame of one workload on both sides: medians (of the runs' median frames) and bests (the
+    fastest frame of all runs, the figure least disturbed by other work on the machine)."""
+
+    emulator: float
+    native: float | None
+    emulator_best: float
+    native_best: float | None
+
+
 def alternating(
-    work: Callable[[int], None], frames: int, peer: Callable[[], float | None] | None, runs: int = 3
-) -> tuple[float, float | None]:
-    """Medians of ``runs`` alternating measurements: the emulator's median ms per frame over ``frames``,
-    then one native run (``peer``), and again, so that both sides see the same machine load."""
-    emulator: list[float] = []
-    natives: list[float] = []
+    work: Callable[[int], None],
+    frames: int,
+    peer: Callable[[], dict[str, float] | None] | None,
+    runs: int = 3,
+    warmup: int = 3,
+) -> Paired:
+    """``runs`` alternating measurements: the emulator over ``frames`` frames, then one native run
+    (``peer``, a native_frames call), and again, so that both sides see the same machine load."""
+    medians: list[float] = []
+    best = math.inf
+    natives: list[dict[str, float]] = []
     for _ in range(runs):
-        emulator.append(median_ms(work, frames))
-        value = peer() if peer is not None else None
-        if value is not None:
-            natives.append(value)
-    return statistics.median(emulator), statistics.median(natives) if natives else None
+        for f in range(warmup):
+            work(f)
+        times = []
+        for f in range(frames):
+            start = time.perf_counter()
+            work(warmup + f)
+            times.append(time.perf_counter() - start)
+        medians.append(1000.0 * statistics.median(times))
+        best = min(best, 1000.0 * min(times))
+        found = peer() if peer is not None else None
+        if found is not None:
+            natives.append(found)
+    return Paired(
+        statistics.median(medians),
+        statistics.median(n["median"] for n in natives) if natives else None,
+        best,
+        min(n["min"] for n in natives) if natives else None,
+    )
 
 
 def set_texture_us(calls: int) -> float:
@@ -469,27 +511,34 @@ def textured(
     """The textured rows: Tut05 at 640x480 (ms per frame) and lit box draws from one vertex buffer with a
     texture change every 10 draws, beside the same boxes untextured, with one texture and with a change
     every draw; per-draw costs are (frame - the frame with no draws) / draws, the bind cost per change is
-    (change every draw - one texture) / draws. Emulator and native alternate, the medians are kept.
+    (change every draw - one texture) / draws, both from the fastest frames. Emulator and native
+    alternate; the ms-per-frame rows are medians, with the fastest frames beside them.
     ``sizes``: (frames, draws per frame, runs) instead of the quick or full ones."""
     frames, count, runs = sizes or ((5, 100, 1) if quick else (20, 1000, 3))
     scene = TexturedScene(640, 480)
 
-    Peer = Callable[[], float | None] | None
+    Peer = Callable[[], dict[str, float] | None] | None
 
     def peer(name: str, draws: int = 1, interval: int = 10, n: int = frames) -> Peer:
         if not with_native:
             return None
-        return lambda: native(name, 640, 480, n, draws, runs=1, interval=interval, median=True)
+        return lambda: native_frames(name, 640, 480, n, draws, interval)
+
+    def ratio(emulator: float, peer: float | None) -> float | None:
+        return emulator / peer if peer else None
 
     results: dict[str, Any] = {}
     tut05_frames = 20 if quick else 100
-    emu, nat = alternating(scene.tut05, tut05_frames, peer("tut05", n=tut05_frames), runs)
+    t = alternating(scene.tut05, tut05_frames, peer("tut05", n=tut05_frames), runs)
     results["tut05"] = {
-        "emulator_ms_per_frame": emu,
-        "native_ms_per_frame": nat,
-        "ratio": emu / nat if nat else None,
+        "emulator_ms_per_frame": t.emulator,
+        "native_ms_per_frame": t.native,
+        "ratio": ratio(t.emulator, t.native),
+        "emulator_best_ms_per_frame": t.emulator_best,
+        "native_best_ms_per_frame": t.native_best,
+        "best_ratio": ratio(t.emulator_best, t.native_best),
     }
-    frame_ms: dict[str, tuple[float, float | None]] = {
+    frame_ms: dict[str, Paired] = {
         "empty": alternating(lambda f: scene.box_draws(f, 0, False), frames, peer("box_draws", 0), runs)
     }
     for name, (is_textured, interval, native_scene, native_interval) in BOX_VARIANTS.items():
@@ -500,13 +549,13 @@ def textured(
             runs,
         )
 
-    def per_draw(side: int) -> dict[str, float] | None:
-        base = frame_ms["empty"][side]
+    def per_draw(side: str) -> dict[str, float] | None:
+        base = getattr(frame_ms["empty"], side)
         if base is None:
             return None
         costs = {}
         for name in BOX_VARIANTS:
-            value = frame_ms[name][side]
+            value = getattr(frame_ms[name], side)
             assert value is not None
             costs[f"{name}_us_per_draw"] = 1000 * (value - base) / count
         costs["bind_us_per_change"] = costs["every_draw_us_per_draw"] - costs["one_texture_us_per_draw"]
@@ -516,17 +565,22 @@ def textured(
         )
         return costs
 
-    emu, nat = frame_ms["every_10"]
+    d = frame_ms["every_10"]
     results[f"textured_draws_{count}"] = {
-        "emulator_ms_per_frame": emu,
-        "native_ms_per_frame": nat,
-        "ratio": emu / nat if nat else None,
-        "frame_ms": {name: {"emulator": e, "native": n} for name, (e, n) in frame_ms.items()},
+        "emulator_ms_per_frame": d.emulator,
+        "native_ms_per_frame": d.native,
+        "ratio": ratio(d.emulator, d.native),
+        "emulator_best_ms_per_frame": d.emulator_best,
+        "native_best_ms_per_frame": d.native_best,
+        "best_ratio": ratio(d.emulator_best, d.native_best),
+        "frame_ms": {name: dataclasses.asdict(p) for name, p in frame_ms.items()},
     }
     results["texture_draw_costs"] = {
         "draws_per_frame": count,
-        "emulator": per_draw(0),
-        "native": per_draw(1),
+        # From the fastest frames: the per-draw differences are a few microseconds, below the noise of
+        # medians when other work shares the machine.
+        "emulator": per_draw("emulator_best"),
+        "native": per_draw("native_best"),
         "emulator_set_texture_call_us": set_texture_us(2000 if quick else 20000),
     }
     if with_native:
@@ -794,18 +848,20 @@ def table(results: dict[str, Any]) -> str:
 def textured_table(results: dict[str, Any]) -> list[str]:
     fmt = format_number
     lines = ["| textured workload | emulator | native | ratio |", "| --- | --- | --- | --- |"]
-    t = results["tut05"]
-    lines.append(
-        f"| tut05 640x480, ms/frame | {fmt(t['emulator_ms_per_frame'])} | {fmt(t['native_ms_per_frame'])} "
-        f"| {fmt(t['ratio'])} |"
-    )
     c = results["texture_draw_costs"]
     count = c["draws_per_frame"]
-    d = results[f"textured_draws_{count}"]
-    lines.append(
-        f"| {count} textured box draws/frame (SetTexture every 10), ms/frame "
-        f"| {fmt(d['emulator_ms_per_frame'])} | {fmt(d['native_ms_per_frame'])} | {fmt(d['ratio'])} |"
-    )
+    for row, label in (
+        (results["tut05"], "tut05 640x480"),
+        (results[f"textured_draws_{count}"], f"{count} textured box draws/frame (SetTexture every 10)"),
+    ):
+        lines.append(
+            f"| {label}, ms/frame | {fmt(row['emulator_ms_per_frame'])} | {fmt(row['native_ms_per_frame'])} "
+            f"| {fmt(row['ratio'])} |"
+        )
+        lines.append(
+            f"| {label}, fastest frame, ms | {fmt(row['emulator_best_ms_per_frame'])} "
+            f"| {fmt(row['native_best_ms_per_frame'])} | {fmt(row['best_ratio'])} |"
+        )
     emu, nat = c["emulator"] or {}, c["native"] or {}
     for key, label in (
         ("untextured_us_per_draw", "untextured box draw"),
@@ -817,9 +873,9 @@ def textured_table(results: dict[str, Any]) -> list[str]:
     ):
         e, n = emu.get(key), nat.get(key)
         ratio = e / n if e is not None and n and key != "textured_minus_untextured_plus_bind_us" else None
-        lines.append(f"| {label}, us/draw | {fmt(e)} | {fmt(n)} | {fmt(ratio)} |")
+        lines.append(f"| {label}, us/draw (fastest frames) | {fmt(e)} | {fmt(n)} | {fmt(ratio)} |")
     lines.append(f"| SetTexture call alone, us | {fmt(c['emulator_set_texture_call_us'])} | | |")
-    for name, row in (("tut05", t), ("textured draws", d)):
+    for name, row in (("tut05", results["tut05"]), ("textured draws", results[f"textured_draws_{count}"])):
         if row.get("pixels_within_8") is not None:
             agreement = fmt(row["pixels_within_8"])
             lines.append(f"| {name}: pixels within 8/255 of the native frame | {agreement} | | |")
