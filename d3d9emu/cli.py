@@ -12,7 +12,7 @@ from pathlib import Path
 
 from .backends import create_backend
 from .device import devices_created
-from .lab.goldens import check_scene
+from .lab.goldens import check_scene, known_differences
 from .scene import play
 
 
@@ -44,6 +44,9 @@ def info(args: argparse.Namespace) -> int:
         if problems:
             failures.append(f"{name}: {problems[0]}")
     print(f"goldens: {len(names) - len(failures)} of {len(names)} real-D3D9 scenes pass")
+    known = known_differences(scenes.parent)
+    if known:
+        print(f"  not compared: {len(known)} dumps known to differ from the oracle (tolerances.json says why)")
     for line in failures:
         print(f"  {line}")
     return 1 if failures else 0

@@ -7,13 +7,10 @@ No Wine is needed.
 
 from __future__ import annotations
 
-import warnings
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pytest
-from PIL import Image
 
 from d3d9emu.constants import (
     D3DCLEAR_TARGET,
@@ -22,9 +19,8 @@ from d3d9emu.constants import (
     D3DFMT_INDEX32,
     D3DPT_TRIANGLELIST,
 )
-from d3d9emu.device import EmulatorWarning
-from d3d9emu.lab.goldens import call_problems, check_scene
-from d3d9emu.scene import SceneScript, parse_calls, play, script_d3dx
+from d3d9emu.lab.goldens import check_scene, known_differences, tolerances
+from d3d9emu.scene import SceneScript, script_d3dx
 from d3d9emu.scene.ops import TexelTexture, Tokens, next_op
 
 GOLDEN = Path(__file__).parent / "golden"
@@ -32,130 +28,19 @@ SCENE_FILES = sorted((GOLDEN / "scenes").glob("*.txt"))
 BACKENDS = ["gl", "reference"]
 
 
-@dataclass(frozen=True)
-class Tolerance:
-    """At most ``share`` of a dump's pixels may differ from real D3D9's by more than ``level``/255 on a
-    channel, and none by more than ``far``/255."""
-
-    level: int = 1
-    share: float = 0.0
-    far: int = 255
-
-
-EXACT = Tolerance(1, 0.0, 1)
-# The texture scenes (tests/golden/authoring/textures.py) and their tolerances, by backend. Point-sampled
-# and magnified scenes are exact to 1/255 (8-bit rounding of the cascade's arithmetic).
-TEXTURE_TOLERANCES: dict[str, dict[str, Tolerance]] = {
-    "texture_ops": {"gl": EXACT, "reference": EXACT},
-    "texture_args": {"gl": EXACT, "reference": EXACT},
-    "texture_cascade": {"gl": EXACT, "reference": EXACT},
-    "texture_premodulate_bump": {"gl": EXACT, "reference": EXACT},
-    "texture_address": {"gl": EXACT, "reference": EXACT},
-    # LINEAR filters: llvmpipe's 8-bit filter weights (to be measured once the backends draw textures)
-    "texture_filter": {"gl": EXACT, "reference": EXACT},
-    "texture_mips": {"gl": EXACT, "reference": EXACT},
-    "texture_files": {"gl": EXACT, "reference": EXACT},
-    "texture_texgen": {"gl": EXACT, "reference": EXACT},
-    "texture_transform": {"gl": EXACT, "reference": EXACT},
-    "texture_lit": {"gl": EXACT, "reference": EXACT},
-    "clears_viewport": {"gl": EXACT, "reference": EXACT},
-}
-# Dumps measured with a looser tolerance than their scene's, by (scene, dump, backend).
-DUMP_TOLERANCES: dict[tuple[str, str, str], Tolerance] = {
-    # the reference's trilinear blend against llvmpipe's (LOD approximation): within 11/255
-    ("texture_mips", "linear", "reference"): Tolerance(1, 0.14, 12),
-    ("texture_mips", "linear_lodbias_half", "reference"): Tolerance(1, 0.14, 12),
-}
-# POINT sampling of generated or projected coordinates: pixels where a texel edge crosses a pixel centre
-# (at most 50 of 4096 on the sphere, 8 of 1024 on the quads, one of 4096 on the lit grid's edge).
-for _dump in ("cameraspaceposition", "passthru_index1"):
-    DUMP_TOLERANCES[("texture_texgen", _dump, "reference")] = Tolerance(1, 0.015)
-for _size in (1, 2, 3, 4):
-    for _count in range(5):
-        for _backend in BACKENDS:
-            DUMP_TOLERANCES[("texture_transform", f"tc{_size}_count{_count}", _backend)] = Tolerance(1, 0.01)
-for _dump in ("pretransformed_tc3_flags103", "pretransformed_tc4_flags104"):
-    DUMP_TOLERANCES[("texture_transform", _dump, "reference")] = Tolerance(1, 0.01)
-for _dump in ("modulate", "modulate2x_fog", "modulate_specular", "modulate_specular_fog"):
-    DUMP_TOLERANCES[("texture_lit", _dump, "reference")] = Tolerance(1, 0.001)
-
-# Dumps where d3d9emu and the oracle disagree, not compared by test_texture_golden but by
-# test_texture_golden_known_differences (xfail, strict: it fails once they agree, to be moved back).
-KNOWN_DIFFERENCES: dict[tuple[str, str], str] = {
-    ("texture_ops", "blendfactoralpha_alpha"): "the oracle's ALPHAOP BLENDFACTORALPHA is not the formula "
-    "(black in one script, the colour in another): a Wine bug; d3d9emu computes the D3DTOP formula",
-    ("texture_ops", "dotproduct3_alpha"): "DOTPRODUCT3 as ALPHAOP: Wine dots the arguments' rgb, d3d9emu "
-    "their alphas; which Windows does is not recorded",
-    ("texture_files", "gradient_level1_color"): "Wine's D3DX builds the PNG's mip chain by point sampling; "
-    "D3DX's documented default (D3DX_FILTER_BOX) averages, as d3d9emu does",
-    ("texture_files", "gradient_level1_alpha"): "as gradient_level1_color",
-    ("texture_files", "gradient_level2_color"): "as gradient_level1_color",
-    ("texture_files", "gradient_level2_alpha"): "as gradient_level1_color",
-    ("texture_files", "gradient_level3_color"): "as gradient_level1_color",
-    ("texture_files", "gradient_level3_alpha"): "as gradient_level1_color",
-    ("texture_texgen", "cameraspacenormal"): "GL: half the sphere differs (normal or texture-matrix use)",
-    ("texture_texgen", "reflectionvector"): "GL: half the sphere differs",
-    ("texture_texgen", "reflectionvector_nonlocal"): "GL: half the sphere differs",
-    ("texture_texgen", "spheremap"): "GL and reference: the sphere map's coordinates differ",
-    ("texture_lit", "selecttexture_specular"): "lit, SELECTARG1 TEXTURE, SPECULARENABLE: the oracle draws "
-    "the bare texels (no highlight) while with MODULATE it adds the specular; D3D9 adds the specular colour "
-    "after the texture cascade whatever the stages do (D3DRS_SPECULARENABLE page), as d3d9emu does",
-}
-for _dump in ("tc1_count2_projected", "tc1_count3_projected", "tc1_count4_projected", "tc2_count2_projected",
-              "tc2_count3_projected", "tc2_count4_projected", "tc3_count2_projected", "tc4_count2_projected"):
-    KNOWN_DIFFERENCES[("texture_transform", _dump)] = (
-        "PROJECTED with COUNTn beyond the coordinates' or below 3: both backends differ from the oracle; "
-        "check against visual.c texture_transform_flags_test (Windows) before changing either"
-    )
-CORE_SCENES = [p for p in SCENE_FILES if p.stem not in TEXTURE_TOLERANCES]
-TEXTURE_SCENES = [p for p in SCENE_FILES if p.stem in TEXTURE_TOLERANCES]
-
-
-def texture_image_problems(name: str, dumped: dict[str, np.ndarray], backend: str, known: bool) -> list[str]:
-    """How the dumps differ from real D3D9's beyond their tolerance: those of KNOWN_DIFFERENCES only with
-    ``known``, the others without."""
-    problems = []
-    for path in sorted((GOLDEN / "images").glob(f"{name}__*.png")):
-        dump = path.stem.split("__", 1)[1]
-        if ((name, dump) in KNOWN_DIFFERENCES) != known:
-            continue
-        tolerance = DUMP_TOLERANCES.get((name, dump, backend), TEXTURE_TOLERANCES[name][backend])
-        if dump not in dumped:
-            problems.append(f"the scene dumped no image {dump!r}")
-            continue
-        expected = np.asarray(Image.open(path).convert("RGB")).astype(np.int16)
-        diff = np.abs(dumped[dump].astype(np.int16) - expected).max(axis=2)
-        share = float((diff > tolerance.level).mean())
-        if share > tolerance.share or int(diff.max()) > tolerance.far:
-            y, x = np.unravel_index(int(np.argmax(diff)), diff.shape)
-            problems.append(
-                f"{dump}: {share * 100:.2f}% of pixels off by more than {tolerance.level}/255, worst "
-                f"{int(diff.max())}/255 at (x={x}, y={y}): got {tuple(dumped[dump][y, x].tolist())}, "
-                f"real D3D9 {tuple(expected[y, x].tolist())}"
-            )
-    return problems
-
-
-def texture_scene_problems(scene: Path, backend: str, known: bool) -> list[str]:
-    script = scene.read_text(encoding="utf-8")
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", EmulatorWarning)
-        result = play(script, backend=backend, folder=GOLDEN)
-    try:
-        expected_calls = parse_calls((scene.with_suffix(".hr")).read_text(encoding="utf-8"))
-        problems = [] if known else call_problems(script, result.calls, expected_calls)
-        problems += texture_image_problems(scene.stem, result.images, backend, known)
-    finally:
-        result.device.Release()
-    return problems
+# Tolerances of the texture scenes, per backend and per dump, and the dumps where d3d9emu and the oracle
+# knowingly disagree (each with why): tests/golden/tolerances.json, read by d3d9emu.lab.goldens.
+TOLERANCES = tolerances(GOLDEN)
+KNOWN_DIFFERENCES = known_differences(GOLDEN)
+CORE_SCENES = [p for p in SCENE_FILES if p.stem not in TOLERANCES.scenes]
+TEXTURE_SCENES = [p for p in SCENE_FILES if p.stem in TOLERANCES.scenes]
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
 @pytest.mark.parametrize("scene", TEXTURE_SCENES, ids=[p.stem for p in TEXTURE_SCENES])
 def test_texture_golden(scene: Path, backend: str) -> None:
-    # Tolerance: DUMP_TOLERANCES, else TEXTURE_TOLERANCES[scene][backend]; HRESULTs exact. Texture files
-    # are found relative to tests/golden, as the oracle's player found them.
-    problems = texture_scene_problems(scene, backend, known=False)
+    # Tolerance: tolerances.json's for the dump, else the scene's for the backend; HRESULTs exact.
+    problems = check_scene(scene.parent, scene.stem, backend)
     assert not problems, f"{scene.stem} differs from real D3D9:\n" + "\n".join(problems)
 
 
@@ -166,15 +51,13 @@ KNOWN_SCENES = sorted({GOLDEN / "scenes" / f"{name}.txt" for name, _ in KNOWN_DI
 @pytest.mark.parametrize("backend", BACKENDS)
 @pytest.mark.parametrize("scene", KNOWN_SCENES, ids=[p.stem for p in KNOWN_SCENES])
 def test_texture_golden_known_differences(scene: Path, backend: str) -> None:
-    problems = texture_scene_problems(scene, backend, known=True)
+    problems = check_scene(scene.parent, scene.stem, backend, known=True)
     assert not problems, f"{scene.stem} differs from real D3D9:\n" + "\n".join(problems)
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
 @pytest.mark.parametrize("scene", CORE_SCENES, ids=[p.stem for p in CORE_SCENES])
-def test_golden(scene: Path, backend: str, monkeypatch: pytest.MonkeyPatch) -> None:
-    # texfile paths are relative to tests/golden, where make_goldens runs the oracle's player
-    monkeypatch.chdir(GOLDEN)
+def test_golden(scene: Path, backend: str) -> None:
     # The tolerance (d3d9emu/lab/goldens.py): HRESULTs exact; at least 99% of pixels within 2/255 on every
     # channel and at most 0.2% off by more than 24/255 (triangle edges that land a sample differently).
     problems = check_scene(scene.parent, scene.stem, backend)
