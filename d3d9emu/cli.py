@@ -46,7 +46,7 @@ def info(args: argparse.Namespace) -> int:
     print(f"goldens: {len(names) - len(failures)} of {len(names)} real-D3D9 scenes pass")
     known = known_differences(scenes.parent)
     if known:
-        print(f"  not compared: {len(known)} dumps known to differ from the oracle (tolerances.json says why)")
+        print(f"  not compared: {len(known)} dumps known to differ from the oracle (see tolerances.json)")
     for line in failures:
         print(f"  {line}")
     return 1 if failures else 0
