@@ -42,7 +42,25 @@ def probe() -> Iterator[GLVertexProbe]:
         device.Release()
 
 
-@pytest.mark.parametrize("case", CASES, ids=[case.name for case in CASES])
+# Cases that fail now, with the backend whose code gives the wrong image (the catalogue states what
+# D3D9 defines; the fix belongs to that backend's texture sampling).
+KNOWN_FAILURES = {
+    "texcoord_3e38_clamp": "GL: u = 3e38 under CLAMP reads texel 0 on llvmpipe (u x 8 overflows float32), "
+    "not the texel at 1.0 (224/255 on every pixel)",
+    "texture_matrix_inf": "reference: a +Inf coordinate reads texel 0, not the texel at 1.0 under CLAMP "
+    "(224/255 on the poisoned half)",
+    "projected_zero_divisor": "reference: u / 0 = +Inf reads texel 0, not the texel at 1.0 under CLAMP "
+    "(224/255 on the poisoned half)",
+}
+CATALOGUE_PARAMS = [
+    pytest.param(case, marks=pytest.mark.xfail(reason=KNOWN_FAILURES[case.name], strict=True))
+    if case.name in KNOWN_FAILURES
+    else case
+    for case in CASES
+]
+
+
+@pytest.mark.parametrize("case", CATALOGUE_PARAMS, ids=[case.name for case in CASES])
 def test_catalogue_case(case: stability.Case, probe: GLVertexProbe) -> None:
     row = stability.run_case(case, quick=True, probe=probe, timed=False)
     assert row.passed, f"{case.name}: " + "; ".join(row.problems)
@@ -197,3 +215,21 @@ def test_main_lists_the_cases(capsys: pytest.CaptureFixture[str]) -> None:
 def test_main_rejects_unknown_cases() -> None:
     with pytest.raises(SystemExit):
         stability.main(["no_such_case"])
+
+
+def test_texture_cases_join_the_catalogue_but_not_its_golden_scenes() -> None:
+    textures = [case for case in CASES if case.group == "textures"]
+    assert len(textures) == 24
+    golden = {case.name for _, case in GOLDEN}
+    assert not golden & {case.name for case in textures}
+    assert all(case.d3d9 is None or case.d3d9_rule for case in textures)
+
+
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")
+@pytest.mark.parametrize("backend", ["gl", "reference"])
+def test_wide_texture_shows_its_texels_in_order(backend: str) -> None:
+    """16384 texels wide (MaxTextureWidth): magnified POINT, pixel column c shows texel 8000 + c."""
+    case = BY_NAME["texture_16384x1"]
+    image, _ = stability.render(backend, case.draw, case.value)
+    assert case.d3d9 is not None and case.d3d9(image) is None
+    assert image[24, 0].tolist() == [8000 & 0xFF, (8000 >> 6) & 0xFC, 0x40]

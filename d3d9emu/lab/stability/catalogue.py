@@ -8,11 +8,24 @@ and the rule), why GL may diverge, and the clean or origin scene to compare with
 from __future__ import annotations
 
 import math
+from typing import Any
 
-from ...constants import D3DFOG_EXP, D3DFOG_EXP2
+import numpy as np
+
+from ...constants import (
+    D3DFOG_EXP,
+    D3DFOG_EXP2,
+    D3DTADDRESS_CLAMP,
+    D3DTADDRESS_MIRROR,
+    D3DTADDRESS_WRAP,
+    D3DTTFF_COUNT2,
+    D3DTTFF_COUNT3,
+    D3DTTFF_PROJECTED,
+)
 from ...d3dx.math import D3DXMatrixScaling
 from .scenes import geometry as geo
 from .scenes import lighting as lit
+from .scenes import textures as tex
 from .scenes.common import right_half
 from .scenes.fog import (
     all_fogged,
@@ -32,7 +45,7 @@ from .scenes.nonfinite import (
     inf_projection,
     nan_world,
 )
-from .vocabulary import EDGES, FLT_MAX, STEEP, STEP, Case, Tolerance
+from .vocabulary import EDGES, FLT_MAX, ROUNDING, STEEP, STEP, Case, Tolerance
 
 NAN, INF = float("nan"), float("inf")
 
@@ -296,6 +309,221 @@ NONFINITE = tuple(
     )
 )
 
+# Textures. The texels are 8-bit (every format emulated is 8 bits a channel or less, or DXT): a
+# texel cannot hold a NaN or an Inf, so the non-finite inputs are coordinates, matrices and sampler
+# values. The cases draw scenes the scene language carries but are not captured from the oracle
+# (golden=False): what D3D9 defines is the address mode's, filter's and mip selection's own rule.
+TEXEL_STEP = Tolerance(
+    1,
+    0.9,
+    255,
+    "at u = 1e6 float32 resolves 1/16, half a texel of the 8-texel texture: GL's float32 interpolation "
+    "puts texel boundaries up to one texel away from the float64 reference's (a neighbour, 32/255 apart)",
+)
+CLAMP_EDGE = Tolerance(
+    1,
+    0.97,
+    255,
+    "u = 1e30 u0 clamps to the last texel but in the pixel column nearest u0 = 0, where float32 and "
+    "float64 round u0 differently",
+)
+UNDEFINED = Tolerance(0, 0.0, 255, "documented divergence: D3D9 leaves the result undefined (see the row)")
+CLAMP_RULE = "CLAMP reads the texel at 1.0 for coordinates beyond 1 (D3DTEXTUREADDRESS)"
+ZERO_RULE = "coordinates within 1e-30 of 0 read texel (0, 0) under POINT, whatever the address mode"
+EVEN_RULE = "3e38 is an even integer in float32 (a multiple of 2^104): WRAP and MIRROR read u = v = 0"
+ADDRESS_MODES = (("wrap", D3DTADDRESS_WRAP), ("clamp", D3DTADDRESS_CLAMP), ("mirror", D3DTADDRESS_MIRROR))
+
+
+def texture_case(
+    name: str, stiff: str, value: float, draw: Any, tolerance: Tolerance = ROUNDING, **more: Any
+) -> Case:
+    return Case(name, "textures", stiff, value, draw, tolerance, golden=False, **more)
+
+
+def texture_nonfinite(name: str, stiff: str, value: float, poison: Any, why: str, **more: Any) -> Case:
+    """A NaN/Inf texture case: the poisoned draw on the left, a clean textured one on the right."""
+    return texture_case(
+        name,
+        stiff,
+        value,
+        tex.texture_halves(poison),
+        perturb=False,
+        clean=tex.texture_halves(poison, clean_only=True),
+        clean_mask=right_half,
+        divergence=why,
+        **more,
+    )
+
+
+def _coordinate_case(offset: str, mode: str, address: int) -> Case:
+    value = {"1e6": 1e6, "1e-30": 1e-30, "3e38": 3e38}[offset]
+    uv, stiff = (
+        (tex.scaled, "u, v scale (0..x)") if offset == "1e-30" else (tex.shifted, "u, v offset (x + 0..1)")
+    )
+    draw = tex.coordinates(uv, address)
+    if offset == "1e-30":
+        return texture_case(
+            f"texcoord_{offset}_{mode}",
+            stiff,
+            value,
+            draw,
+            d3d9=tex.uniform(tex.texel_rgb(0, 0)),
+            d3d9_rule=ZERO_RULE,
+        )
+    if mode == "clamp":
+        return texture_case(
+            f"texcoord_{offset}_{mode}",
+            stiff,
+            value,
+            draw,
+            d3d9=tex.uniform(tex.texel_rgb(7, 7)),
+            d3d9_rule=CLAMP_RULE,
+        )
+    if offset == "3e38":
+        return texture_case(
+            f"texcoord_{offset}_{mode}",
+            stiff,
+            value,
+            draw,
+            d3d9=tex.uniform(tex.texel_rgb(0, 0)),
+            d3d9_rule=EVEN_RULE,
+        )
+    return texture_case(
+        f"texcoord_{offset}_{mode}",
+        stiff,
+        value,
+        draw,
+        TEXEL_STEP,
+        divergence="1e6 + u keeps 4 bits of the fraction in float32 (the vertex data): each texel of the "
+        "8-texel texture is 2 steps, and where the interpolated u falls between them is float32 rounding",
+    )
+
+
+TEXTURE_COORDINATES = tuple(
+    _coordinate_case(offset, mode, address)
+    for offset in ("1e6", "1e-30", "3e38")
+    for mode, address in ADDRESS_MODES
+)
+NONFINITE_TEXCOORDS = tuple(
+    texture_nonfinite(
+        name,
+        "one vertex's u",
+        value,
+        tex.nonfinite_coordinate,
+        "D3D9 leaves a NaN or Inf coordinate undefined; it poisons the triangles sharing the vertex "
+        "(0 x NaN is NaN in the interpolation), which both backends sample as u = 0 (WRAP, LINEAR)",
+    )
+    for name, value in (("texcoord_nan", NAN), ("texcoord_inf", INF), ("texcoord_-inf", -INF))
+)
+LOD = (
+    texture_case(
+        "lod_bias_-1e30",
+        "MIPMAPLODBIAS",
+        -1e30,
+        tex.lod_bias,
+        d3d9=tex.uniform(tex.level_rgb(0)),
+        d3d9_rule="a bias of -1e30 magnifies: level 0 through MAGFILTER",
+    ),
+    texture_case(
+        "lod_bias_1e30",
+        "MIPMAPLODBIAS",
+        1e30,
+        tex.lod_bias,
+        d3d9=tex.uniform(tex.level_rgb(5)),
+        d3d9_rule="a lambda beyond the chain samples its last level (the 1x1)",
+    ),
+    texture_case(
+        "lod_bias_nan",
+        "MIPMAPLODBIAS (NaN float bits)",
+        NAN,
+        tex.lod_bias,
+        UNDEFINED,
+        perturb=False,
+        divergence="D3D9 leaves a NaN bias undefined: llvmpipe ignores it (lambda 0.415, 58% level 0 and "
+        "42% level 1: (156, 99, 0)), the reference takes the NaN lambda as magnification (level 0, red)",
+    ),
+    texture_case(
+        "derivatives_zero",
+        "u = v (the same at every vertex)",
+        0.3,
+        tex.derivatives(tex.constant),
+        d3d9=tex.uniform(tex.level_rgb(0)),
+        d3d9_rule="zero derivatives magnify: level 0",
+    ),
+    texture_case(
+        "derivatives_1e6_per_pixel",
+        "u, v scale (0..x over 48 pixels)",
+        48e6,
+        tex.derivatives(tex.scaled),
+        d3d9=tex.uniform(tex.level_rgb(5)),
+        d3d9_rule="1e6 texture repeats a pixel minify beyond the chain: the last level (1x1)",
+    ),
+    texture_case(
+        "texture_1x1",
+        "u, v scale (0..x)",
+        5.0,
+        tex.one_texel,
+        d3d9=tex.uniform(np.array([0x33, 0x66, 0xCC])),
+        d3d9_rule="a 1x1 texture reads its one texel everywhere (bilinear, WRAP)",
+    ),
+    texture_case(
+        "texture_16384x1",
+        "texels across 48 pixels",
+        48.0,
+        tex.wide,
+        d3d9=tex.wide_texels_in_order,
+        d3d9_rule="MaxTextureWidth 16384: magnified POINT, one texel a pixel, shows texels 8000..8047 in "
+        "order",
+    ),
+)
+TEXTURE_MATRIX = (
+    texture_nonfinite(
+        "texture_matrix_nan",
+        "D3DTS_TEXTURE0 (all NaN), COUNT2",
+        NAN,
+        tex.texture_matrix(tex.all_entries, D3DTTFF_COUNT2),
+        "D3D9 leaves NaN coordinates undefined: llvmpipe clamps them to 1.0 (texel (7, 7)), the reference "
+        "reads texel (0, 0)",
+        tolerance=UNDEFINED,
+    ),
+    texture_nonfinite(
+        "texture_matrix_inf",
+        "D3DTS_TEXTURE0 _11, COUNT2",
+        INF,
+        tex.texture_matrix(tex.scale_u, D3DTTFF_COUNT2),
+        "u = Inf x u0: +Inf clamps to 1.0 (r 240) under CLAMP",
+        d3d9=tex.left_channel(0, 240, 0.9, "(CLAMP of u = +Inf)"),
+        d3d9_rule=CLAMP_RULE,
+    ),
+    texture_case(
+        "texture_matrix_1e30",
+        "D3DTS_TEXTURE0 _11, COUNT2",
+        1e30,
+        tex.texture_halves(tex.texture_matrix(tex.scale_u, D3DTTFF_COUNT2)),
+        CLAMP_EDGE,
+        d3d9=tex.left_channel(0, 240, 0.9, "(CLAMP of u = 1e30 u0)"),
+        d3d9_rule=CLAMP_RULE,
+    ),
+    texture_nonfinite(
+        "projected_zero_divisor",
+        "q (COUNT3 | PROJECTED), 0 everywhere",
+        0.0,
+        tex.texture_matrix(tex.zero_divisor, D3DTTFF_COUNT3 | D3DTTFF_PROJECTED),
+        "u / 0 and v / 0 are +Inf (0 / 0 NaN on the edges): CLAMP reads texel (7, 7)",
+        d3d9=tex.left_channel(1, 240, 0.9, "(CLAMP of v = +Inf)"),
+        d3d9_rule=CLAMP_RULE,
+    ),
+    texture_nonfinite(
+        "bumpenvmat_nan",
+        "BUMPENVMAT00 = 11",
+        NAN,
+        tex.bump_nan,
+        "D3D9 leaves a NaN bump matrix undefined: the perturbed coordinates are NaN, which both backends "
+        "sample as u = v = 0 (texel (0, 0))",
+    ),
+)
+TEXTURES = (*TEXTURE_COORDINATES, *NONFINITE_TEXCOORDS, *LOD, *TEXTURE_MATRIX)
+
 CATALOGUE: tuple[Case, ...] = (
     *SPECULAR,
     *ATTENUATION,
@@ -306,6 +534,7 @@ CATALOGUE: tuple[Case, ...] = (
     *CLIPPING,
     *FOG,
     *NONFINITE,
+    *TEXTURES,
 )
 
 
@@ -318,5 +547,5 @@ def golden_cases() -> dict[str, list[Case]]:
     """The catalogue's golden scenes: the cases whose result real D3D9 defines, and the NaN/Inf ones."""
     return {
         "stability_defined": [c for c in CATALOGUE if c.d3d9 is not None and c.golden],
-        "stability_nonfinite": [c for c in CATALOGUE if c.nonfinite_inputs],
+        "stability_nonfinite": [c for c in CATALOGUE if c.nonfinite_inputs and c.golden],
     }
