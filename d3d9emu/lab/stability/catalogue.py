@@ -331,6 +331,7 @@ UNDEFINED = Tolerance(0, 0.0, 255, "documented divergence: D3D9 leaves the resul
 CLAMP_RULE = "CLAMP reads the texel at 1.0 for coordinates beyond 1 (D3DTEXTUREADDRESS)"
 ZERO_RULE = "coordinates within 1e-30 of 0 read texel (0, 0) under POINT, whatever the address mode"
 EVEN_RULE = "3e38 is an even integer in float32 (a multiple of 2^104): WRAP and MIRROR read u = v = 0"
+MIRROR_TURN = "; 1e6 (1 +- 1e-6) moves u by 1, which turns MIRROR's direction: a discontinuity"
 ADDRESS_MODES = (("wrap", D3DTADDRESS_WRAP), ("clamp", D3DTADDRESS_CLAMP), ("mirror", D3DTADDRESS_MIRROR))
 
 
@@ -395,7 +396,8 @@ def _coordinate_case(offset: str, mode: str, address: int) -> Case:
         draw,
         TEXEL_STEP,
         divergence="1e6 + u keeps 4 bits of the fraction in float32 (the vertex data): each texel of the "
-        "8-texel texture is 2 steps, and where the interpolated u falls between them is float32 rounding",
+        "8-texel texture is 2 steps, and where the interpolated u falls between them is float32 rounding"
+        + (MIRROR_TURN if mode == "mirror" else ""),
     )
 
 
@@ -506,7 +508,7 @@ TEXTURE_MATRIX = (
     ),
     texture_nonfinite(
         "projected_zero_divisor",
-        "q (COUNT3 | PROJECTED), 0 everywhere",
+        "q (COUNT3 with PROJECTED), 0 everywhere",
         0.0,
         tex.texture_matrix(tex.zero_divisor, D3DTTFF_COUNT3 | D3DTTFF_PROJECTED),
         "u / 0 and v / 0 are +Inf (0 / 0 NaN on the edges): CLAMP reads texel (7, 7)",
