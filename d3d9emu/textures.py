@@ -271,8 +271,17 @@ class IDirect3DBaseTexture9(Resource):
         self._locks -= 1
         # D3D9: READONLY and NO_DIRTY_UPDATE locks leave the texture clean (D3DLOCK page): what the GPU
         # samples changes at the next dirtying lock or AddDirtyRect
-        if not record.lock_flags & (D3DLOCK_READONLY | D3DLOCK_NO_DIRTY_UPDATE):
+        if record.lock_flags & (D3DLOCK_READONLY | D3DLOCK_NO_DIRTY_UPDATE):
+            return D3D_OK
+        if self.pool != D3DPOOL_MANAGED:
             self._bump(face, level)
+        elif level == 0:
+            # D3D9: a managed texture records dirty regions on level 0 only, and its upload carries the
+            # sublevels with it (IDirect3DTexture9::LockRect page); a lock of a sublevel alone reaches no
+            # draw until level 0 is dirtied (oracle: texture_scenes frame3_level1_rect,
+            # rewritten_between_draws)
+            for each in range(self._api_levels):
+                self._bump(face, each)
         return D3D_OK
 
     def _add_dirty(self, face: int, pRect: Any) -> HRESULT:

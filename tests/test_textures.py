@@ -498,7 +498,8 @@ def test_dxt_texture_decodes_what_was_locked_in() -> None:
 
 
 def test_versions_move_on_unlock_only_for_the_level_unlocked() -> None:
-    t = make_device(16, 16).CreateTexture(8, 8, 0, 0, ARGB, MANAGED, None)
+    """Outside the managed pool an UnlockRect re-uploads exactly the level unlocked."""
+    t = make_device(16, 16).CreateTexture(8, 8, 0, D3DUSAGE_DYNAMIC, ARGB, D3DPOOL_DEFAULT, None)
     start = t.version
     assert [t.level_version(0, i) for i in range(4)] == [0, 0, 0, 0]
     t.LockRect(1, None, 0)
@@ -506,6 +507,18 @@ def test_versions_move_on_unlock_only_for_the_level_unlocked() -> None:
     t.UnlockRect(1)
     assert [t.level_version(0, i) for i in range(4)] == [0, 1, 0, 0]
     assert t.version == start + 1 and not t.locked
+
+
+def test_d3d9_managed_texture_dirty_regions_are_recorded_for_level_0_only() -> None:
+    """IDirect3DTexture9::LockRect page and the oracle (texture_scenes frame3_level1_rect): a managed
+    texture's sublevel lock reaches no draw until level 0 is dirtied, and then every level goes along."""
+    t = make_device(16, 16).CreateTexture(8, 8, 0, 0, ARGB, MANAGED, None)
+    t.LockRect(1, None, 0)
+    t.UnlockRect(1)
+    assert [t.level_version(0, i) for i in range(4)] == [0, 0, 0, 0]
+    t.LockRect(0, None, 0)
+    t.UnlockRect(0)
+    assert [t.level_version(0, i) for i in range(4)] == [1, 1, 1, 1]
 
 
 def test_d3d9_readonly_and_no_dirty_update_locks_leave_the_texture_clean() -> None:
