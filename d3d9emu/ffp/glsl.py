@@ -449,10 +449,7 @@ def vertex_texcoords(w: GlslWriter, key: ShaderKey) -> None:
         tc = stage.texcoord
         assert tc is not None
         s = stage.stage
-        if tc.source is TexCoordSource.PASSTHRU and tc.projected and _applies_matrix(tc):
-            w.line(f"// stage {s}: vertex coordinate set {tc.index} ({tc.components} floats), projected")
-            generated = f"in_texcoord{tc.index}" if tc.components else "vec4(0.0, 0.0, 0.0, 1.0)"
-        elif tc.source is TexCoordSource.PASSTHRU:
+        if tc.source is TexCoordSource.PASSTHRU:
             w.line(f"// stage {s}: vertex coordinate set {tc.index} ({tc.components} floats)")
             generated = _padded_set(tc) if _applies_matrix(tc) else (
                 f"in_texcoord{tc.index}" if tc.components else "vec4(0.0, 0.0, 0.0, 1.0)"
@@ -476,7 +473,7 @@ def vertex_texcoords(w: GlslWriter, key: ShaderKey) -> None:
                 )
         if _applies_matrix(tc):
             w.line(f"texcoord_{s} = {generated} * texture_matrix[{s}];")
-            if tc.count < 4 and not tc.projected:
+            if tc.count < 4:
                 # D3D9: COUNTn keeps n components of the product and zeroes the others (Windows in
                 # visual.c texture_transform_flags_test: COUNT2 on a volume texture loses w, "an output
                 # modification")
@@ -588,13 +585,9 @@ def _stage_coords(w: GlslWriter, key: ShaderKey, stage: StageKey) -> str:
     else:
         dims = "xyz" if stage.texture is TextureKind.VOLUME else "xy"
         vec = "vec3" if stage.texture is TextureKind.VOLUME else "vec2"
-        if tc is not None and tc.projected and (tc.count != 1 or not tc.transform):
-            # D3D9: PROJECTED divides by the third component under COUNT3 and by the fourth otherwise
-            # (COUNT2, COUNT4, no count), the coordinate set entering the matrix as (u, v, 0, 1) (oracle
-            # scene texture_transform, the 8 *_projected dumps exact; an environment map of
-            # CAMERASPACENORMAL with COUNT2 | PROJECTED is then an affine one, as programs written for
-            # Windows expect). Divided here, after interpolation, as the rasteriser does.
-            divisor = "z" if tc.count == 3 else "w"
+        divisor = _divisor(tc) if tc is not None else None
+        if divisor is not None:
+            # Divided here, after interpolation, as the rasteriser does.
             w.line(f"{vec} coords_{s} = texcoord_{s}.{dims} / texcoord_{s}.{divisor};")
         else:
             w.line(f"{vec} coords_{s} = texcoord_{s}.{dims};")
@@ -602,6 +595,20 @@ def _stage_coords(w: GlslWriter, key: ShaderKey, stage: StageKey) -> str:
     if previous is not None and previous.color_op in _BUMP_OPS and stage.texture is TextureKind.TEX2D:
         w.line(f"coords_{s} += bump_{s - 1};")
     return f"coords_{s}"
+
+
+def _divisor(tc: TexCoordKey) -> str | None:
+    """The component D3DTTFF_PROJECTED divides by, None where nothing is divided."""
+    if not tc.projected:
+        return None
+    # D3D9: COUNTn | PROJECTED divides by the n-th component of the product; PROJECTED without a count
+    # (or with an invalid one) by the set's last float; COUNT1 divides nothing (Windows in visual.c
+    # texture_transform_flags_test, its projected groups; the oracle, Wine, differs: by w under COUNT2)
+    if tc.count >= 2:
+        return "xyzw"[tc.count - 1]
+    if tc.count == 0 and tc.components >= 2:
+        return "xyzw"[tc.components - 1]
+    return None
 
 
 def _stage_numbered(key: ShaderKey, number: int) -> StageKey | None:
