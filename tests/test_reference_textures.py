@@ -374,6 +374,70 @@ def test_generated_coordinates_in_view_space() -> None:
     assert np.abs(reflection[:3] - (2 * np.dot(n, e) * n - e)).max() < EPS
 
 
+
+def sphere_of(normal: list[float], view: list[float]) -> np.ndarray:
+    stage = StageKey(0, D3DTOP_SELECTARG1, (NO_ARG, D3DTA_TEXTURE, NO_ARG), D3DTOP_SELECTARG1,
+                     (NO_ARG, D3DTA_DIFFUSE, NO_ARG), texture=TextureKind.TEX2D,
+                     texcoord=tc(source=TexCoordSource.SPHEREMAP, components=3))  # fmt: skip
+    key = ShaderKey(stages=(stage,))
+    out = stage_coordinates(key, constants(), {}, np.array([view]), np.array([normal]), 1)
+    assert out is not None
+    return out[0]
+
+
+def test_d3d9_spheremap_is_r_over_2_r_plus_z_plus_half() -> None:
+    """D3D9 (oracle texture_texgen spheremap): u = Rx / m + 1/2, v = Ry / m + 1/2, m = 2 |R + (0, 0, 1)|,
+    R the view-space reflection vector. A normal (0.6, 0, -0.8) seen from the origin, E = (0, 0, -1):
+    R = 2 (N.E) N - E = (0.96, 0, -0.28), m = 2 sqrt(0.96^2 + 0.72^2) = 2.4, u = 0.4 + 0.5."""
+    out = sphere_of([0.6, 0.0, -0.8], [0.0, 0.0, 5.0])
+    assert np.abs(out[:2] - [0.9, 0.5]).max() < EPS
+    up = sphere_of([0.0, 0.6, -0.8], [0.0, 0.0, 5.0])
+    assert np.abs(up[:2] - [0.5, 0.9]).max() < EPS  # v grows with Ry (no flip)
+
+
+def test_d3d9_spheremap_facing_the_eye_is_not_a_number() -> None:
+    """D3D9 (oracle texture_texgen spheremap): R = (0, 0, -1) makes m = 0; the coordinate is NaN and the
+    oracle samples texel (0, 0) there (the black disc round the sphere's pole)."""
+    out = sphere_of([0.0, 0.0, -1.0], [0.0, 0.0, 5.0])
+    assert np.isnan(out[:2]).all()
+
+
+def test_d3d9_reflection_vector_ignores_localviewer() -> None:
+    """D3D9 (oracle texture_texgen reflectionvector and reflectionvector_nonlocal draw alike): the eye
+    vector is the local one, -P / |P|, with and without D3DRS_LOCALVIEWER."""
+    texcoord = tc(source=TexCoordSource.CAMERASPACEREFLECTIONVECTOR, components=3)
+    stage = StageKey(0, D3DTOP_SELECTARG1, (NO_ARG, D3DTA_TEXTURE, NO_ARG), D3DTOP_SELECTARG1,
+                     (NO_ARG, D3DTA_DIFFUSE, NO_ARG), texture=TextureKind.TEX2D,
+                     texcoord=texcoord)  # fmt: skip
+    outs = []
+    for local in (True, False):
+        for lighting in (True, False):
+            key = ShaderKey(lighting=lighting, local_viewer=local, stages=(stage,))
+            out = stage_coordinates(key, constants(), {}, np.array([[1.0, 2.0, 4.0]]),
+                                    np.array([[0.0, 0.0, -1.0]]), 1)  # fmt: skip
+            assert out is not None
+            outs.append(out[0])
+    e = -np.array([1.0, 2.0, 4.0]) / np.sqrt(21.0)
+    n = np.array([0.0, 0.0, -1.0])
+    for out in outs:
+        assert np.abs(out[:3] - (2 * np.dot(n, e) * n - e)).max() < EPS
+
+
+def test_d3d9_projected_sets_are_padded_as_unprojected_ones() -> None:
+    """D3D9 (Windows in visual.c texture_transform_flags_test: COUNT3 | PROJECTED over a FLOAT2 set with the
+    identity draws unprojected, so its third component is the padded 1): a two-float set reads (u, v, 1, 0)
+    under PROJECTED too (Wine, the oracle, reads (u, v, 0, 1) there: texture_transform tcN_countM_projected
+    are known differences)."""
+    out = coords_of(tc(count=3, transform=True, projected=True), np.array([[0.1, 0.2]]), np.eye(4))
+    assert np.abs(out - [0.1, 0.2, 1.0, 0.0]).max() < EPS
+    assert np.abs(divided(tc(count=3, projected=True), out[None])[0, :2] - [0.1, 0.2]).max() < EPS
+
+
+def test_d3d9_count2_projected_divides_by_the_second_component() -> None:
+    """D3D9 (D3DTEXTURETRANSFORMFLAGS page: PROJECTED divides by the last of the COUNTn components):
+    COUNT2 | PROJECTED divides by v (Wine, the oracle, divides by the fourth: tc4_count2_projected)."""
+    assert divisor(tc(count=2, projected=True, components=4)) == 1
+
 @pytest.mark.parametrize(
     ("texcoord", "index"),
     [

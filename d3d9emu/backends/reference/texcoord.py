@@ -23,7 +23,7 @@ import numpy as np
 from ...ffp.constants import FFConstants, normal_matrix
 from ...ffp.key import ShaderKey
 from ...ffp.stages import StageKey, TexCoordKey, TexCoordSource
-from .vertex import eye_directions, safe_normalize_rows
+from .vertex import safe_normalize_rows
 
 
 def sampling_stages(key: ShaderKey) -> list[StageKey]:
@@ -79,21 +79,24 @@ def _generated(
         # D3D9: the vertex normal in camera space, normalised only under NORMALIZENORMALS.
         return safe_normalize_rows(normals) if key.normalize_normals else normals
     unit = safe_normalize_rows(normals)
-    to_eye = eye_directions(key, view_pos) if key.lighting else -safe_normalize_rows(view_pos)
-    # D3D9: R = 2 (N.E) N - E, E the unit vector towards the eye (D3DTSS_TCI_CAMERASPACEREFLECTIONVECTOR).
+    # D3D9: R = 2 (N.E) N - E, E the unit vector from the vertex towards the eye at the view-space origin
+    # (D3DTSS_TCI_CAMERASPACEREFLECTIONVECTOR), whatever D3DRS_LOCALVIEWER says: the oracle draws
+    # texture_texgen reflectionvector and reflectionvector_nonlocal alike.
+    to_eye = -safe_normalize_rows(view_pos)
     n_dot_e = np.einsum("ij,ij->i", unit, to_eye)
     reflection = 2.0 * n_dot_e[:, None] * unit - to_eye
     if source is TexCoordSource.CAMERASPACEREFLECTIONVECTOR:
         return reflection
-    # SPHEREMAP: the reflection vector's projection onto the unit sphere map, u = Rx / m + 1/2,
-    # v = Ry / m + 1/2 with m = 2 |R + (0, 0, 1)|, written for D3D's view space (the eye looks
-    # along +z, so a surface facing the eye reflects (0, 0, -1) and maps to the centre; v grows
-    # with Ry as GL's sphere map's t does: to be settled on the oracle).
-    m = 2.0 * np.sqrt(reflection[:, 0] ** 2 + reflection[:, 1] ** 2 + (reflection[:, 2] - 1.0) ** 2)
-    m = np.where(m > 0.0, m, 1.0)
+    # D3D9: SPHEREMAP is u = Rx / m + 1/2, v = Ry / m + 1/2 with m = 2 |R + (0, 0, 1)|, R the view-space
+    # reflection vector above (oracle scene texture_texgen spheremap; the same formula as GL's sphere map
+    # written unchanged in D3D's left-handed view space, so a surface facing the eye, R = (0, 0, -1), is
+    # its singular point). There m is 0 and u, v are NaN: the oracle samples such a triangle as texel
+    # (0, 0) (the black disc around the D3DXCreateSphere pole), as sample() does with non-finite values.
+    m = 2.0 * np.sqrt(reflection[:, 0] ** 2 + reflection[:, 1] ** 2 + (reflection[:, 2] + 1.0) ** 2)
     sphere = np.zeros_like(reflection)
-    sphere[:, 0] = reflection[:, 0] / m + 0.5
-    sphere[:, 1] = reflection[:, 1] / m + 0.5
+    with np.errstate(divide="ignore", invalid="ignore"):
+        sphere[:, 0] = reflection[:, 0] / m + 0.5
+        sphere[:, 1] = reflection[:, 1] / m + 0.5
     return sphere
 
 
