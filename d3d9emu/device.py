@@ -253,6 +253,11 @@ class _BackendSeam:
         if forget is not None:
             forget(buffer)
 
+    def forget_texture(self, texture: Any) -> None:
+        forget = getattr(self._backend, "forget_texture", None)
+        if forget is not None:
+            forget(texture)
+
     def create_target(self, owner: Any, width: int, height: int) -> Any:
         """The back buffer's render target; where the backend holds GL objects for it, they are freed
         when ``owner`` (the device) is garbage-collected without Release."""

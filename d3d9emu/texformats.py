@@ -29,6 +29,7 @@ from .constants import (
     D3DFMT_DXT3,
     D3DFMT_DXT4,
     D3DFMT_DXT5,
+    D3DFMT_L6V5U5,
     D3DFMT_L8,
     D3DFMT_L16,
     D3DFMT_Q8W8V8U8,
@@ -37,6 +38,7 @@ from .constants import (
     D3DFMT_X1R5G5B5,
     D3DFMT_X4R4G4B4,
     D3DFMT_X8B8G8R8,
+    D3DFMT_X8L8V8U8,
     D3DFMT_X8R8G8B8,
 )
 
@@ -198,6 +200,35 @@ def _decode_q8w8v8u8(memory: np.ndarray, width: int, height: int) -> np.ndarray:
     return np.ascontiguousarray(memory[:height, : 4 * width]).view(np.int8).reshape(height, width, 4).copy()
 
 
+def _snorm(value: np.ndarray, bits: int) -> np.ndarray:
+    """Two's-complement fields of ``bits`` bits as D3D9 reads them: / (2^(bits-1) - 1), the lowest to -1."""
+    top = 1 << (bits - 1)
+    signed = np.where(value >= top, value.astype(np.int32) - 2 * top, value.astype(np.int32))
+    return np.maximum(signed / (top - 1), -1.0).astype(np.float32)
+
+
+def _decode_x8l8v8u8(memory: np.ndarray, width: int, height: int) -> np.ndarray:
+    # D3D9: X8L8V8U8 holds a signed U and V and an unsigned luminance: (U, V, L, 1), L the luminance
+    # BUMPENVMAPLUMINANCE scales by (oracle texture_scenes bumpenvmapluminance_x8l8v8u8). Mixed signs
+    # decode to float32.
+    texels = np.ascontiguousarray(memory[:height, : 4 * width]).reshape(height, width, 4)
+    out = np.ones((height, width, 4), dtype=np.float32)
+    out[:, :, 0] = _snorm(texels[:, :, 0], 8)
+    out[:, :, 1] = _snorm(texels[:, :, 1], 8)
+    out[:, :, 2] = texels[:, :, 2] / np.float32(255.0)
+    return out
+
+
+def _decode_l6v5u5(memory: np.ndarray, width: int, height: int) -> np.ndarray:
+    # D3D9: L6V5U5: U bits 0-4 and V bits 5-9 signed, L bits 10-15 unsigned: (U, V, L, 1) in float32
+    words = np.ascontiguousarray(memory[:height, : 2 * width]).view("<u2").reshape(height, width)
+    out = np.ones((height, width, 4), dtype=np.float32)
+    out[:, :, 0] = _snorm(words & 0x1F, 5)
+    out[:, :, 1] = _snorm((words >> 5) & 0x1F, 5)
+    out[:, :, 2] = (words >> 10) / np.float32(63.0)
+    return out
+
+
 def _blocks(memory: np.ndarray, width: int, height: int, size: int) -> np.ndarray:
     """The level's 4x4 blocks, (blocks down, blocks across, size) uint8."""
     across, down = _block_count(width), _block_count(height)
@@ -309,6 +340,8 @@ def _table() -> dict[int, TexelFormat]:
         TexelFormat(D3DFMT_L16, "D3DFMT_L16", 2, False, False, _decode_l16, _encode_l16),
         TexelFormat(D3DFMT_V8U8, "D3DFMT_V8U8", 2, False, True, _decode_v8u8),
         TexelFormat(D3DFMT_Q8W8V8U8, "D3DFMT_Q8W8V8U8", 4, False, True, _decode_q8w8v8u8),
+        TexelFormat(D3DFMT_X8L8V8U8, "D3DFMT_X8L8V8U8", 4, False, True, _decode_x8l8v8u8),
+        TexelFormat(D3DFMT_L6V5U5, "D3DFMT_L6V5U5", 2, False, True, _decode_l6v5u5),
         TexelFormat(D3DFMT_DXT1, "D3DFMT_DXT1", 8, True, False, _decode_dxt1),
         TexelFormat(D3DFMT_DXT2, "D3DFMT_DXT2", 16, True, False, _decode_dxt3),
         TexelFormat(D3DFMT_DXT3, "D3DFMT_DXT3", 16, True, False, _decode_dxt3),
@@ -361,7 +394,8 @@ def chain_length(width: int, height: int) -> int:
 
 
 def decode(fmt: int, memory: np.ndarray, width: int, height: int) -> np.ndarray:
-    """A level's texels, (height, width, 4) R, G, B, A: uint8, or int8 for the signed formats."""
+    """A level's texels, (height, width, 4) R, G, B, A: uint8, int8 for the signed formats, float32 (the
+    values read) for those mixing signed and unsigned channels (X8L8V8U8, L6V5U5)."""
     return FORMATS[fmt].decode(memory, width, height)
 
 

@@ -84,6 +84,8 @@ def test_table_sizes() -> None:
         "D3DFMT_L16": (2, False, False),
         "D3DFMT_V8U8": (2, False, True),
         "D3DFMT_Q8W8V8U8": (4, False, True),
+        "D3DFMT_X8L8V8U8": (4, False, True),
+        "D3DFMT_L6V5U5": (2, False, True),
         "D3DFMT_DXT1": (8, True, False),
         "D3DFMT_DXT2": (16, True, False),
         "D3DFMT_DXT3": (16, True, False),
@@ -395,3 +397,15 @@ def test_encode_refuses_compressed_and_signed_formats() -> None:
             texformats.encode(rgba, fmt)
     with pytest.raises(ValueError, match="uint8 RGBA"):
         texformats.encode(np.zeros((4, 4, 3), dtype=np.uint8), D3DFMT_A8R8G8B8)
+
+
+def test_d3d9_mixed_sign_formats_decode_to_float_values() -> None:
+    """X8L8V8U8 (U, V signed, L unsigned) and L6V5U5 read (U, V, L, 1) as float32: -128 and -16 read -1."""
+    x8l8v8u8 = np.array([[0x40, 0x80, 0xFF, 0x12, 0x7F, 0x01, 0x00, 0x00]], dtype=np.uint8)
+    texels = texformats.decode(texformats.D3DFMT_X8L8V8U8, x8l8v8u8, 2, 1)
+    assert texels.dtype == np.float32
+    np.testing.assert_allclose(texels[0, 0], [64 / 127, -1.0, 1.0, 1.0], rtol=1e-6)
+    np.testing.assert_allclose(texels[0, 1], [1.0, 1 / 127, 0.0, 1.0], rtol=1e-6)
+    word = (63 << 10) | (0x10 << 5) | 0x0F  # L 63, V -16, U 15
+    l6v5u5 = np.array([[word & 0xFF, word >> 8]], dtype=np.uint8)
+    np.testing.assert_allclose(texformats.decode(texformats.D3DFMT_L6V5U5, l6v5u5, 1, 1)[0, 0], [1, -1, 1, 1])

@@ -249,13 +249,18 @@ def texcoord_key(state: DeviceState, stage: int, layout: VertexLayout, transform
     flags = tss[D3DTSS_TEXTURETRANSFORMFLAGS]
     count = flags & 0xFF
     count = count if count <= 4 else 0
+    projected = bool(flags & D3DTTFF_PROJECTED)
+    if count == 1:
+        # D3D9: COUNT1 on a 2D texture leaves the coordinates as they are, unprojected, as Windows on Nvidia
+        # draws it (visual.c texture_transform_flags_test accepts that or ATI's COUNT2): the key of DISABLE
+        count, projected = 0, False
     return TexCoordKey(
         source=source,
         index=index,
         components=components,
         count=count,
         transform=count != 0 and not transformed,
-        projected=bool(flags & D3DTTFF_PROJECTED),
+        projected=projected,
     )
 
 

@@ -25,6 +25,13 @@ from .context import GLContext
 GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X = 0x0DE1, 0x8513, 0x8515
 GL_TEXTURE0, GL_UNPACK_ALIGNMENT = 0x84C0, 0x0CF5
 GL_RGBA, GL_RGBA8, GL_RGBA8_SNORM, GL_UNSIGNED_BYTE, GL_BYTE = 0x1908, 0x8058, 0x8F97, 0x1401, 0x1400
+GL_RGBA32F, GL_FLOAT = 0x8814, 0x1406
+# texels by numpy dtype code: unsigned and signed normalised bytes, and float32 for mixed-sign formats
+_TEXEL_FORMATS = {
+    np.dtype(np.uint8).char: (GL_RGBA8, GL_UNSIGNED_BYTE),
+    np.dtype(np.int8).char: (GL_RGBA8_SNORM, GL_BYTE),
+    np.dtype(np.float32).char: (GL_RGBA32F, GL_FLOAT),
+}
 GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_MAX_LEVEL = 0x813C, 0x813D
 GL_TEXTURE_MAG_FILTER, GL_TEXTURE_MIN_FILTER = 0x2800, 0x2801
 GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R = 0x2802, 0x2803, 0x8072
@@ -133,7 +140,7 @@ class GLTexture:
     source: weakref.ref[Any]
     name: int  # the GL texture
     target: int
-    signed: bool
+    texels: np.dtype  # of the source's rgba(): uint8, int8 (signed) or float32 (mixed signs)
     uploaded: list[list[int]]  # per face and level: the level_version last uploaded (-1: never)
     version: int = -1  # the texture's version when its levels were last compared
     base: int = -1  # GL_TEXTURE_BASE_LEVEL as last set
@@ -192,7 +199,7 @@ class GLTextures:
             weakref.ref(source),
             self.functions.new_texture(),
             GL_TEXTURE_CUBE_MAP if cube else GL_TEXTURE_2D,
-            bool(getattr(source, "signed", False)),
+            source.rgba(0, 0).dtype,
             [[-1] * source.level_count for _ in range(source.face_count)],
         )
         doomed = self.doomed
@@ -200,8 +207,7 @@ class GLTextures:
         fns = self.functions
         fns.bind_texture(record.target, record.name)
         fns.tex_parameter_i(record.target, GL_TEXTURE_MAX_LEVEL, max(source.level_count - 1, 0))
-        internal = GL_RGBA8_SNORM if record.signed else GL_RGBA8
-        kind = GL_BYTE if record.signed else GL_UNSIGNED_BYTE
+        internal, kind = _TEXEL_FORMATS[record.texels.char]
         for face in range(source.face_count):
             target = GL_TEXTURE_CUBE_MAP_POSITIVE_X + face if cube else GL_TEXTURE_2D
             for level in range(source.level_count):
@@ -214,7 +220,7 @@ class GLTextures:
         fns = self.functions
         fns.bind_texture(record.target, record.name)
         fns.pixel_store(GL_UNPACK_ALIGNMENT, 1)
-        kind = GL_BYTE if record.signed else GL_UNSIGNED_BYTE
+        kind = _TEXEL_FORMATS[record.texels.char][1]
         cube = record.target == GL_TEXTURE_CUBE_MAP
         for face in range(source.face_count):
             # D3DCUBEMAP_FACES and GL's cube faces share the order +X, -X, +Y, -Y, +Z, -Z and the
@@ -226,8 +232,7 @@ class GLTextures:
                 if uploaded[level] == version:
                     continue
                 # D3D9's row 0 is the top of the texture, v = 0; GL's t = 0 is the first row given
-                texels = np.ascontiguousarray(source.rgba(face, level), dtype=np.int8 if record.signed
-                                              else np.uint8)
+                texels = np.ascontiguousarray(source.rgba(face, level), dtype=record.texels)
                 height, width = texels.shape[:2]
                 fns.tex_sub_image_2d(target, level, 0, 0, width, height, GL_RGBA, kind, texels.ctypes.data)
                 uploaded[level] = version

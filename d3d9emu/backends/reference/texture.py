@@ -76,7 +76,10 @@ def _linear_filter(value: int) -> bool:
 
 
 def texel_floats(texels: np.ndarray, signed: bool, srgb: bool) -> np.ndarray:
-    """Fetched texels as float64 RGBA: unorm8 / 255, or snorm8 / 127 (clamped at -1), sRGB decoded."""
+    """Fetched texels as float64 RGBA: unorm8 / 255, or snorm8 / 127 (clamped at -1), sRGB decoded;
+    float32 texels (formats mixing signed and unsigned channels) are the values themselves."""
+    if texels.dtype.kind == "f":
+        return texels.astype(np.float64)
     if signed:
         # D3D9: signed formats map -127..127 to -1..1 and -128 to -1 as well.
         return np.maximum(texels.astype(np.float64) / 127.0, -1.0)
