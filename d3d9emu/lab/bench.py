@@ -515,7 +515,9 @@ def textured(
     alternate; the ms-per-frame rows are medians, with the fastest frames beside them.
     ``sizes``: (frames, draws per frame, runs) instead of the quick or full ones."""
     frames, count, runs = sizes or ((5, 100, 1) if quick else (20, 1000, 3))
-    scene = TexturedScene(640, 480)
+    # One device per workload, as the peer runs each scene in its own process: tut05's stage and sampler
+    # states must not reach the box draws.
+    tut05, scene = TexturedScene(640, 480), TexturedScene(640, 480)
 
     Peer = Callable[[], dict[str, float] | None] | None
 
@@ -529,7 +531,7 @@ def textured(
 
     results: dict[str, Any] = {}
     tut05_frames = 20 if quick else 100
-    t = alternating(scene.tut05, tut05_frames, peer("tut05", n=tut05_frames), runs)
+    t = alternating(tut05.tut05, tut05_frames, peer("tut05", n=tut05_frames), runs)
     results["tut05"] = {
         "emulator_ms_per_frame": t.emulator,
         "native_ms_per_frame": t.native,
@@ -585,9 +587,9 @@ def textured(
     }
     if with_native:
         # The same picture on both sides (frame 5: the peer's last after 3 warm-up and 3 timed frames).
-        scene.tut05(5)
+        tut05.tut05(5)
         results["tut05"]["pixels_within_8"] = picture_agreement(
-            read_back_rgb(scene), native_picture("tut05", 640, 480, 3, 1, 0)
+            read_back_rgb(tut05), native_picture("tut05", 640, 480, 3, 1, 0)
         )
         scene.box_draws(5, count, True, 10)
         results[f"textured_draws_{count}"]["pixels_within_8"] = picture_agreement(
