@@ -4,8 +4,11 @@ Workloads (see docs/performance.md): tut04 (ms per frame at 640x480 with a read-
 draws (us per draw: D3DXCreateBox draws each after SetMaterial and SetTransform, 3 lights), first frame
 (import to first PNG, in a fresh process), state churn (compilations after warm-up, per-draw cost of a key
 change), specialised versus one-shader-for-all, big mesh (1M triangles), and the reference backend
-(megapixels per second). When the oracle's bench.exe and wine are found (D3D9EMU_ORACLE_BENCH, default
-the oracle's install place), the native times are measured in the same run and the ratios printed.
+(megapixels per second), and the textured workloads: tut05 (SDK Tutorial 5 at 640x480) and lit box draws
+with a SetTexture every 10 draws, priced against the same boxes untextured (us per draw, bind cost).
+The native times come from the project's peer, benchmarks/bench.c, built with mingw when it is newer
+than its executable (or from D3D9EMU_ORACLE_BENCH, or the oracle's bench.exe for the untextured rows),
+run under wine in the same run; the ratios are printed.
 ``--quick`` runs small sizes for CI: it runs, it asserts nothing.
 """
 
@@ -514,7 +517,7 @@ def textured(
     (change every draw - one texture) / draws, both from the fastest frames. Emulator and native
     alternate; the ms-per-frame rows are medians, with the fastest frames beside them.
     ``sizes``: (frames, draws per frame, runs) instead of the quick or full ones."""
-    frames, count, runs = sizes or ((5, 100, 1) if quick else (20, 1000, 3))
+    frames, count, runs = sizes or ((5, 100, 1) if quick else (20, 1000, 5))
     # One device per workload, as the peer runs each scene in its own process: tut05's stage and sampler
     # states must not reach the box draws.
     tut05, scene = TexturedScene(640, 480), TexturedScene(640, 480)
