@@ -44,14 +44,7 @@ def probe() -> Iterator[GLVertexProbe]:
 
 # Cases that fail now, with the backend whose code gives the wrong image (the catalogue states what
 # D3D9 defines; the fix belongs to that backend's texture sampling).
-KNOWN_FAILURES = {
-    "texcoord_3e38_clamp": "GL: u = 3e38 under CLAMP reads texel 0 on llvmpipe (u x 8 overflows float32), "
-    "not the texel at 1.0 (224/255 on every pixel)",
-    "texture_matrix_inf": "reference: a +Inf coordinate reads texel 0, not the texel at 1.0 under CLAMP "
-    "(224/255 on the poisoned half)",
-    "projected_zero_divisor": "reference: u / 0 = +Inf reads texel 0, not the texel at 1.0 under CLAMP "
-    "(224/255 on the poisoned half)",
-}
+KNOWN_FAILURES: dict[str, str] = {}
 CATALOGUE_PARAMS = [
     pytest.param(case, marks=pytest.mark.xfail(reason=KNOWN_FAILURES[case.name], strict=True))
     if case.name in KNOWN_FAILURES

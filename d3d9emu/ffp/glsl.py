@@ -73,6 +73,7 @@ COMPARISON_OPERATORS: dict[int, str] = {
 }
 """The D3DCMPFUNC values that compare, as GLSL's (and moderngl's) operators."""
 
+COORDINATE_LIMIT = "16777216.0"  # 2^24: texture coordinates beyond +-this are sampled at it
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 
 
@@ -359,6 +360,7 @@ _NORMAL_SOURCES = (
     TexCoordSource.SPHEREMAP,
 )
 _BUMP_OPS = (D3DTOP_BUMPENVMAP, D3DTOP_BUMPENVMAPLUMINANCE)
+_COORDINATE_TYPES = {TextureKind.TEX2D: "vec2", TextureKind.VOLUME: "vec3"}
 _SAMPLER_TYPES = {
     TextureKind.TEX2D: "sampler2D",
     TextureKind.CUBE: "samplerCube",
@@ -622,6 +624,8 @@ def _sample(w: GlslWriter, key: ShaderKey, stage: StageKey) -> None:
     s = stage.stage
     coords = _stage_coords(w, key, stage)
     w.line(f"vec4 texel_{s} = texture(texture_{s}, {coords});")
+    if stage.texture is not TextureKind.CUBE:
+        _far_coordinates(w, stage, coords)
     if stage.srgb:
         # D3D9: SRGBTEXTURE decodes the texel's rgb from sRGB to linear before the cascade
         w.line(f"texel_{s}.rgb = mix(texel_{s}.rgb / 12.92, pow((texel_{s}.rgb + 0.055) / 1.055, vec3(2.4)),"
@@ -637,6 +641,23 @@ def _sample(w: GlslWriter, key: ShaderKey, stage: StageKey) -> None:
         if stage.color_op == D3DTOP_BUMPENVMAPLUMINANCE:
             w.line(f"float luminance_{s} = clamp(texel_{s}.b * bump_env_lscale[{s}] + bump_env_loffset[{s}],"
                    " 0.0, 1.0);")
+
+
+def _far_coordinates(w: GlslWriter, stage: StageKey, coords: str) -> None:
+    """Samples again, at coordinates clamped to +-COORDINATE_LIMIT, where a coordinate lies beyond it."""
+    s = stage.stage
+    # D3D9: a coordinate beyond every texel samples as any huge one of its sign does (CLAMP: the last or
+    # the first texel, D3DTEXTUREADDRESS page; stability case texcoord_3e38_clamp), but llvmpipe reads
+    # texel 0 for u = 3e38 (and 2^64) under POINT CLAMP. Every float32 beyond 2^24 is an even integer,
+    # so every address mode reads it as it reads 2^24. The derivatives (the mip level) stay those of
+    # the coordinates themselves, taken here where every pixel of the quad runs; a NaN stays NaN.
+    vec = _COORDINATE_TYPES[stage.texture]
+    w.line(f"{vec} far_{s} = {vec}({COORDINATE_LIMIT});")
+    w.line(f"{vec} dx_{s} = dFdx({coords});")
+    w.line(f"{vec} dy_{s} = dFdy({coords});")
+    with w.block(f"if (any(greaterThan(abs({coords}), far_{s})))"):
+        w.line(f"{coords} = mix(clamp({coords}, -far_{s}, far_{s}), {coords}, isnan({coords}));")
+        w.line(f"texel_{s} = textureGrad(texture_{s}, {coords}, dx_{s}, dy_{s});")
 
 
 def pixel_cascade(w: GlslWriter, key: ShaderKey, diffuse: str, specular: str) -> None:

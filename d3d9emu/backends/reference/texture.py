@@ -126,8 +126,14 @@ def _fetch(
 
 
 def _texel_coordinate(coordinate: np.ndarray, size: int) -> np.ndarray:
-    """coordinate * size, finite and within int64 range (a NaN or Inf coordinate reads texel 0)."""
-    scaled = np.where(np.isfinite(coordinate), coordinate, 0.0) * size
+    """coordinate * size, finite and within int64 range (+-Inf and NaN as the farthest coordinates)."""
+    # D3D9: an infinite coordinate is one beyond every texel of its sign, as a huge finite one is: CLAMP
+    # reads the last (+Inf) or the first (-Inf) texel (D3DTEXTUREADDRESS page: CLAMP takes the texel at
+    # 1.0 for every coordinate beyond it; stability cases texture_matrix_inf, projected_zero_divisor).
+    # D3D9 leaves a NaN undefined; it samples as +Inf, as llvmpipe under the oracle does: texel 0 under
+    # WRAP and MIRROR (_FAR is an even multiple of every power-of-two size: stability case texcoord_nan,
+    # oracle scene texture_texgen's SPHEREMAP pole), the last texel under CLAMP (texture_matrix_nan).
+    scaled = np.where(np.isnan(coordinate), np.inf, coordinate) * size
     return np.clip(scaled, -_FAR, _FAR)
 
 
