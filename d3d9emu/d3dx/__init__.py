@@ -1,5 +1,7 @@
 """D3DX: the maths types and functions, the shape meshes and D3DXSaveSurfaceToFile."""
 
+from .geometry import *  # noqa: F403
+from .geometry import __all__ as _geometry_all
 from .math import *  # noqa: F403
 from .math import __all__ as _math_all
 from .mesh import (
@@ -11,6 +13,7 @@ from .mesh import (
     D3DXSaveSurfaceToFile,
     ID3DXMesh,
 )
+from .sprite import D3DXCreateSprite, ID3DXSprite
 from .texture import (
     D3DXCreateCubeTextureFromFile,
     D3DXCreateCubeTextureFromFileEx,
@@ -28,6 +31,7 @@ from .texture import (
 
 __all__ = [
     *_math_all,
+    *_geometry_all,
     "D3DXCreateBox",
     "D3DXCreateCylinder",
     "D3DXCreateSphere",
@@ -47,4 +51,6 @@ __all__ = [
     "D3DXGetImageInfoFromFile",
     "D3DXGetImageInfoFromFileInMemory",
     "D3DXSaveTextureToFile",
+    "D3DXCreateSprite",
+    "ID3DXSprite",
 ]
