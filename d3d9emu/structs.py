@@ -642,3 +642,61 @@ class D3DXIMAGE_INFO(Struct):
     ImageFileFormat: int = 0
 
 __all__.append("D3DXIMAGE_INFO")
+
+
+@d3dstruct
+class D3DXFONT_DESC(Struct):
+    """What D3DXCreateFontIndirect takes and ID3DXFont::GetDesc reports (d3dx9core.h's D3DXFONT_DESCW)."""
+
+    Height: int = 0
+    Width: int = 0
+    Weight: int = 0
+    MipLevels: int = 0
+    Italic: int = 0
+    CharSet: int = 0
+    OutputPrecision: int = 0
+    Quality: int = 0
+    PitchAndFamily: int = 0
+    FaceName: str = ""
+
+__all__.append("D3DXFONT_DESC")
+
+
+# --- D3DX meshes: appended by the D3DX mesh work --------------------------------------------------------
+@d3dstruct
+class D3DVERTEXELEMENT9(Struct):
+    """One element of a vertex declaration (d3d9types.h); a list ends with D3DDECL_END()."""
+
+    Stream: int = 0
+    Offset: int = 0
+    Type: int = 0
+    Method: int = 0
+    Usage: int = 0
+    UsageIndex: int = 0
+
+
+def D3DDECL_END() -> D3DVERTEXELEMENT9:
+    """The element that ends a declaration: {0xFF, 0, D3DDECLTYPE_UNUSED, 0, 0, 0}."""
+    return D3DVERTEXELEMENT9(0xFF, 0, 17, 0, 0, 0)
+
+
+@d3dstruct
+class D3DXMATERIAL(Struct):
+    """A material of a loaded mesh (d3dx9mesh.h): the D3DMATERIAL9 and its texture file name or None."""
+
+    MatD3D: D3DMATERIAL9 = _nested(D3DMATERIAL9)
+    pTextureFilename: str | None = None
+
+
+@d3dstruct
+class D3DXATTRIBUTERANGE(Struct):
+    """One entry of a mesh's attribute table (d3dx9mesh.h)."""
+
+    AttribId: int = 0
+    FaceStart: int = 0
+    FaceCount: int = 0
+    VertexStart: int = 0
+    VertexCount: int = 0
+
+
+__all__ += ["D3DVERTEXELEMENT9", "D3DDECL_END", "D3DXMATERIAL", "D3DXATTRIBUTERANGE"]
