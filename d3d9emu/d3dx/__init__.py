@@ -13,7 +13,6 @@ from .mesh import (
     D3DXSaveSurfaceToFile,
     ID3DXMesh,
 )
-from .sprite import D3DXCreateSprite, ID3DXSprite
 from .texture import (
     D3DXCreateCubeTextureFromFile,
     D3DXCreateCubeTextureFromFileEx,
@@ -51,6 +50,4 @@ __all__ = [
     "D3DXGetImageInfoFromFile",
     "D3DXGetImageInfoFromFileInMemory",
     "D3DXSaveTextureToFile",
-    "D3DXCreateSprite",
-    "ID3DXSprite",
 ]
