@@ -1,5 +1,6 @@
 """D3DX: the maths types and functions, the shape meshes and D3DXSaveSurfaceToFile."""
 
+from .font import D3DXCreateFont, D3DXCreateFontIndirect, ID3DXFont
 from .geometry import *  # noqa: F403
 from .geometry import __all__ as _geometry_all
 from .math import *  # noqa: F403
@@ -13,6 +14,7 @@ from .mesh import (
     D3DXSaveSurfaceToFile,
     ID3DXMesh,
 )
+from .sprite import D3DXCreateSprite, ID3DXSprite
 from .texture import (
     D3DXCreateCubeTextureFromFile,
     D3DXCreateCubeTextureFromFileEx,
@@ -50,4 +52,9 @@ __all__ = [
     "D3DXGetImageInfoFromFile",
     "D3DXGetImageInfoFromFileInMemory",
     "D3DXSaveTextureToFile",
+    "D3DXCreateSprite",
+    "ID3DXSprite",
+    "D3DXCreateFont",
+    "D3DXCreateFontIndirect",
+    "ID3DXFont",
 ]
