@@ -261,6 +261,80 @@ def _vertex_fog(w: GlslWriter, key: ShaderKey) -> None:
         w.line("// table fog from z: evaluated per pixel from gl_FragCoord.z")
 
 
+# --- the geometry stage: texture wrapping ---------------------------------------------------------
+
+GEOMETRY_PRIMITIVES = {"points": 1, "lines": 2, "triangles": 3}
+"""The geometry stage's input primitives and their vertex counts."""
+_GEOMETRY_OUTPUTS = {"points": "points", "lines": "line_strip", "triangles": "triangle_strip"}
+_VARYING = re.compile(r"^(flat )?out (\w+) (\w+);$")
+
+
+def wraps(key: ShaderKey) -> bool:
+    """Whether a stage of ``key`` wraps its coordinates (D3DRS_WRAPn): its program has a geometry stage."""
+    return any(stage.texcoord is not None and stage.texcoord.wrap for stage in key.stages)
+
+
+def _vertex_varyings(key: ShaderKey) -> list[tuple[str, str, str]]:
+    """(qualifier, type, name) of each output of the vertex stage, in declaration order."""
+    w = GlslWriter()
+    _vertex_outputs(w, key)
+    found = [_VARYING.match(line) for line in w.lines]
+    return [(match.group(1) or "", match.group(2), match.group(3)) for match in found if match]
+
+
+@functools.lru_cache(maxsize=512)
+def wrapped_vertex_shader(key: ShaderKey) -> str:
+    """The vertex stage of a key that wraps, its outputs renamed ``vs_<name>`` for the geometry stage."""
+    text = vertex_stage(key).text
+    for _, _, name in _vertex_varyings(key):
+        text = re.sub(rf"\b{name}\b", f"vs_{name}", text)
+    return text
+
+
+@functools.lru_cache(maxsize=512)
+def geometry_shader(key: ShaderKey, primitive: str) -> str:
+    """The geometry stage of a key that wraps, for ``primitive`` (a name of GEOMETRY_PRIMITIVES): it hands
+    every vertex on unchanged, in the order it came (the first one still provokes flat shading), with
+    the wrapped texture coordinates moved the shorter way round from the first vertex's."""
+    count = GEOMETRY_PRIMITIVES[primitive]
+    w = GlslWriter()
+    _header(w, key, f"geometry ({primitive})")
+    w.line(f"layout({primitive}) in;")
+    w.line(f"layout({_GEOMETRY_OUTPUTS[primitive]}, max_vertices = {count}) out;")
+    varyings = _vertex_varyings(key)
+    for qualifier, kind, name in varyings:
+        w.line(f"{qualifier}in {kind} vs_{name}[];")
+        w.line(f"{qualifier}out {kind} {name};")
+    w.line()
+    # D3D9: D3DRS_WRAPn interpolates coordinate set n's wrapped components "as if the texture map is a
+    # cylinder where 0 and 1 are coincidental", along the shortest path (D3D "Texture Coordinate Wrapping"
+    # and Direct3D 9 "Texture Wrapping" pages); the first vertex of the primitive stays, another moves
+    # by -1 / +1 where it lies more than 0.5 above / below it (as backends/reference/primitives.py)
+    with w.block("float wrap_shift(float difference)"):
+        w.line("return difference > 0.5 ? -1.0 : (difference < -0.5 ? 1.0 : 0.0);")
+    w.line()
+    wrapped = {
+        f"texcoord_{stage.stage}": stage.texcoord.wrap
+        for stage in key.stages
+        if stage.texcoord is not None and stage.texcoord.wrap and count > 1
+    }
+    with w.block("void main()"):
+        for name, wrap in wrapped.items():
+            for k in range(count):
+                w.line(f"vec4 {name}_{k} = vs_{name}[{k}];")
+            for component in (c for i, c in enumerate("xyzw") if wrap >> i & 1):
+                for k in range(1, count):
+                    value = f"{name}_{k}.{component}"
+                    w.line(f"{value} += wrap_shift({value} - {name}_0.{component});")
+        for k in range(count):
+            w.line(f"gl_Position = gl_in[{k}].gl_Position;")
+            for _, _, name in varyings:
+                w.line(f"{name} = {name}_{k};" if name in wrapped else f"{name} = vs_{name}[{k}];")
+            w.line("EmitVertex();")
+        w.line("EndPrimitive();")
+    return w.stage(key).text
+
+
 # --- the pixel stage ----------------------------------------------------------------------------
 
 

@@ -8,11 +8,13 @@ come from. Stages after the first DISABLE, arguments an operation does not read,
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from enum import IntEnum
 from typing import Any
 
 from ..constants import (
+    D3DRS_WRAP0,
+    D3DRS_WRAP8,
     D3DSAMP_SRGBTEXTURE,
     D3DTA_ALPHAREPLICATE,
     D3DTA_COMPLEMENT,
@@ -103,7 +105,9 @@ class TexCoordKey:
 
     ``index``: the vertex's coordinate set (PASSTHRU), ``components`` its floats in the FVF (0: the
     vertex lacks that set); ``count``: D3DTTFF_COUNTn (0 = DISABLE); ``transform``: the stage's
-    D3DTS_TEXTUREn multiplies the coordinates; ``projected``: D3DTTFF_PROJECTED.
+    D3DTS_TEXTUREn multiplies the coordinates; ``projected``: D3DTTFF_PROJECTED; ``wrap``: bit k set
+    where component k (u, v, w, q) of the interpolated coordinates wraps (D3DRS_WRAPn), only the
+    components that exist and that sampling reads.
     """
 
     source: TexCoordSource
@@ -112,6 +116,7 @@ class TexCoordKey:
     count: int
     transform: bool
     projected: bool
+    wrap: int = 0
 
 
 @dataclass(frozen=True, slots=True)
@@ -149,6 +154,7 @@ class StageKey:
                 + (f",count{tc.count}" if tc.count else "")
                 + (",matrix" if tc.transform else "")
                 + (",projected" if tc.projected else "")
+                + (f",wrap={''.join(c for k, c in enumerate('uvwq') if tc.wrap >> k & 1)}" if tc.wrap else "")
             )
         if self.srgb:
             parts.append("srgb")
@@ -233,12 +239,49 @@ def texture_kind(texture: Any) -> TextureKind:
     return TextureKind(texture.kind)
 
 
-def texcoord_key(state: DeviceState, stage: int, layout: VertexLayout, transformed: bool) -> TexCoordKey:
+def wrap_render_state(coordinate_set: int) -> int:
+    """D3DRS_WRAPn of texture coordinate set n (0..15)."""
+    return D3DRS_WRAP0 + coordinate_set if coordinate_set < 8 else D3DRS_WRAP8 + coordinate_set - 8
+
+
+def _wrapped_components(state: DeviceState, coordinate_set: int, tc: TexCoordKey, kind: TextureKind) -> int:
+    """The ``wrap`` bits of TexCoordKey: D3DRS_WRAPn's bits for the components that exist and are read."""
+    if coordinate_set >= 16:
+        return 0
+    wrap = state.render_states[wrap_render_state(coordinate_set)] & 0xF
+    if not wrap:
+        return 0
+    # D3D9: the flags of coordinates that do not exist are ignored (D3D "Texture Wrapping" pages).
+    if tc.transform:
+        exist = tc.count
+    elif tc.source is TexCoordSource.PASSTHRU:
+        exist = tc.components
+    else:
+        exist = 2 if tc.source is TexCoordSource.SPHEREMAP else 3
+    read = 0b0111 if kind in (TextureKind.CUBE, TextureKind.VOLUME) else 0b0011
+    if tc.projected and kind is not TextureKind.CUBE:
+        divisor = tc.count - 1 if tc.count >= 2 else (tc.components - 1 if tc.count == 0 else -1)
+        if divisor >= 1:
+            read |= 1 << divisor
+    return wrap & read & ((1 << exist) - 1)
+
+
+def texcoord_key(
+    state: DeviceState,
+    stage: int,
+    layout: VertexLayout,
+    transformed: bool,
+    kind: TextureKind = TextureKind.TEX2D,
+) -> TexCoordKey:
     tss = state.texture_stage_states[stage]
     tci = tss[D3DTSS_TEXCOORDINDEX]
     mode = tci >> 16
     source = TexCoordSource(mode) if mode in TexCoordSource._value2member_map_ else TexCoordSource.PASSTHRU
     index = tci & 0xFFFF
+    # D3D9: D3DRS_WRAPn wraps coordinate set n, the set D3DTSS_TEXCOORDINDEX names; with a D3DTSS_TCI_
+    # generation mode "the index is used strictly to determine texture wrapping mode"
+    # (D3DTEXTURESTAGESTATETYPE page, D3DTSS_TEXCOORDINDEX).
+    coordinate_set = index
     if transformed:
         # D3D9: pretransformed vertices take their coordinates as given: no generation, no matrix.
         source = TexCoordSource.PASSTHRU
@@ -254,7 +297,7 @@ def texcoord_key(state: DeviceState, stage: int, layout: VertexLayout, transform
         # D3D9: COUNT1 on a 2D texture leaves the coordinates as they are, unprojected, as Windows on Nvidia
         # draws it (visual.c texture_transform_flags_test accepts that or ATI's COUNT2): the key of DISABLE
         count, projected = 0, False
-    return TexCoordKey(
+    key = TexCoordKey(
         source=source,
         index=index,
         components=components,
@@ -262,6 +305,8 @@ def texcoord_key(state: DeviceState, stage: int, layout: VertexLayout, transform
         transform=count != 0 and not transformed,
         projected=projected,
     )
+    wrap = _wrapped_components(state, coordinate_set, key, kind)
+    return replace(key, wrap=wrap) if wrap else key
 
 
 def stage_keys(state: DeviceState, layout: VertexLayout, transformed: bool) -> tuple[StageKey, ...]:
@@ -317,7 +362,7 @@ def stage_keys(state: DeviceState, layout: VertexLayout, transformed: bool) -> t
                 alpha_args=alpha[1],
                 result_temp=result_temp,
                 texture=kind if samples else TextureKind.NONE,
-                texcoord=texcoord_key(state, stage, layout, transformed) if samples else None,
+                texcoord=texcoord_key(state, stage, layout, transformed, kind) if samples else None,
                 srgb=bool(state.sampler(stage)[D3DSAMP_SRGBTEXTURE]) if samples else False,
             )
         )

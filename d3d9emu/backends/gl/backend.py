@@ -14,7 +14,15 @@ from ... import constants as d3d
 from ...errors import ShaderCompileError
 from ...ffp.constants import PARTS, FFConstants
 from ...ffp.drawcall import DrawCall, RasterState, vertex_indices
-from ...ffp.glsl import COMPARISON_OPERATORS, fragment_stage, program_uniforms, vertex_stage
+from ...ffp.glsl import (
+    COMPARISON_OPERATORS,
+    fragment_stage,
+    geometry_shader,
+    program_uniforms,
+    vertex_stage,
+    wrapped_vertex_shader,
+    wraps,
+)
 from ...ffp.key import ShaderKey
 from ...ffp.uniforms import Uniform
 from ...fvf import PositionKind
@@ -33,6 +41,15 @@ _MODES = {
     "triangles": moderngl.TRIANGLES,
     "triangle_strip": moderngl.TRIANGLE_STRIP,
     "triangle_fan": moderngl.TRIANGLE_FAN,
+}
+# The geometry stage's input primitive for each drawing mode (a key that wraps coordinates has one).
+_GEOMETRY_INPUTS = {
+    "points": "points",
+    "lines": "lines",
+    "line_strip": "lines",
+    "triangles": "triangles",
+    "triangle_strip": "triangles",
+    "triangle_fan": "triangles",
 }
 _DEPTH_FUNCS = {d3d.D3DCMP_NEVER: "0", **COMPARISON_OPERATORS, d3d.D3DCMP_ALWAYS: "1"}
 _BLEND = {
@@ -107,6 +124,7 @@ class CachedProgram:
     # the active uniforms per constants part, and the part objects last uploaded
     by_part: list[list[tuple[Uniform, Any]]] = field(default_factory=list)
     part_tokens: list[object | None] = field(default_factory=list)
+    geometry_source: str | None = None  # a key that wraps texture coordinates: D3DRS_WRAPn
 
 
 class GLBackend:
@@ -120,7 +138,8 @@ class GLBackend:
         self.gl: GLContext = context or shared_context()
         self.ctx = self.gl.ctx
         self.description = self.gl.description
-        self.programs: dict[ShaderKey, CachedProgram] = {}
+        # by key, or by (key, geometry input primitive) for a key that wraps texture coordinates
+        self.programs: dict[ShaderKey | tuple[ShaderKey, str], CachedProgram] = {}
         self.hits = 0
         self.misses = 0
         self.compilations = 0
@@ -144,26 +163,34 @@ class GLBackend:
             self.functions.clip_control(GL_LOWER_LEFT, GL_ZERO_TO_ONE)
 
     # --- programs -------------------------------------------------------------------------------
-    def program(self, key: ShaderKey) -> CachedProgram:
-        """The linked program of a key, compiled on first use."""
+    def program(self, key: ShaderKey, topology: str = "triangles") -> CachedProgram:
+        """The linked program of a key for drawing ``topology`` (a moderngl mode), compiled on first use."""
         with self.gl:
-            return self._program(key)
+            return self._program(key, topology)
 
-    def _program(self, key: ShaderKey) -> CachedProgram:
+    def _program(self, key: ShaderKey, topology: str = "triangles") -> CachedProgram:
         if key is self._last_key:  # the device hands the same key object while its inputs are unchanged
             self.hits += 1
             return self._last_program  # type: ignore[return-value]
-        cached = self.programs.get(key)
+        primitive = _GEOMETRY_INPUTS[topology] if wraps(key) else None
+        cache_key: ShaderKey | tuple[ShaderKey, str] = key if primitive is None else (key, primitive)
+        cached = self.programs.get(cache_key)
         if cached is not None:
             self.hits += 1
-            self._last_key, self._last_program = key, cached
+            if primitive is None:
+                self._last_key, self._last_program = key, cached
             return cached
         self.misses += 1
-        vs, fs = vertex_stage(key).text, fragment_stage(key).text
+        fs = fragment_stage(key).text
+        if primitive is None:
+            vs, gs = vertex_stage(key).text, None
+        else:
+            vs, gs = wrapped_vertex_shader(key), geometry_shader(key, primitive)
         try:
-            program = self.ctx.program(vertex_shader=vs, fragment_shader=fs)
+            program = self.ctx.program(vertex_shader=vs, geometry_shader=gs, fragment_shader=fs)
         except moderngl.Error as error:
-            raise ShaderCompileError(key, vs + "\n// ---- fragment ----\n" + fs, str(error)) from error
+            stages = vs + ("" if gs is None else "\n// ---- geometry ----\n" + gs)
+            raise ShaderCompileError(key, stages + "\n// ---- fragment ----\n" + fs, str(error)) from error
         self.compilations += 1
         attributes = {}
         texcoord_sets = [f"in_texcoord{index}" for index in range(MAX_TEXCOORD_SETS)]
@@ -183,9 +210,10 @@ class GLBackend:
         for uniform, location in uniforms:
             by_part[uniform.part].append((uniform, location))
         cached = CachedProgram(program, vs, fs, attributes=attributes, uniforms=uniforms, by_part=by_part,
-                               part_tokens=[None] * len(PARTS))
-        self.programs[key] = cached
-        self._last_key, self._last_program = key, cached
+                               part_tokens=[None] * len(PARTS), geometry_source=gs)
+        self.programs[cache_key] = cached
+        if primitive is None:
+            self._last_key, self._last_program = key, cached
         return cached
 
     def cache_info(self) -> dict[str, int]:
@@ -459,10 +487,10 @@ class GLBackend:
 
     def _draw(self, target: GLTarget, call: DrawCall) -> None:
         self._use(target)
-        cached = self._program(call.key)
+        needed, topology = vertex_indices(call.primitive_type, call.primitive_count)
+        cached = self._program(call.key, topology)
         self._upload(cached, call.constants)
         self._apply_raster(call.raster)
-        needed, topology = vertex_indices(call.primitive_type, call.primitive_count)
         size = call.vertex_count * call.stride
         buffer, vertex_record, offset = self._vertex_buffer(call, size)
         index_buffer: tuple[moderngl.Buffer, int] | None = None

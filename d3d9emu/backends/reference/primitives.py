@@ -139,7 +139,29 @@ def _rows(call: DrawCall, out: VertexOutput, indices: np.ndarray) -> np.ndarray:
         # D3D9: flat shading takes colour and specular from the first vertex; the specular alpha
         # (the fog factor) stays interpolated (D3DSHADEMODE reference page).
         vertices[:, 1:, FLAT_COLUMNS] = vertices[:, :1, FLAT_COLUMNS]
+    if indices.shape[1] > 1:
+        wrap_texcoords(call.key, vertices)
     return vertices
+
+
+def wrap_texcoords(key: ShaderKey, vertices: np.ndarray) -> None:
+    """Moves, in place, each wrapped coordinate of the (P, k, C) ``vertices`` by +-1 where it lies more than
+    0.5 from the first vertex's, so that interpolation takes the shorter way round."""
+    # D3D9: D3DRS_WRAPn interpolates set n's wrapped coordinates "as if the texture map is a cylinder
+    # where 0 and 1 are coincidental", along "the shortest path" between two vertices (D3D "Texture
+    # Coordinate Wrapping" and Direct3D 9 "Texture Wrapping" pages): the rasteriser sees the coordinates
+    # of the vertex stage's output (after generation and the texture matrix). Per primitive the first
+    # vertex (the flat-shading one) stays; another moves by -1 when its coordinate exceeds the first's
+    # by more than 0.5, by +1 when it falls short by more than 0.5 (a NaN difference moves nothing).
+    for i, stage in enumerate(sampling_stages(key)):
+        wrap = stage.texcoord.wrap if stage.texcoord is not None else 0
+        for component in range(4):
+            if wrap >> component & 1:
+                column = CLIP_COLUMNS + TEXCOORDS + 4 * i + component
+                with np.errstate(invalid="ignore"):
+                    difference = vertices[:, 1:, column] - vertices[:, :1, column]
+                    vertices[:, 1:, column] -= (difference > 0.5).astype(np.float64)
+                    vertices[:, 1:, column] += (difference < -0.5).astype(np.float64)
 
 
 def draws_nothing(call: DrawCall) -> bool:
