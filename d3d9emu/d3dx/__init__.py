@@ -1,4 +1,4 @@
-"""D3DX: the maths types and functions, the shape meshes and D3DXSaveSurfaceToFile."""
+"""D3DX: the maths types and functions, meshes (shapes, D3DXCreateMesh*, .x files) and D3DXSaveSurfaceToFile."""
 
 from .font import D3DXCreateFont, D3DXCreateFontIndirect, ID3DXFont
 from .geometry import *  # noqa: F403
@@ -6,11 +6,17 @@ from .geometry import __all__ as _geometry_all
 from .math import *  # noqa: F403
 from .math import __all__ as _math_all
 from .mesh import (
+    D3DXComputeNormals,
     D3DXCreateBox,
     D3DXCreateCylinder,
+    D3DXCreateMesh,
+    D3DXCreateMeshFVF,
     D3DXCreateSphere,
     D3DXCreateTeapot,
     D3DXCreateTorus,
+    D3DXLoadMeshFromX,
+    D3DXLoadMeshFromXInMemory,
+    D3DXSaveMeshToX,
     D3DXSaveSurfaceToFile,
     ID3DXMesh,
 )
@@ -40,6 +46,12 @@ __all__ = [
     "D3DXCreateTorus",
     "D3DXSaveSurfaceToFile",
     "ID3DXMesh",
+    "D3DXComputeNormals",
+    "D3DXCreateMesh",
+    "D3DXCreateMeshFVF",
+    "D3DXLoadMeshFromX",
+    "D3DXLoadMeshFromXInMemory",
+    "D3DXSaveMeshToX",
     "D3DXCreateCubeTextureFromFile",
     "D3DXCreateCubeTextureFromFileEx",
     "D3DXCreateCubeTextureFromFileInMemory",
