@@ -247,8 +247,11 @@ def test_emulator_caps() -> None:
     assert caps.ShadeCaps == 0x00008 | 0x00200 | 0x80000
     assert caps.RasterCaps == 0x80 | 0x100 | 0x10000 | 0x10 | 0x200000 | 0x100000
     assert caps.ZCmpCaps == 0xFF
-    # CULLNONE, CULLCW, CULLCCW, CLIPTLVERTS, TSSARGTEMP, PERSTAGECONSTANT
-    assert caps.PrimitiveMiscCaps == 0x10 | 0x20 | 0x40 | 0x200 | 0x400 | 0x8000
+    # CULLNONE, CULLCW, CULLCCW, CLIPTLVERTS, TSSARGTEMP, PERSTAGECONSTANT, MASKZ, COLORWRITEENABLE, BLENDOP,
+    # SEPARATEALPHABLEND
+    assert caps.PrimitiveMiscCaps == 0x10 | 0x20 | 0x40 | 0x200 | 0x400 | 0x8000 | 0x2 | 0x80 | 0x800 | 0x20000  # noqa: E501
+    assert caps.AlphaCmpCaps == 0xFF
+    assert caps.SrcBlendCaps == caps.DestBlendCaps == 0x27FF
     assert caps.DevCaps == 0x10000 | 0x400 | 0x80000
     assert caps.VS20Caps == D3DVSHADERCAPS2_0()
     assert emulator_caps() is not caps
