@@ -11,7 +11,8 @@ import contextlib
 import copy
 import dataclasses
 import warnings
-from collections.abc import Iterator
+import weakref
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from typing import Any
 
@@ -44,6 +45,8 @@ from .constants import (
     D3DDEVTYPE_HAL,
     D3DDEVTYPE_REF,
     D3DDEVTYPE_SW,
+    D3DERR_DEVICELOST,
+    D3DERR_DEVICENOTRESET,
     D3DERR_NOTAVAILABLE,
     D3DERR_NOTFOUND,
     D3DERR_OUTOFVIDEOMEMORY,
@@ -69,6 +72,8 @@ from .constants import (
     D3DPOOL_SYSTEMMEM,
     D3DPRESENTFLAG_LOCKABLE_BACKBUFFER,
     D3DPRIMITIVETYPE,
+    D3DQUERYTYPE_EVENT,
+    D3DQUERYTYPE_OCCLUSION,
     D3DRS_ZENABLE,
     D3DTS_PROJECTION,
     D3DTS_TEXTURE0,
@@ -80,8 +85,10 @@ from .constants import (
     D3DZB_FALSE,
     D3DZB_TRUE,
     E_INVALIDARG,
+    E_NOINTERFACE,
     E_OUTOFMEMORY,
     HRESULT,
+    S_OK,
 )
 from .d3dx.math import matrix_from_array
 from .emu import EmuExtras, Prepared
@@ -112,6 +119,7 @@ from .state import (
     Feeds,
     default_light,
 )
+from .stateblock import IDirect3DStateBlock9, Key, block_type, keys_of_type
 from .structs import (
     D3DCAPS9,
     D3DLIGHT9,
@@ -119,6 +127,8 @@ from .structs import (
     D3DPRESENT_PARAMETERS,
     D3DRECT,
     D3DVIEWPORT9,
+    Struct,
+    d3dstruct,
     emulator_caps,
 )
 from .textures import (
@@ -234,6 +244,52 @@ def _packed_vertices(vertices: np.ndarray, stride: int, count: int, size: int) -
     return np.ascontiguousarray(rows).reshape(-1)
 
 
+# --- structs of the device methods below (d3d9types.h) ---------------------------------------------
+@d3dstruct
+class D3DDISPLAYMODE(Struct):
+    Width: int = 0
+    Height: int = 0
+    RefreshRate: int = 0
+    Format: int = 0
+
+
+@d3dstruct
+class D3DDEVICE_CREATION_PARAMETERS(Struct):
+    AdapterOrdinal: int = 0
+    DeviceType: int = 0
+    hFocusWindow: Any = None
+    BehaviorFlags: int = 0
+
+
+@d3dstruct
+class D3DRASTER_STATUS(Struct):
+    InVBlank: int = 0
+    ScanLine: int = 0
+
+
+@d3dstruct
+class D3DCLIPSTATUS9(Struct):
+    ClipUnion: int = 0
+    ClipIntersection: int = 0
+
+
+class D3DGAMMARAMP:
+    """``D3DGAMMARAMP``: three arrays of 256 WORDs (``red``, ``green``, ``blue``)."""
+
+    def __init__(self) -> None:
+        # D3D9: the default ramp is the identity, entry i = i * 257 (the GetGammaRamp page; Wine under a
+        # virtual X server reads zeros: oracle device_probe gamma_default_red_255).
+        identity = np.arange(256, dtype=np.uint16) * 257
+        self.red, self.green, self.blue = identity.copy(), identity.copy(), identity.copy()
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, D3DGAMMARAMP):
+            return NotImplemented
+        return all(np.array_equal(getattr(self, c), getattr(other, c)) for c in ("red", "green", "blue"))
+
+    __hash__ = None  # type: ignore[assignment]
+
+
 class _BackendSeam:
     """What the device's resources may ask of its backend (a resources.BackendSeam)."""
 
@@ -271,6 +327,188 @@ class _BackendSeam:
         self._backend.release_target(target)
 
 
+PROGRAMMABLE = (
+    "programmable vertex and pixel shaders are outside d3d9emu, an emulator of the fixed-function "
+    "pipeline; set NULL (None) to draw with the fixed-function pipeline"
+)
+# What GetAvailableTextureMem reports: 512 MB, rounded to 1 MB as D3D9 rounds it.
+AVAILABLE_TEXTURE_MEMORY = 512 * 1024 * 1024
+
+
+class _ImplicitSurface(IDirect3DSurface9):
+    """The back buffer: made with the device, counted from 0, never destroyed by Release."""
+
+    def __init__(self, device: Any, seam: Any, pp: D3DPRESENT_PARAMETERS, target: Any) -> None:
+        super().__init__(
+            device,
+            seam,
+            pp.BackBufferWidth,
+            pp.BackBufferHeight,
+            pp.BackBufferFormat,
+            D3DPOOL_DEFAULT,
+            usage=D3DUSAGE_RENDERTARGET,
+            render_target=target,
+            lockable=bool(pp.Flags & D3DPRESENTFLAG_LOCKABLE_BACKBUFFER),
+        )
+        self._implicit_refs = 0
+
+    @property
+    def reference_count(self) -> int:
+        """Beyond D3D9: the references the program holds."""
+        return self._implicit_refs
+
+    # D3D9: the implicit back buffer starts with no reference; Get* counts one, Release to 0 keeps it
+    # (Wine's device.c test_refcount records Windows; oracle device_probe refs_back_buffer_release).
+    def AddRef(self) -> int:
+        """ULONG AddRef()"""
+        self._implicit_refs += 1
+        return self._implicit_refs
+
+    def Release(self) -> int:
+        """ULONG Release()"""
+        self._implicit_refs = max(self._implicit_refs - 1, 0)
+        return self._implicit_refs
+
+
+class IDirect3DSwapChain9(D3DObject):
+    """The device's implicit swap chain: its back buffer, presentation parameters and Present."""
+
+    def __init__(self, device: IDirect3DDevice9) -> None:
+        super().__init__(owner=device)
+        self._device = device
+        self._refs = 0
+
+    @property
+    def reference_count(self) -> int:
+        """Beyond D3D9: the references the program holds (the implicit swap chain counts from 0)."""
+        return self._refs
+
+    def AddRef(self) -> int:
+        """ULONG AddRef()"""
+        self._refs += 1
+        return self._refs
+
+    def Release(self) -> int:
+        """ULONG Release()"""
+        # D3D9: oracle device_probe swap_chain_release (0, and the swap chain lives on with the device).
+        self._refs = max(self._refs - 1, 0)
+        return self._refs
+
+    @d3d_method
+    def Present(
+        self,
+        pSourceRect: Any = None,
+        pDestRect: Any = None,
+        hDestWindowOverride: Any = None,
+        pDirtyRegion: Any = None,
+        dwFlags: int = 0,
+    ) -> HRESULT:
+        """HRESULT Present(const RECT *pSourceRect, const RECT *pDestRect, HWND hDestWindowOverride,
+        const RGNDATA *pDirtyRegion, DWORD dwFlags)"""
+        dword("dwFlags", dwFlags)
+        return self._device.Present(pSourceRect, pDestRect, hDestWindowOverride, pDirtyRegion)
+
+    @d3d_method
+    def GetFrontBufferData(self, pDestSurface: IDirect3DSurface9) -> HRESULT:
+        """HRESULT GetFrontBufferData(IDirect3DSurface9 *pDestSurface)"""
+        return self._device.GetFrontBufferData(0, pDestSurface)
+
+    @d3d_method
+    def GetBackBuffer(self, iBackBuffer: int, Type: int) -> IDirect3DSurface9:
+        """HRESULT GetBackBuffer(UINT iBackBuffer, D3DBACKBUFFER_TYPE Type,
+        IDirect3DSurface9 **ppBackBuffer)"""
+        return self._device.GetBackBuffer(0, iBackBuffer, Type)
+
+    @d3d_method
+    def GetRasterStatus(self) -> D3DRASTER_STATUS:
+        """HRESULT GetRasterStatus(D3DRASTER_STATUS *pRasterStatus)"""
+        return self._device.GetRasterStatus(0)
+
+    @d3d_method
+    def GetDisplayMode(self) -> D3DDISPLAYMODE:
+        """HRESULT GetDisplayMode(D3DDISPLAYMODE *pMode)"""
+        return self._device.GetDisplayMode(0)
+
+    @d3d_method
+    def GetDevice(self) -> IDirect3DDevice9:
+        """HRESULT GetDevice(IDirect3DDevice9 **ppDevice)"""
+        return self._device
+
+    @d3d_method
+    def GetPresentParameters(self) -> D3DPRESENT_PARAMETERS:
+        """HRESULT GetPresentParameters(D3DPRESENT_PARAMETERS *pPresentationParameters)
+
+        The parameters as CreateDevice or Reset completed them (oracle device_probe swap_chain_pp_width,
+        swap_chain_pp_count).
+        """
+        return self._device.present_parameters
+
+
+class IDirect3DQuery9(D3DObject):
+    """An event query: signalled once issued, as every call before it has run when it returns here."""
+
+    def __init__(self, device: IDirect3DDevice9, kind: int) -> None:
+        super().__init__(owner=device)
+        self._device = device
+        self._kind = kind
+        self._refs = 1
+
+    def AddRef(self) -> int:
+        """ULONG AddRef()"""
+        self._refs += 1
+        return self._refs
+
+    def Release(self) -> int:
+        """ULONG Release()"""
+        if self._refs > 0:
+            self._refs -= 1
+            self._released = self._refs == 0
+        return self._refs
+
+    @d3d_method
+    def GetType(self) -> int:
+        """D3DQUERYTYPE GetType()"""
+        return self._kind
+
+    @d3d_method
+    def GetDataSize(self) -> int:
+        """DWORD GetDataSize()
+
+        4: an event query's data is a BOOL (oracle device_probe event_get_data_size).
+        """
+        return 4
+
+    @d3d_method
+    def GetDevice(self) -> IDirect3DDevice9:
+        """HRESULT GetDevice(IDirect3DDevice9 **ppDevice)"""
+        return self._device
+
+    @d3d_method
+    def Issue(self, dwIssueFlags: int) -> HRESULT:
+        """HRESULT Issue(DWORD dwIssueFlags)"""
+        # D3D9: an event query accepts D3DISSUE_END, D3DISSUE_BEGIN and 0 (oracle device_probe
+        # event_issue_end, event_issue_begin, event_issue_0).
+        dword("dwIssueFlags", dwIssueFlags)
+        return D3D_OK
+
+    @d3d_method
+    def GetData(self, pData: Any = None, dwSize: int = 4, dwGetDataFlags: int = 0) -> Any:
+        """HRESULT GetData(void *pData, DWORD dwSize, DWORD dwGetDataFlags)
+
+        Returns S_OK and the event's BOOL, TRUE: d3d9emu runs each call to its end before it returns, so
+        every event is reached as soon as it is issued (real D3D9 may return S_FALSE while the GPU is
+        behind: the oracle does at the first poll, device_probe event_get_data_flush). ``pData=None``
+        with ``dwSize=0`` only polls, as in C.
+        """
+        size = dword("dwSize", dwSize)
+        dword("dwGetDataFlags", dwGetDataFlags)
+        if size == 0:
+            return S_OK
+        if size < 4:
+            raise fail(f"dwSize {size} is smaller than the query's data (GetDataSize 4)")
+        return 1
+
+
 class IDirect3DDevice9(D3DObject):
     """A device rendering the D3D9 fixed-function pipeline through a backend (GL or the reference)."""
 
@@ -283,6 +521,7 @@ class IDirect3DDevice9(D3DObject):
         backend: Backend,
         errors: str,
         multithreaded: bool = False,
+        creation: D3DDEVICE_CREATION_PARAMETERS | None = None,
     ) -> None:
         # D3D9: D3DCREATE_MULTITHREADED makes the runtime serialise the calls on the device (the
         # D3DCREATE reference page); without it the program promises one thread at a time.
@@ -290,6 +529,7 @@ class IDirect3DDevice9(D3DObject):
         self._d3d = d3d
         self._backend = backend
         self._seam = _BackendSeam(backend)
+        self._creation = creation if creation is not None else D3DDEVICE_CREATION_PARAMETERS(0, 1, None, 0)
         width, height = pp.BackBufferWidth, pp.BackBufferHeight
         self._state = DeviceState(width, height)
         self._has_depth = bool(pp.EnableAutoDepthStencil)
@@ -297,18 +537,25 @@ class IDirect3DDevice9(D3DObject):
         # (D3DRENDERSTATETYPE reference page).
         self._state.render_states[D3DRS_ZENABLE] = D3DZB_TRUE if self._has_depth else D3DZB_FALSE
         self._target = self._seam.create_target(self, width, height)
-        self._back_buffer = IDirect3DSurface9(
-            self,
-            self._seam,
-            width,
-            height,
-            pp.BackBufferFormat,
-            D3DPOOL_DEFAULT,
-            usage=D3DUSAGE_RENDERTARGET,
-            render_target=self._target,
-            lockable=bool(pp.Flags & D3DPRESENTFLAG_LOCKABLE_BACKBUFFER),
-        )
+        self._pp = copy.copy(pp)
+        self._back_buffer = _ImplicitSurface(self, self._seam, pp, self._target)
+        self._swap_chain = IDirect3DSwapChain9(self)
+        # D3D9: a device starts with one reference; every object it creates holds one more until it is
+        # released, as do its back buffer and swap chain while the program holds them (Wine's device.c
+        # test_refcount records Windows; oracle device_probe refs_*).
+        self._refs = 1
+        self._children: list[weakref.ref[Any]] = []
+        self._recording: IDirect3DStateBlock9 | None = None
+        self._lost = False
+        self._software_vp = False
+        self._gamma = D3DGAMMARAMP()
+        self._cursor_shown = False
+        self._clip_status = D3DCLIPSTATUS9()
+        self._front: np.ndarray | None = None
+        self._front_wanted = False
+        self._drawn_since_present = False
         self._in_scene = False
+        self._presented = False
         self._stream: tuple[IDirect3DVertexBuffer9 | None, int, int] = (None, 0, 0)
         self._indices: IDirect3DIndexBuffer9 | None = None
         self._warned: set[object] = set()
@@ -363,6 +610,8 @@ class IDirect3DDevice9(D3DObject):
                 "returns D3D_OK",
             )
             return D3D_OK
+        if self._recording is not None:
+            return self._record(("rs", state), value)
         if self._state.render_states[state] != value:
             self._state.render_states[state] = value
             self._state.changed(info.feeds)
@@ -401,7 +650,10 @@ class IDirect3DDevice9(D3DObject):
     def SetTransform(self, State: int, pMatrix: Any) -> HRESULT:
         """HRESULT SetTransform(D3DTRANSFORMSTATETYPE State, const D3DMATRIX *pMatrix)"""
         state = self._transform_state(State)
-        self._state.transforms[state] = matrix("pMatrix", pMatrix)
+        value = matrix("pMatrix", pMatrix)
+        if self._recording is not None:
+            return self._record(("transform", state), value)
+        self._state.transforms[state] = value
         self._state.changed(TRANSFORM_FEEDS.get(state, Feeds.NOTHING))
         return D3D_OK
 
@@ -418,6 +670,9 @@ class IDirect3DDevice9(D3DObject):
         """
         state = self._transform_state(State)
         product = rounded_product(matrix("pMatrix", pMatrix), self._state.transform(state))
+        if self._recording is not None:
+            # the product of the device's transform: a recording does not change the device's state
+            return self._record(("transform", state), product)
         self._state.transforms[state] = product
         self._state.changed(TRANSFORM_FEEDS.get(state, Feeds.NOTHING))
         return D3D_OK
@@ -427,6 +682,8 @@ class IDirect3DDevice9(D3DObject):
     def SetMaterial(self, pMaterial: D3DMATERIAL9) -> HRESULT:
         """HRESULT SetMaterial(const D3DMATERIAL9 *pMaterial)"""
         of_type("pMaterial", pMaterial, D3DMATERIAL9)
+        if self._recording is not None:
+            return self._record(("material",), material_copy(pMaterial))
         self._state.material = material_copy(pMaterial)
         self._state.changed(MATERIAL_FEEDS)
         return D3D_OK
@@ -455,6 +712,8 @@ class IDirect3DDevice9(D3DObject):
                 value = getattr(light, name)
                 if value < 0:
                     raise fail(f"pLight.{name} is {value}; attenuation must not be negative")
+        if self._recording is not None:
+            return self._record(("light", index), light)
         self._state.lights[index] = light
         self._state.changed(LIGHT_FEEDS)
         return D3D_OK
@@ -472,6 +731,8 @@ class IDirect3DDevice9(D3DObject):
         """HRESULT LightEnable(DWORD Index, BOOL Enable)"""
         index = dword("Index", Index)
         enable = c_bool("Enable", Enable)
+        if self._recording is not None:
+            return self._record(("light_enable", index), enable)
         if index not in self._state.lights:
             # D3D9: enabling (or disabling) a light never set installs the default light
             # (IDirect3DDevice9::LightEnable reference page; oracle scene default_light).
@@ -507,8 +768,10 @@ class IDirect3DDevice9(D3DObject):
         # vp_huge), although the SetViewport reference page says INVALIDCALL; drawing and clearing stay
         # inside the target. An empty one (0 wide or high) draws and clears nothing (vp_width_0,
         # vp_height_0, vp_width_0_draw_renders_nothing, vp_width_0_clear_clears_nothing).
-        vp = pViewport
-        self._state.viewport = rounded_copy(vp, "pViewport")
+        vp = rounded_copy(pViewport, "pViewport")
+        if self._recording is not None:
+            return self._record(("viewport",), vp)
+        self._state.viewport = vp
         self._state.changed(VIEWPORT_FEEDS)
         return D3D_OK
 
@@ -529,6 +792,8 @@ class IDirect3DDevice9(D3DObject):
                 ("SetFVF", fvf),
                 f"SetFVF: FVF 0x{fvf:08X} is not a valid flexible vertex format; D3D9 accepts it",
             )
+        if self._recording is not None:
+            return self._record(("fvf",), fvf)
         if self._state.fvf != fvf:
             self._state.fvf = fvf
             self._state.changed(FVF_FEEDS)
@@ -553,7 +818,7 @@ class IDirect3DDevice9(D3DObject):
             raise fail(
                 f"Length {length} is smaller than one vertex of FVF 0x{fvf:X} ({decode_fvf(fvf).size} bytes)",
             )
-        return IDirect3DVertexBuffer9(self, self._seam, length, dword("Usage", Usage), fvf, pool)
+        return self._adopt(IDirect3DVertexBuffer9(self, self._seam, length, dword("Usage", Usage), fvf, pool))
 
     @d3d_method
     def CreateIndexBuffer(
@@ -565,7 +830,7 @@ class IDirect3DDevice9(D3DObject):
         length, pool = _buffer_length_and_pool(Length, Pool)
         if fmt not in (D3DFMT_INDEX16, D3DFMT_INDEX32):
             raise fail(f"Format {fmt} is not D3DFMT_INDEX16 (101) or D3DFMT_INDEX32 (102)")
-        return IDirect3DIndexBuffer9(self, self._seam, length, dword("Usage", Usage), fmt, pool)
+        return self._adopt(IDirect3DIndexBuffer9(self, self._seam, length, dword("Usage", Usage), fmt, pool))
 
     @d3d_method
     def SetStreamSource(
@@ -584,6 +849,8 @@ class IDirect3DDevice9(D3DObject):
             )
         if pStreamData is not None:
             pStreamData.check_alive()
+        if self._recording is not None:
+            return self._record(("stream", stream), (pStreamData, offset, stride))
         if stream == 0:
             self._bind_stream((pStreamData, offset, stride))
         return D3D_OK
@@ -618,6 +885,8 @@ class IDirect3DDevice9(D3DObject):
             raise fail(f"pIndexData must be an IDirect3DIndexBuffer9, got {type(pIndexData).__name__}")
         if pIndexData is not None:
             pIndexData.check_alive()
+        if self._recording is not None:
+            return self._record(("indices",), pIndexData)
         self._bind_indices(pIndexData)
         return D3D_OK
 
@@ -683,6 +952,7 @@ class IDirect3DDevice9(D3DObject):
         clear_color = color if flags & D3DCLEAR_TARGET else None
         clear_z = z if flags & D3DCLEAR_ZBUFFER else None
         self._backend.clear(self._target, rects, clear_color, clear_z)
+        self._drawn_since_present = True
         for observer in self.emu.observers:
             observer.on_clear(rects, clear_color, clear_z)
         return D3D_OK
@@ -698,13 +968,27 @@ class IDirect3DDevice9(D3DObject):
         """HRESULT Present(const RECT *pSourceRect, const RECT *pDestRect, HWND hDestWindowOverride,
         const RGNDATA *pDirtyRegion)
 
-        There is no window: the back buffer keeps its contents (read it with GetRenderTargetData).
+        There is no window: the back buffer keeps its contents (read it with GetRenderTargetData); it is
+        also the front buffer GetFrontBufferData reads.
         """
+        if self._lost:
+            # D3D9: Present on a device whose Reset failed is D3DERR_DEVICELOST (oracle device_probe
+            # present_after_failed_reset).
+            raise fail("the device is lost: a Reset failed; Reset it again", D3DERR_DEVICELOST)
+        if self._front_wanted:
+            self._front = self._back_buffer.bgrx_pixels().copy()
+        else:
+            self._front = None
+        self._drawn_since_present = False
+        self._presented = True
         return D3D_OK
 
     @d3d_method
     def TestCooperativeLevel(self) -> HRESULT:
         """HRESULT TestCooperativeLevel()"""
+        if self._lost:
+            # D3D9: after a failed Reset (oracle device_probe test_cooperative_level_after_failed_reset).
+            raise fail("a Reset failed; the device must be Reset", D3DERR_DEVICENOTRESET)
         return D3D_OK
 
     # --- surfaces -------------------------------------------------------------------------------
@@ -750,7 +1034,7 @@ class IDirect3DDevice9(D3DObject):
         if pool == D3DPOOL_MANAGED or pool > D3DPOOL_SCRATCH:
             raise fail(f"Pool {pool} must be DEFAULT, SYSTEMMEM or SCRATCH")
         try:
-            return IDirect3DSurface9(self, self._seam, width, height, fmt, pool)
+            return self._adopt(IDirect3DSurface9(self, self._seam, width, height, fmt, pool))
         except MemoryError:
             # Host memory exhausted: E_OUTOFMEMORY naming the size, as for the reference backend's targets.
             needed = width * height * 4
@@ -785,8 +1069,14 @@ class IDirect3DDevice9(D3DObject):
     @d3d_method
     def GetDirect3D(self) -> IDirect3D9:
         """HRESULT GetDirect3D(IDirect3D9 **ppD3D9)"""
-        self._alive("GetDirect3D")
+        # D3D9: the IDirect3D9 gains a reference (oracle device_probe refs_d3d_after_get_direct3d).
+        self._d3d.AddRef()
         return self._d3d
+
+    @property
+    def present_parameters(self) -> D3DPRESENT_PARAMETERS:
+        """Beyond D3D9: a copy of the presentation parameters as CreateDevice or Reset completed them."""
+        return copy.copy(self._pp)
 
     # --- textures, texture stages and samplers ---------------------------------------------------
     def _sampler_slot(self, name: str, value: Any) -> int:
@@ -815,15 +1105,17 @@ class IDirect3DDevice9(D3DObject):
         D3DPOOL Pool, IDirect3DTexture9 **ppTexture, HANDLE *pSharedHandle)"""
         if pSharedHandle is not None:
             raise fail("pSharedHandle must be NULL (shared resources need a D3D9Ex device)")
-        return create_texture(
-            self,
-            self._seam,
-            uint("Width", Width),
-            uint("Height", Height),
-            uint("Levels", Levels),
-            dword("Usage", Usage),
-            dword("Format", Format),
-            dword("Pool", Pool),
+        return self._adopt(
+            create_texture(
+                self,
+                self._seam,
+                uint("Width", Width),
+                uint("Height", Height),
+                uint("Levels", Levels),
+                dword("Usage", Usage),
+                dword("Format", Format),
+                dword("Pool", Pool),
+            )
         )
 
     @d3d_method
@@ -834,14 +1126,16 @@ class IDirect3DDevice9(D3DObject):
         D3DPOOL Pool, IDirect3DCubeTexture9 **ppCubeTexture, HANDLE *pSharedHandle)"""
         if pSharedHandle is not None:
             raise fail("pSharedHandle must be NULL (shared resources need a D3D9Ex device)")
-        return create_cube_texture(
-            self,
-            self._seam,
-            uint("EdgeLength", EdgeLength),
-            uint("Levels", Levels),
-            dword("Usage", Usage),
-            dword("Format", Format),
-            dword("Pool", Pool),
+        return self._adopt(
+            create_cube_texture(
+                self,
+                self._seam,
+                uint("EdgeLength", EdgeLength),
+                uint("Levels", Levels),
+                dword("Usage", Usage),
+                dword("Format", Format),
+                dword("Pool", Pool),
+            )
         )
 
     @d3d_method
@@ -856,6 +1150,8 @@ class IDirect3DDevice9(D3DObject):
             pTexture.check_alive()
             if pTexture.GetDevice() is not self:
                 raise fail("pTexture belongs to another device")
+        if self._recording is not None:
+            return self._record(("texture", SAMPLER_SLOTS[slot]), pTexture)
         textures = self._state.textures
         previous = textures[slot]
         if previous is pTexture:
@@ -893,6 +1189,8 @@ class IDirect3DDevice9(D3DObject):
                 "returns D3D_OK",
             )
             return D3D_OK
+        if self._recording is not None:
+            return self._record(("tss", stage, number), value)
         states = self._state.texture_stage_states[stage]
         if states[number] != value:
             states[number] = value
@@ -916,6 +1214,8 @@ class IDirect3DDevice9(D3DObject):
         value = dword("Value", Value)
         info = SAMPLER_STATES.get(number)
         states = self._state.sampler_states[slot]
+        if self._recording is not None:
+            return self._record(("samp", SAMPLER_SLOTS[slot], number), value)
         if info is None:
             # D3D9: an undefined Type is accepted and stored: GetSamplerState returns it (oracle validation
             # probe: samp_type_0, samp_type_14, samp_type_256 and their gsamp_type_*_value); it draws nothing.
@@ -1061,6 +1361,7 @@ class IDirect3DDevice9(D3DObject):
             prepared.samplers,
         )
         self._backend.draw(self._target, call)
+        self._drawn_since_present = True
         for observer in self.emu.observers:
             observer.on_draw(call)
 
@@ -1266,17 +1567,506 @@ class IDirect3DDevice9(D3DObject):
         self._after_up()
         return D3D_OK
 
+    # --- reference counts and the objects the device made -----------------------------------------
+    def _adopt(self, child: Any) -> Any:
+        """A created object: it holds a reference to the device until it is released."""
+        if isinstance(child, D3DObject):
+            self._children.append(weakref.ref(child))
+        return child
+
+    def _live_children(self) -> list[Any]:
+        alive = [c for ref in self._children if (c := ref()) is not None and not c.is_released]
+        if len(alive) < len(self._children):
+            self._children = [weakref.ref(c) for c in alive]
+        return alive
+
+    @property
+    def reference_count(self) -> int:
+        """Beyond D3D9: the count AddRef and Release report (the program's references, one per live
+        object the device made, one for the back buffer and one for the swap chain while held)."""
+        implicit = int(self._back_buffer.reference_count > 0) + int(self._swap_chain.reference_count > 0)
+        return self._refs + len(self._live_children()) + implicit
+
+    def AddRef(self) -> int:
+        """ULONG AddRef()"""
+        self._refs += 1
+        return self.reference_count
+
+    # --- state blocks ---------------------------------------------------------------------------
+    @property
+    def is_recording_state_block(self) -> bool:
+        """Beyond D3D9: whether BeginStateBlock was called without EndStateBlock since."""
+        return self._recording is not None
+
+    def _record(self, key: Key, value: Any) -> HRESULT:
+        # D3D9: between BeginStateBlock and EndStateBlock a Set* call is recorded and changes nothing on the
+        # device (Wine's stateblock.c abort_stateblock_events records Windows; oracle device_probe
+        # recording_get_zfunc, after_recording_*); a rejected call records nothing
+        # (recording_set_light_type_0, recorded_light3_after_apply).
+        assert self._recording is not None
+        self._recording.record(key, value)
+        return D3D_OK
+
+    def _read_state(self, key: Key) -> Any:
+        """A state block's ``read``: the device's value of ``key`` (KeyError: a light it does not have)."""
+        kind, state = key[0], self._state
+        if kind == "rs":
+            return state.render_states[key[1]]
+        if kind == "tss":
+            return state.texture_stage_states[key[1]][key[2]]
+        if kind == "samp":
+            return state.sampler_states[_SLOT_OF_SAMPLER[key[1]]].get(key[2], 0)
+        if kind == "transform":
+            return state.transform(key[1]).copy()
+        if kind == "light":
+            return copy.deepcopy(state.lights[key[1]])
+        if kind == "light_enable":
+            if key[1] not in state.lights:
+                raise KeyError(key)
+            return key[1] in state.enabled_lights
+        if kind == "material":
+            return copy.deepcopy(state.material)
+        if kind == "viewport":
+            return copy.deepcopy(state.viewport)
+        if kind == "fvf":
+            return state.fvf
+        if kind == "stream":
+            return self._stream if key[1] == 0 else (None, 0, 0)
+        if kind == "indices":
+            return self._indices
+        if kind == "texture":
+            return state.textures[_SLOT_OF_SAMPLER[key[1]]]
+        raise KeyError(key)
+
+    def _write_state(self, key: Key, value: Any) -> None:
+        """A state block's ``write``: sets ``key`` through the device's own Set* method."""
+        kind = key[0]
+        if kind == "rs":
+            self.SetRenderState(key[1], value)
+        elif kind == "tss":
+            self.SetTextureStageState(key[1], key[2], value)
+        elif kind == "samp":
+            self.SetSamplerState(key[1], key[2], value)
+        elif kind == "transform":
+            self.SetTransform(key[1], value)
+        elif kind == "light":
+            self.SetLight(key[1], value)
+        elif kind == "light_enable":
+            self.LightEnable(key[1], value)
+        elif kind == "material":
+            self.SetMaterial(value)
+        elif kind == "viewport":
+            self.SetViewport(value)
+        elif kind == "fvf":
+            self.SetFVF(value)
+        elif kind == "stream":
+            self.SetStreamSource(key[1], *value)
+        elif kind == "indices":
+            self.SetIndices(value)
+        elif kind == "texture":
+            self.SetTexture(key[1], value)
+
+    def _new_state_block(self) -> IDirect3DStateBlock9:
+        return self._adopt(IDirect3DStateBlock9(self, self._read_state, self._write_state, lambda _: None))
+
+    @d3d_method
+    def CreateStateBlock(self, Type: int) -> IDirect3DStateBlock9:
+        """HRESULT CreateStateBlock(D3DSTATEBLOCKTYPE Type, IDirect3DStateBlock9 **ppSB)
+
+        The block holds D3D9's list of states for ``Type`` with their current values (d3d9emu.stateblock).
+        """
+        kind = block_type(Type)
+        if self._recording is not None:
+            # D3D9: oracle device_probe create_state_block_while_recording.
+            raise fail("a state block is being recorded (BeginStateBlock)")
+        block = self._new_state_block()
+        block.capture_keys(keys_of_type(kind, sorted(self._state.lights)))
+        return block
+
+    @d3d_method
+    def BeginStateBlock(self) -> HRESULT:
+        """HRESULT BeginStateBlock()"""
+        if self._recording is not None:
+            # D3D9: oracle device_probe begin_state_block_twice.
+            raise fail("BeginStateBlock was already called (no EndStateBlock since)")
+        self._recording = IDirect3DStateBlock9(self, self._read_state, self._write_state, lambda _: None)
+        return D3D_OK
+
+    @d3d_method
+    def EndStateBlock(self) -> IDirect3DStateBlock9:
+        """HRESULT EndStateBlock(IDirect3DStateBlock9 **ppSB)"""
+        if self._recording is None:
+            # D3D9: oracle device_probe end_state_block_without_begin, end_state_block_twice.
+            raise fail("EndStateBlock without BeginStateBlock")
+        block, self._recording = self._recording, None
+        return self._adopt(block)
+
+    # --- the vertex and pixel shaders a fixed-function program selects --------------------------
+    @d3d_method
+    def SetVertexShader(self, pShader: Any) -> HRESULT:
+        """HRESULT SetVertexShader(IDirect3DVertexShader9 *pShader)
+
+        Only NULL, the fixed-function vertex pipeline: programmable shaders are outside d3d9emu.
+        """
+        if pShader is not None:
+            raise fail(PROGRAMMABLE, D3DERR_NOTAVAILABLE)
+        # D3D9: NULL selects the fixed-function pipeline (oracle device_probe set_vertex_shader_null).
+        return D3D_OK
+
+    @d3d_method
+    def GetVertexShader(self) -> None:
+        """HRESULT GetVertexShader(IDirect3DVertexShader9 **ppShader)"""
+        return None
+
+    @d3d_method
+    def SetPixelShader(self, pShader: Any) -> HRESULT:
+        """HRESULT SetPixelShader(IDirect3DPixelShader9 *pShader)
+
+        Only NULL, the fixed-function pixel pipeline: programmable shaders are outside d3d9emu.
+        """
+        if pShader is not None:
+            raise fail(PROGRAMMABLE, D3DERR_NOTAVAILABLE)
+        return D3D_OK
+
+    @d3d_method
+    def GetPixelShader(self) -> None:
+        """HRESULT GetPixelShader(IDirect3DPixelShader9 **ppShader)"""
+        return None
+
+    @d3d_method
+    def SetNPatchMode(self, nSegments: float) -> HRESULT:
+        """HRESULT SetNPatchMode(float nSegments)
+
+        Accepted and ignored: the device tessellates no N-patches (D3DCAPS9.MaxNpatchTessellationLevel 0).
+        """
+        float32("nSegments", nSegments)
+        # D3D9: D3D_OK, and GetNPatchMode still returns 0 (oracle device_probe set_npatch_mode_2,
+        # get_npatch_mode_after_set).
+        return D3D_OK
+
+    @d3d_method
+    def GetNPatchMode(self) -> float:
+        """float GetNPatchMode()"""
+        return 0.0
+
+    # --- queries --------------------------------------------------------------------------------
+    @d3d_method
+    def CreateQuery(self, Type: int, ppQuery: Any = True) -> Any:
+        """HRESULT CreateQuery(D3DQUERYTYPE Type, IDirect3DQuery9 **ppQuery)
+
+        D3DQUERYTYPE_EVENT only. ``ppQuery=None`` asks whether the type is supported, as C's NULL does:
+        D3D_OK, or D3DERR_NOTAVAILABLE.
+        """
+        kind = dword("Type", Type)
+        if kind != D3DQUERYTYPE_EVENT:
+            # D3D9: unsupported types are D3DERR_NOTAVAILABLE (oracle device_probe create_query_vcache_null,
+            # create_query_0_null). The oracle supports OCCLUSION and TIMESTAMP; d3d9emu does not count
+            # samples yet.
+            what = (
+                "occlusion queries are not emulated yet" if kind == D3DQUERYTYPE_OCCLUSION else "unsupported"
+            )
+            raise fail(
+                f"query Type {kind}: {what}; d3d9emu supports D3DQUERYTYPE_EVENT (8)", D3DERR_NOTAVAILABLE
+            )
+        if ppQuery is None:
+            return D3D_OK
+        return self._adopt(IDirect3DQuery9(self, kind))
+
+    # --- swap chain, display, creation parameters ----------------------------------------------
+    def _swap_chain_index(self, iSwapChain: Any) -> None:
+        if dword("iSwapChain", iSwapChain) != 0:
+            # D3D9: oracle device_probe get_swap_chain_1, get_front_buffer_data_swap_chain_1.
+            raise fail(f"iSwapChain {iSwapChain} does not exist (only 0)")
+
+    @d3d_method
+    def GetSwapChain(self, iSwapChain: int) -> IDirect3DSwapChain9:
+        """HRESULT GetSwapChain(UINT iSwapChain, IDirect3DSwapChain9 **pSwapChain)"""
+        self._swap_chain_index(iSwapChain)
+        self._swap_chain.AddRef()
+        return self._swap_chain
+
+    @d3d_method
+    def GetNumberOfSwapChains(self) -> int:
+        """UINT GetNumberOfSwapChains()"""
+        return 1
+
+    @d3d_method
+    def GetDisplayMode(self, iSwapChain: int) -> D3DDISPLAYMODE:
+        """HRESULT GetDisplayMode(UINT iSwapChain, D3DDISPLAYMODE *pMode)
+
+        There is no desktop: the display is as large as the back buffer, X8R8G8B8, refresh rate 0 (the
+        oracle's windowed rate: device_probe display_mode_refresh_rate).
+        """
+        self._swap_chain_index(iSwapChain)
+        return D3DDISPLAYMODE(self._pp.BackBufferWidth, self._pp.BackBufferHeight, 0, D3DFMT_X8R8G8B8)
+
+    @d3d_method
+    def GetCreationParameters(self) -> D3DDEVICE_CREATION_PARAMETERS:
+        """HRESULT GetCreationParameters(D3DDEVICE_CREATION_PARAMETERS *pParameters)"""
+        return copy.copy(self._creation)
+
+    @d3d_method
+    def GetRasterStatus(self, iSwapChain: int) -> D3DRASTER_STATUS:
+        """HRESULT GetRasterStatus(UINT iSwapChain, D3DRASTER_STATUS *pRasterStatus)
+
+        There is no display: never in vertical blank, scan line 0.
+        """
+        self._swap_chain_index(iSwapChain)
+        return D3DRASTER_STATUS(0, 0)
+
+    @d3d_method
+    def GetFrontBufferData(self, iSwapChain: int, pDestSurface: IDirect3DSurface9) -> HRESULT:
+        """HRESULT GetFrontBufferData(UINT iSwapChain, IDirect3DSurface9 *pDestSurface)
+
+        The front buffer is the back buffer as the last Present left it (black before the first), alpha
+        255; pDestSurface is a D3DPOOL_SYSTEMMEM surface of the display mode's size.
+        """
+        self._swap_chain_index(iSwapChain)
+        dst = of_type("pDestSurface", pDestSurface, IDirect3DSurface9)
+        dst.check_alive()
+        if dst.pool != D3DPOOL_SYSTEMMEM or dst.memory is None:
+            raise fail("pDestSurface must be a D3DPOOL_SYSTEMMEM surface")
+        width, height = self._pp.BackBufferWidth, self._pp.BackBufferHeight
+        if (dst.width, dst.height) != (width, height):
+            # D3D9: the surface must be as large as the display (the GetFrontBufferData page; the oracle
+            # rejects a smaller one: device_probe get_front_buffer_data_back_buffer_size).
+            raise fail(f"pDestSurface is {dst.width}x{dst.height}; the display is {width}x{height}")
+        self._front_wanted = True
+        if self._presented and not self._drawn_since_present:
+            pixels = self._back_buffer.bgrx_pixels()
+        elif self._front is not None:
+            pixels = self._front
+        else:
+            pixels = np.zeros_like(dst.memory)  # nothing presented since the front buffer was first asked for
+        dst.memory[:] = pixels
+        dst.memory.reshape(height, width, 4)[:, :, 3] = 255
+        return D3D_OK
+
+    # --- vertex processing, validation, memory ------------------------------------------------
+    @d3d_method
+    def SetSoftwareVertexProcessing(self, bSoftware: int) -> HRESULT:
+        """HRESULT SetSoftwareVertexProcessing(BOOL bSoftware)
+
+        Stored: software and hardware vertex processing draw the same here.
+        """
+        # D3D9: accepted on every device type, and GetSoftwareVertexProcessing returns it as TRUE/FALSE
+        # (oracle device_probe set_software_vp_true_on_hardware_device, get_software_vp_on_mixed_after_7).
+        self._software_vp = c_bool("bSoftware", bSoftware)
+        return D3D_OK
+
+    @d3d_method
+    def GetSoftwareVertexProcessing(self) -> int:
+        """BOOL GetSoftwareVertexProcessing()"""
+        # D3D9: FALSE until set, even on a D3DCREATE_SOFTWARE_VERTEXPROCESSING device (oracle device_probe
+        # get_software_vp_on_software_device).
+        return int(self._software_vp)
+
+    @d3d_method
+    def ValidateDevice(self, pNumPasses: Any = None) -> int:
+        """HRESULT ValidateDevice(DWORD *pNumPasses)
+
+        Returns the number of passes: 1. Every stage setup the state accepts renders in one pass here.
+        """
+        # D3D9: D3D_OK and 1 pass for stage setups the fixed-function pipeline accepts, invalid COLOROP,
+        # COLORARG and ALPHAOP values and float textures with LINEAR filters included (oracle device_probe
+        # validate_*). A NULL pNumPasses crashes the oracle (validate_null_passes); there is no
+        # pointer to write through in Python, so it is accepted.
+        return 1
+
+    @d3d_method
+    def GetAvailableTextureMem(self) -> int:
+        """UINT GetAvailableTextureMem()"""
+        return AVAILABLE_TEXTURE_MEMORY
+
+    @d3d_method
+    def EvictManagedResources(self) -> HRESULT:
+        """HRESULT EvictManagedResources()
+
+        Managed resources live in host memory here: nothing to evict.
+        """
+        return D3D_OK
+
+    # --- gamma, cursor, dialog boxes, clip status -----------------------------------------------
+    @d3d_method
+    def SetGammaRamp(self, iSwapChain: int, Flags: int, pRamp: D3DGAMMARAMP) -> None:
+        """void SetGammaRamp(UINT iSwapChain, DWORD Flags, const D3DGAMMARAMP *pRamp)
+
+        Stored: there is no display for the ramp to change.
+        """
+        self._swap_chain_index(iSwapChain)
+        dword("Flags", Flags)
+        ramp = of_type("pRamp", pRamp, D3DGAMMARAMP)
+        stored = D3DGAMMARAMP()
+        for channel in ("red", "green", "blue"):
+            values = np.asarray(getattr(ramp, channel))
+            if values.shape != (256,):
+                raise fail(f"pRamp.{channel} must hold 256 WORDs, got shape {values.shape}")
+            setattr(stored, channel, values.astype(np.uint16))
+        self._gamma = stored
+
+    @d3d_method
+    def GetGammaRamp(self, iSwapChain: int) -> D3DGAMMARAMP:
+        """void GetGammaRamp(UINT iSwapChain, D3DGAMMARAMP *pRamp)"""
+        self._swap_chain_index(iSwapChain)
+        return copy.deepcopy(self._gamma)
+
+    @d3d_method
+    def SetCursorProperties(self, XHotSpot: int, YHotSpot: int, pCursorBitmap: IDirect3DSurface9) -> HRESULT:
+        """HRESULT SetCursorProperties(UINT XHotSpot, UINT YHotSpot, IDirect3DSurface9 *pCursorBitmap)
+
+        Checked and stored; there is no cursor to draw.
+        """
+        dword("XHotSpot", XHotSpot)
+        dword("YHotSpot", YHotSpot)
+        if pCursorBitmap is None:
+            raise fail("pCursorBitmap is NULL")  # D3D9: oracle device_probe set_cursor_properties_null
+        bitmap = of_type("pCursorBitmap", pCursorBitmap, IDirect3DSurface9)
+        bitmap.check_alive()
+        # D3D9: an A8R8G8B8 bitmap whose sides are powers of two (the SetCursorProperties page; oracle
+        # device_probe set_cursor_properties_32, _x8r8g8b8, _24).
+        if bitmap.format != D3DFMT_A8R8G8B8:
+            raise fail(f"pCursorBitmap's format is {bitmap.format}; it must be D3DFMT_A8R8G8B8 (21)")
+        for side in (bitmap.width, bitmap.height):
+            if side & (side - 1):
+                raise fail(
+                    f"pCursorBitmap is {bitmap.width}x{bitmap.height}; its sides must be powers of two"
+                )
+        return D3D_OK
+
+    @d3d_method
+    def SetCursorPosition(self, X: int, Y: int, Flags: int) -> None:
+        """void SetCursorPosition(int X, int Y, DWORD Flags)"""
+        int32("X", X)
+        int32("Y", Y)
+        dword("Flags", Flags)
+
+    @d3d_method
+    def ShowCursor(self, bShow: int) -> int:
+        """BOOL ShowCursor(BOOL bShow)
+
+        Returns whether the cursor was shown before (D3D9: oracle device_probe show_cursor_true,
+        show_cursor_false).
+        """
+        previous, self._cursor_shown = self._cursor_shown, c_bool("bShow", bShow)
+        return int(previous)
+
+    @d3d_method
+    def SetDialogBoxMode(self, bEnableDialogs: int) -> HRESULT:
+        """HRESULT SetDialogBoxMode(BOOL bEnableDialogs)
+
+        Accepted: there are no dialog boxes over a windowed device's back buffer (D3D9: D3D_OK on a
+        windowed device, oracle device_probe set_dialog_box_mode_true).
+        """
+        c_bool("bEnableDialogs", bEnableDialogs)
+        return D3D_OK
+
+    @d3d_method
+    def SetClipStatus(self, pClipStatus: D3DCLIPSTATUS9) -> HRESULT:
+        """HRESULT SetClipStatus(const D3DCLIPSTATUS9 *pClipStatus)
+
+        Stored: draws do not update the clip status.
+        """
+        if pClipStatus is None:
+            raise fail("pClipStatus is NULL")  # D3D9: oracle device_probe set_clip_status_null
+        status = of_type("pClipStatus", pClipStatus, D3DCLIPSTATUS9)
+        self._clip_status = D3DCLIPSTATUS9(
+            dword("pClipStatus.ClipUnion", status.ClipUnion),
+            dword("pClipStatus.ClipIntersection", status.ClipIntersection),
+        )
+        return D3D_OK
+
+    @d3d_method
+    def GetClipStatus(self) -> D3DCLIPSTATUS9:
+        """HRESULT GetClipStatus(D3DCLIPSTATUS9 *pClipStatus)"""
+        return copy.copy(self._clip_status)
+
+    # --- Reset ----------------------------------------------------------------------------------
+    @d3d_method
+    def Reset(self, pPresentationParameters: D3DPRESENT_PARAMETERS) -> HRESULT:
+        """HRESULT Reset(D3DPRESENT_PARAMETERS *pPresentationParameters)
+
+        A new back buffer of the given size and every state back to its default, bindings released. It
+        fails while a D3DPOOL_DEFAULT resource, or the back buffer or swap chain the program got, is alive;
+        a failed Reset leaves the device lost until a Reset succeeds.
+        """
+        if pPresentationParameters is None:
+            # D3D9: Windows rejects a NULL pointer (the oracle crashes: device_probe reset_null).
+            raise fail("pPresentationParameters is NULL")
+        try:
+            self._reset(pPresentationParameters)
+        except CallFailure:
+            # D3D9: "If this method fails, the device is lost" (Reset page; oracle device_probe
+            # test_cooperative_level_after_failed_reset).
+            self._lost = True
+            raise
+        self._lost = False
+        return D3D_OK
+
+    def _reset(self, pp_in: D3DPRESENT_PARAMETERS) -> None:
+        creation = self._creation
+        blocking = [
+            child for child in self._live_children() if getattr(child, "pool", None) == D3DPOOL_DEFAULT
+        ]
+        if blocking:
+            # D3D9: oracle device_probe reset_with_default_texture, reset_with_default_vb,
+            # reset_with_default_surface; managed and system-memory resources, state blocks and queries
+            # may stay (reset_with_managed_vb, reset_with_systemmem_surface, reset_with_state_block,
+            # reset_with_event_query).
+            names = ", ".join(sorted({c.interface_name for c in blocking}))
+            raise fail(f"{len(blocking)} D3DPOOL_DEFAULT resource(s) are alive ({names}); release them first")
+        if self._back_buffer.reference_count or self._swap_chain.reference_count:
+            raise fail("the program still holds the back buffer or the swap chain; release them first")
+        pp = self._d3d.checked_parameters(
+            creation.AdapterOrdinal, creation.DeviceType, creation.hFocusWindow, creation.BehaviorFlags, pp_in
+        )
+        width, height = pp.BackBufferWidth, pp.BackBufferHeight
+        if (width, height) != (self._pp.BackBufferWidth, self._pp.BackBufferHeight):
+            self._seam.release_target(self._target)
+            self._target = self._seam.create_target(self, width, height)
+            old = self.emu
+            self.emu = EmuExtras(
+                self, self._state, self._backend, self._target, bool(pp.EnableAutoDepthStencil),
+                self._prepare, self._snapshot,
+            )  # fmt: skip
+            self.emu.terms, self.emu.per_pixel_lighting = old.terms, old.per_pixel_lighting
+            self.emu.observers[:] = old.observers
+        self._pp = copy.copy(pp)
+        self._has_depth = bool(pp.EnableAutoDepthStencil)
+        self.emu.has_depth_buffer = self._has_depth
+        self._back_buffer = _ImplicitSurface(self, self._seam, pp, self._target)
+        self._bind_stream((None, 0, 0))
+        self._bind_indices(None)
+        # D3D9: every state back to its default (oracle device_probe after_reset_lighting, after_reset_light2,
+        # after_reset_fvf, after_reset_viewport_width); the versions only move on, so no cache is stale.
+        fresh = DeviceState(width, height)
+        fresh.render_states[D3DRS_ZENABLE] = D3DZB_TRUE if self._has_depth else D3DZB_FALSE
+        for f in dataclasses.fields(DeviceState):
+            if f.name not in ("version", "versions"):
+                setattr(self._state, f.name, getattr(fresh, f.name))
+        self._state.changed(Feeds(sum(Feeds)))
+        self._front, self._presented, self._drawn_since_present = None, False, False
+        self._backend.clear(self._target, [(0, 0, width, height)], 0xFF000000, 1.0)
+
     # --- lifetime -------------------------------------------------------------------------------
     def Release(self) -> int:
-        """ULONG Release()"""
+        """ULONG Release()
+
+        The device is destroyed when no reference is left: the program's, or one held by an object the
+        device made (D3D9: Wine's device.c test_refcount records Windows).
+        """
         with self._call_lock or contextlib.nullcontext():
-            if not self._released:
+            if self._released:
+                return 0
+            self._refs = max(self._refs - 1, 0)
+            count = self.reference_count
+            if count == 0:
                 self._released = True
                 self._seam.release_target(self._target)
                 # the buffers still bound are no longer kept alive by the device
                 self._stream = (None, 0, 0)
                 self._indices = None
-        return 0
+                self._d3d.device_released()
+        return count
 
     def __enter__(self) -> IDirect3DDevice9:
         return self
@@ -1290,6 +2080,22 @@ class IDirect3DDevice9(D3DObject):
 
 class IDirect3D9(D3DObject):
     """The Direct3D 9 object: adapters, caps and device creation."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._refs = 1
+        self._devices = 0
+
+    def AddRef(self) -> int:
+        """ULONG AddRef()"""
+        self._refs += 1
+        return self._refs + self._devices
+
+    def device_released(self) -> None:
+        """Beyond D3D9: a device it created was destroyed (each device holds a reference)."""
+        self._devices = max(self._devices - 1, 0)
+        if self._refs + self._devices == 0:
+            self._released = True
 
     @d3d_method
     def GetAdapterCount(self) -> int:
@@ -1326,11 +2132,16 @@ class IDirect3D9(D3DObject):
         if errors not in ("raise", "return"):
             raise ValueError(f'errors must be "raise" or "return", not {errors!r}')
         try:
-            pp = self._checked_parameters(
+            pp = self.checked_parameters(
                 Adapter, DeviceType, hFocusWindow, BehaviorFlags, pPresentationParameters
             )
             multithreaded = bool(int(BehaviorFlags) & D3DCREATE_MULTITHREADED)
-            device = IDirect3DDevice9(self, pp, create_backend(backend), errors, multithreaded)
+            creation = D3DDEVICE_CREATION_PARAMETERS(
+                int(Adapter), int(DeviceType), hFocusWindow, int(BehaviorFlags) & 0xFFFFFFFF
+            )
+            device = IDirect3DDevice9(self, pp, create_backend(backend), errors, multithreaded, creation)
+            # D3D9: a device holds a reference to its IDirect3D9 (oracle device_probe refs_d3d).
+            self._devices += 1
             for watcher in _creation_watchers:
                 watcher.append(device)
             return device
@@ -1344,7 +2155,7 @@ class IDirect3D9(D3DObject):
                 return as_hresult(error)
             raise
 
-    def _checked_parameters(
+    def checked_parameters(
         self,
         Adapter: int,
         DeviceType: int,
@@ -1352,7 +2163,8 @@ class IDirect3D9(D3DObject):
         BehaviorFlags: int,
         pPresentationParameters: D3DPRESENT_PARAMETERS,
     ) -> D3DPRESENT_PARAMETERS:
-        """CreateDevice's validation; writes back the sizes and the format D3D9 chose."""
+        """Beyond D3D9: the validation of CreateDevice and Reset; writes back the sizes and the format D3D9
+        chose."""
         if dword("Adapter", Adapter) != D3DADAPTER_DEFAULT:
             raise fail(f"Adapter {Adapter} does not exist (only 0)")
         if dword("DeviceType", DeviceType) not in (D3DDEVTYPE_HAL, D3DDEVTYPE_REF, D3DDEVTYPE_SW):
@@ -1387,8 +2199,12 @@ class IDirect3D9(D3DObject):
 
     def Release(self) -> int:
         """ULONG Release()"""
-        self._released = True
-        return 0
+        # D3D9: the object lives on while a device it made does (oracle device_probe refs_d3d).
+        self._refs = max(self._refs - 1, 0)
+        count = self._refs + self._devices
+        if count == 0:
+            self._released = True
+        return count
 
 
 def _back_buffer_size(pp: D3DPRESENT_PARAMETERS, focus_window: Any) -> tuple[int, int]:
@@ -1409,6 +2225,262 @@ def _back_buffer_size(pp: D3DPRESENT_PARAMETERS, focus_window: Any) -> tuple[int
             f"must not exceed {MAX_TARGET_SIZE} (the GL render-target limit)"
         )
     return width, height
+
+
+# --- the whole IDirect3DDevice9 interface -------------------------------------------------------------
+# The 119 methods of IDirect3DDevice9 in d3d9.h's order (its vtable).
+IDIRECT3DDEVICE9_METHODS: tuple[str, ...] = (
+    "QueryInterface", "AddRef", "Release", "TestCooperativeLevel", "GetAvailableTextureMem",
+    "EvictManagedResources", "GetDirect3D", "GetDeviceCaps", "GetDisplayMode", "GetCreationParameters",
+    "SetCursorProperties", "SetCursorPosition", "ShowCursor", "CreateAdditionalSwapChain", "GetSwapChain",
+    "GetNumberOfSwapChains", "Reset", "Present", "GetBackBuffer", "GetRasterStatus", "SetDialogBoxMode",
+    "SetGammaRamp", "GetGammaRamp", "CreateTexture", "CreateVolumeTexture", "CreateCubeTexture",
+    "CreateVertexBuffer", "CreateIndexBuffer", "CreateRenderTarget", "CreateDepthStencilSurface",
+    "UpdateSurface", "UpdateTexture", "GetRenderTargetData", "GetFrontBufferData", "StretchRect", "ColorFill",
+    "CreateOffscreenPlainSurface", "SetRenderTarget", "GetRenderTarget", "SetDepthStencilSurface",
+    "GetDepthStencilSurface", "BeginScene", "EndScene", "Clear", "SetTransform", "GetTransform",
+    "MultiplyTransform", "SetViewport", "GetViewport", "SetMaterial", "GetMaterial", "SetLight", "GetLight",
+    "LightEnable", "GetLightEnable", "SetClipPlane", "GetClipPlane", "SetRenderState", "GetRenderState",
+    "CreateStateBlock", "BeginStateBlock", "EndStateBlock", "SetClipStatus", "GetClipStatus", "GetTexture",
+    "SetTexture", "GetTextureStageState", "SetTextureStageState", "GetSamplerState", "SetSamplerState",
+    "ValidateDevice", "SetPaletteEntries", "GetPaletteEntries", "SetCurrentTexturePalette",
+    "GetCurrentTexturePalette", "SetScissorRect", "GetScissorRect", "SetSoftwareVertexProcessing",
+    "GetSoftwareVertexProcessing", "SetNPatchMode", "GetNPatchMode", "DrawPrimitive", "DrawIndexedPrimitive",
+    "DrawPrimitiveUP", "DrawIndexedPrimitiveUP", "ProcessVertices", "CreateVertexDeclaration",
+    "SetVertexDeclaration", "GetVertexDeclaration", "SetFVF", "GetFVF", "CreateVertexShader",
+    "SetVertexShader", "GetVertexShader", "SetVertexShaderConstantF", "GetVertexShaderConstantF",
+    "SetVertexShaderConstantI", "GetVertexShaderConstantI", "SetVertexShaderConstantB",
+    "GetVertexShaderConstantB", "SetStreamSource", "GetStreamSource", "SetStreamSourceFreq",
+    "GetStreamSourceFreq", "SetIndices", "GetIndices", "CreatePixelShader", "SetPixelShader",
+    "GetPixelShader", "SetPixelShaderConstantF", "GetPixelShaderConstantF", "SetPixelShaderConstantI",
+    "GetPixelShaderConstantI", "SetPixelShaderConstantB", "GetPixelShaderConstantB", "DrawRectPatch",
+    "DrawTriPatch", "DeletePatch", "CreateQuery",
+)  # fmt: skip
+
+# Outside a fixed-function emulator: programmable shaders and their constants, patches, palettes (what
+# reaches them is named in the message). Each raises D3DError(D3DERR_NOTAVAILABLE).
+PATCHES = (
+    "higher-order patches are outside d3d9emu (the fixed-function pipeline draws triangles, lines, points)"
+)
+PALETTES = "palettized textures (D3DFMT_P8) are outside d3d9emu: CreateTexture accepts no palette format"
+OUT_OF_SCOPE: dict[str, tuple[str, str]] = {
+    "CreateVertexShader": (
+        "HRESULT CreateVertexShader(const DWORD *pFunction, IDirect3DVertexShader9 **ppShader)",
+        PROGRAMMABLE,
+    ),
+    "SetVertexShaderConstantF": (
+        "HRESULT SetVertexShaderConstantF(UINT StartRegister, const float *pConstantData, UINT FCount)",
+        PROGRAMMABLE,
+    ),
+    "SetVertexShaderConstantI": (
+        "HRESULT SetVertexShaderConstantI(UINT StartRegister, const int *pConstantData, UINT ICount)",
+        PROGRAMMABLE,
+    ),
+    "SetVertexShaderConstantB": (
+        "HRESULT SetVertexShaderConstantB(UINT StartRegister, const BOOL *pConstantData, UINT BCount)",
+        PROGRAMMABLE,
+    ),
+    "GetVertexShaderConstantF": (
+        "HRESULT GetVertexShaderConstantF(UINT StartRegister, float *pConstantData, UINT FCount)",
+        PROGRAMMABLE,
+    ),
+    "GetVertexShaderConstantI": (
+        "HRESULT GetVertexShaderConstantI(UINT StartRegister, int *pConstantData, UINT ICount)",
+        PROGRAMMABLE,
+    ),
+    "GetVertexShaderConstantB": (
+        "HRESULT GetVertexShaderConstantB(UINT StartRegister, BOOL *pConstantData, UINT BCount)",
+        PROGRAMMABLE,
+    ),
+    "SetPixelShaderConstantF": (
+        "HRESULT SetPixelShaderConstantF(UINT StartRegister, const float *pConstantData, UINT FCount)",
+        PROGRAMMABLE,
+    ),
+    "SetPixelShaderConstantI": (
+        "HRESULT SetPixelShaderConstantI(UINT StartRegister, const int *pConstantData, UINT ICount)",
+        PROGRAMMABLE,
+    ),
+    "SetPixelShaderConstantB": (
+        "HRESULT SetPixelShaderConstantB(UINT StartRegister, const BOOL *pConstantData, UINT BCount)",
+        PROGRAMMABLE,
+    ),
+    "GetPixelShaderConstantF": (
+        "HRESULT GetPixelShaderConstantF(UINT StartRegister, float *pConstantData, UINT FCount)",
+        PROGRAMMABLE,
+    ),
+    "GetPixelShaderConstantI": (
+        "HRESULT GetPixelShaderConstantI(UINT StartRegister, int *pConstantData, UINT ICount)",
+        PROGRAMMABLE,
+    ),
+    "GetPixelShaderConstantB": (
+        "HRESULT GetPixelShaderConstantB(UINT StartRegister, BOOL *pConstantData, UINT BCount)",
+        PROGRAMMABLE,
+    ),
+    "CreatePixelShader": (
+        "HRESULT CreatePixelShader(const DWORD *pFunction, IDirect3DPixelShader9 **ppShader)",
+        PROGRAMMABLE,
+    ),
+    "DrawRectPatch": (
+        "HRESULT DrawRectPatch(UINT Handle, const float *pNumSegs, const D3DRECTPATCH_INFO *pRectPatchInfo)",
+        PATCHES,
+    ),
+    "DrawTriPatch": (
+        "HRESULT DrawTriPatch(UINT Handle, const float *pNumSegs, const D3DTRIPATCH_INFO *pTriPatchInfo)",
+        PATCHES,
+    ),
+    "DeletePatch": (
+        "HRESULT DeletePatch(UINT Handle)",
+        PATCHES,
+    ),
+    "SetPaletteEntries": (
+        "HRESULT SetPaletteEntries(UINT PaletteNumber, const PALETTEENTRY *pEntries)",
+        PALETTES,
+    ),
+    "GetPaletteEntries": (
+        "HRESULT GetPaletteEntries(UINT PaletteNumber, PALETTEENTRY *pEntries)",
+        PALETTES,
+    ),
+    "SetCurrentTexturePalette": (
+        "HRESULT SetCurrentTexturePalette(UINT PaletteNumber)",
+        PALETTES,
+    ),
+    "GetCurrentTexturePalette": (
+        "HRESULT GetCurrentTexturePalette(UINT *PaletteNumber)",
+        PALETTES,
+    ),
+}
+
+# Not emulated yet: they need rendering work that other parts of issue 13 bring. Each raises
+# D3DError(D3DERR_NOTAVAILABLE) saying so, until that part defines the method on the class.
+NOT_YET: dict[str, tuple[str, str]] = {
+    "SetClipPlane": (
+        "HRESULT SetClipPlane(DWORD Index, const float *pPlane)",
+        "user clip planes",
+    ),
+    "GetClipPlane": (
+        "HRESULT GetClipPlane(DWORD Index, float *pPlane)",
+        "user clip planes",
+    ),
+    "SetScissorRect": (
+        "HRESULT SetScissorRect(const RECT *pRect)",
+        "the scissor test",
+    ),
+    "GetScissorRect": (
+        "HRESULT GetScissorRect(RECT *pRect)",
+        "the scissor test",
+    ),
+    "CreateVertexDeclaration": (
+        "HRESULT CreateVertexDeclaration(const D3DVERTEXELEMENT9 *pVertexElements, "
+        "IDirect3DVertexDeclaration9 **ppDecl)",
+        "vertex declarations",
+    ),
+    "SetVertexDeclaration": (
+        "HRESULT SetVertexDeclaration(IDirect3DVertexDeclaration9 *pDecl)",
+        "vertex declarations",
+    ),
+    "GetVertexDeclaration": (
+        "HRESULT GetVertexDeclaration(IDirect3DVertexDeclaration9 **ppDecl)",
+        "vertex declarations",
+    ),
+    "SetStreamSourceFreq": (
+        "HRESULT SetStreamSourceFreq(UINT StreamNumber, UINT Setting)",
+        "several vertex streams",
+    ),
+    "GetStreamSourceFreq": (
+        "HRESULT GetStreamSourceFreq(UINT StreamNumber, UINT *pSetting)",
+        "several vertex streams",
+    ),
+    "ProcessVertices": (
+        "HRESULT ProcessVertices(UINT SrcStartIndex, UINT DestIndex, UINT VertexCount, "
+        "IDirect3DVertexBuffer9 *pDestBuffer, IDirect3DVertexDeclaration9 *pVertexDecl, DWORD Flags)",
+        "ProcessVertices",
+    ),
+    "CreateRenderTarget": (
+        "HRESULT CreateRenderTarget(UINT Width, UINT Height, D3DFORMAT Format, D3DMULTISAMPLE_TYPE "
+        "MultiSample, DWORD MultisampleQuality, BOOL Lockable, IDirect3DSurface9 **ppSurface, HANDLE "
+        "*pSharedHandle)",
+        "render targets",
+    ),
+    "SetRenderTarget": (
+        "HRESULT SetRenderTarget(DWORD RenderTargetIndex, IDirect3DSurface9 *pRenderTarget)",
+        "render targets",
+    ),
+    "CreateDepthStencilSurface": (
+        "HRESULT CreateDepthStencilSurface(UINT Width, UINT Height, D3DFORMAT Format, D3DMULTISAMPLE_TYPE"
+        " MultiSample, DWORD MultisampleQuality, BOOL Discard, IDirect3DSurface9 **ppSurface, HANDLE "
+        "*pSharedHandle)",
+        "depth-stencil surfaces",
+    ),
+    "SetDepthStencilSurface": (
+        "HRESULT SetDepthStencilSurface(IDirect3DSurface9 *pNewZStencil)",
+        "depth-stencil surfaces",
+    ),
+    "GetDepthStencilSurface": (
+        "HRESULT GetDepthStencilSurface(IDirect3DSurface9 **ppZStencilSurface)",
+        "depth-stencil surfaces",
+    ),
+    "StretchRect": (
+        "HRESULT StretchRect(IDirect3DSurface9 *pSourceSurface, const RECT *pSourceRect, "
+        "IDirect3DSurface9 *pDestSurface, const RECT *pDestRect, D3DTEXTUREFILTERTYPE Filter)",
+        "surface copies",
+    ),
+    "ColorFill": (
+        "HRESULT ColorFill(IDirect3DSurface9 *pSurface, const RECT *pRect, D3DCOLOR color)",
+        "surface copies",
+    ),
+    "UpdateSurface": (
+        "HRESULT UpdateSurface(IDirect3DSurface9 *pSourceSurface, const RECT *pSourceRect, "
+        "IDirect3DSurface9 *pDestinationSurface, const POINT *pDestPoint)",
+        "surface copies",
+    ),
+    "UpdateTexture": (
+        "HRESULT UpdateTexture(IDirect3DBaseTexture9 *pSourceTexture, IDirect3DBaseTexture9 "
+        "*pDestinationTexture)",
+        "surface copies",
+    ),
+    "CreateAdditionalSwapChain": (
+        "HRESULT CreateAdditionalSwapChain(D3DPRESENT_PARAMETERS *pPresentationParameters, "
+        "IDirect3DSwapChain9 **pSwapChain)",
+        "render targets",
+    ),
+    "CreateVolumeTexture": (
+        "HRESULT CreateVolumeTexture(UINT Width, UINT Height, UINT Depth, UINT Levels, DWORD Usage, "
+        "D3DFORMAT Format, D3DPOOL Pool, IDirect3DVolumeTexture9 **ppVolumeTexture, HANDLE "
+        "*pSharedHandle)",
+        "volume textures",
+    ),
+}
+
+
+def _unavailable(name: str, signature: str, message: str, status: str) -> Callable[..., Any]:
+    def method(self: IDirect3DDevice9, *args: Any, **kwargs: Any) -> Any:
+        raise fail(message, D3DERR_NOTAVAILABLE)
+
+    method.__name__ = method.__qualname__ = name
+    method.__doc__ = f"{signature}\n\nNot available: {message}."
+    method.d3d9emu_status = status  # type: ignore[attr-defined]
+    return d3d_method(method)
+
+
+def _query_interface(self: IDirect3DDevice9, riid: Any) -> Any:
+    raise fail("COM interface queries do not exist in Python: use the object itself", E_NOINTERFACE)
+
+
+for _name, (_signature, _why) in OUT_OF_SCOPE.items():
+    setattr(IDirect3DDevice9, _name, _unavailable(_name, _signature, _why, "out of scope"))
+for _name, (_signature, _what) in NOT_YET.items():
+    if _name not in IDirect3DDevice9.__dict__:
+        setattr(
+            IDirect3DDevice9,
+            _name,
+            _unavailable(_name, _signature, f"{_what}: not emulated yet (issue 13)", "not yet"),
+        )
+_query_interface.__name__ = _query_interface.__qualname__ = "QueryInterface"
+_query_interface.__doc__ = (
+    "HRESULT QueryInterface(REFIID riid, void **ppvObj)\n\nE_NOINTERFACE: Python objects need no COM queries."
+)
+_query_interface.d3d9emu_status = "out of scope"  # type: ignore[attr-defined]
+IDirect3DDevice9.QueryInterface = d3d_method(_query_interface)  # type: ignore[attr-defined]
 
 
 _creation_watchers: list[list[IDirect3DDevice9]] = []

@@ -46,6 +46,7 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
             "d3d9emu.resources",
             "d3d9emu.textures",
             "d3d9emu.device",
+            "d3d9emu.stateblock",
             "d3d9emu.d3dx",
             "d3d9emu.headless",
             "d3d9emu.d3dutil",
