@@ -121,5 +121,6 @@ def test_a_render_state_changes_only_what_the_table_says_it_feeds(number: int) -
         seen |= _constants_feeds(other_constants, constants)
         seen |= Feeds.RASTER if other_raster != raster else Feeds.NOTHING
     assert seen & ~info.feeds == Feeds.NOTHING, f"{info.name} also feeds {seen & ~info.feeds!r}"
-    if info.emulated:
+    # D3DRS_WRAPn changes only the key of a draw that samples set n (tests/test_texture_wrap.py), not this one
+    if info.emulated and not info.name.startswith("D3DRS_WRAP"):
         assert seen != Feeds.NOTHING, f"{info.name} is marked emulated but changes nothing a draw prepares"
