@@ -18,11 +18,11 @@ from d3d9emu import (
     D3DXF_FILEFORMAT_TEXT,
     D3DXMESH_MANAGED,
     D3DXMESH_SYSTEMMEM,
+    E_FAIL,
     D3DError,
     D3DXLoadMeshFromX,
     D3DXLoadMeshFromXInMemory,
     D3DXSaveMeshToX,
-    E_FAIL,
 )
 from d3d9emu.d3dx import xfile
 
@@ -73,8 +73,12 @@ def hexwords(array: np.ndarray, width: int) -> str:
 def material_line(index: int, material: Any) -> str:
     m = material.MatD3D
     words = [str(index)]
-    for name, c in (("diffuse", m.Diffuse), ("ambient", m.Ambient), ("specular", m.Specular),
-                    ("emissive", m.Emissive)):
+    for name, c in (
+        ("diffuse", m.Diffuse),
+        ("ambient", m.Ambient),
+        ("specular", m.Specular),
+        ("emissive", m.Emissive),
+    ):
         words += [name, hexwords(np.array([c.r, c.g, c.b, c.a], np.float32).view(np.uint32), 8)]
     words += ["power", hexwords(np.array([m.Power], np.float32).view(np.uint32), 8)]
     name = "(null)" if material.pTextureFilename is None else material.pTextureFilename
@@ -94,8 +98,10 @@ def test_load_mesh_from_x_makes_what_real_d3dx_makes(device: Any, tmp_path: Path
     assert mesh.GetNumBytesPerVertex() == int(want["bytes_per_vertex"])
     assert (mesh.GetNumVertices(), mesh.GetNumFaces()) == (int(want["num_vertices"]), int(want["num_faces"]))
     assert f"{mesh.GetOptions():08x}" == want["options"]
-    declaration = [f"{e.Stream},{e.Offset},{e.Type},{e.Method},{e.Usage},{e.UsageIndex}"
-                   for e in mesh.GetDeclaration()[:-1]]
+    declaration = [
+        f"{e.Stream},{e.Offset},{e.Type},{e.Method},{e.Usage},{e.UsageIndex}"
+        for e in mesh.GetDeclaration()[:-1]
+    ]
     assert " ".join(declaration) == want["declaration"]
     assert hexwords(mesh.faces().astype(np.uint16), 4) == want["indices"]
     assert hexwords(mesh.attributes(), 8) == want["attributes"]
@@ -191,7 +197,9 @@ def test_save_mesh_to_x_round_trips(device: Any, tmp_path: Path, fmt: int) -> No
     mesh, adjacency, materials, count = D3DXLoadMeshFromXInMemory(data, len(data), D3DXMESH_MANAGED, device)
     path = tmp_path / "saved.x"
     assert D3DXSaveMeshToX(str(path), mesh, adjacency, materials, None, count, fmt) == 0
-    assert path.read_bytes().startswith(b"xof 0303txt 0032" if fmt == D3DXF_FILEFORMAT_TEXT else b"xof 0303bin")
+    assert path.read_bytes().startswith(
+        b"xof 0303txt 0032" if fmt == D3DXF_FILEFORMAT_TEXT else b"xof 0303bin"
+    )
     again, adjacency2, materials2, count2 = D3DXLoadMeshFromX(str(path), D3DXMESH_MANAGED, device)
     assert (again.vertex_bytes() == mesh.vertex_bytes()).all()
     assert (again.faces() == mesh.faces()).all() and (again.attributes() == mesh.attributes()).all()
@@ -200,7 +208,10 @@ def test_save_mesh_to_x_round_trips(device: Any, tmp_path: Path, fmt: int) -> No
 
 
 def test_parser_reads_templates_references_and_unknown_objects() -> None:
-    text = xfiles.HEADER + xfiles.TEMPLATES + """
+    text = (
+        xfiles.HEADER
+        + xfiles.TEMPLATES
+        + """
 Material named { 1.0; 0.0; 0.0; 1.0;; 2.0; 0.0; 0.0; 0.0;; 0.0; 0.0; 0.0;; }
 Header { 1; 0; 1; }
 Mesh { 3; 0.0; 0.0; 0.0;, 1.0; 0.0; 0.0;, 0.0; 1.0; 0.0;; 1; 3; 0, 1, 2;;
@@ -208,6 +219,7 @@ Mesh { 3; 0.0; 0.0; 0.0;, 1.0; 0.0; 0.0;, 0.0; 1.0; 0.0;; 1; 3; 0, 1, 2;;
   MeshMaterialList { 1; 1; 0;; { named } }
 }
 """
+    )
     (mesh,) = xfile.parse_xfile(text.encode())
     assert mesh.faces == [[0, 1, 2]] and mesh.materials[0].power == 2.0
 

@@ -1,4 +1,4 @@
-"""D3DX: the maths types and functions, meshes (shapes, D3DXCreateMesh*, .x files) and D3DXSaveSurfaceToFile."""
+"""D3DX: maths, meshes (shapes, D3DXCreateMesh*, .x files), D3DXSaveSurfaceToFile and texture files."""
 
 from .font import D3DXCreateFont, D3DXCreateFontIndirect, ID3DXFont
 from .geometry import *  # noqa: F403

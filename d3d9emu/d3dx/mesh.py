@@ -93,7 +93,12 @@ def _pool(options: int) -> int:
     return D3DPOOL_DEFAULT
 
 
-_DECL_OF_TEXCOORD = {1: D3DDECLTYPE_FLOAT1, 2: D3DDECLTYPE_FLOAT2, 3: D3DDECLTYPE_FLOAT3, 4: D3DDECLTYPE_FLOAT4}
+_DECL_OF_TEXCOORD = {
+    1: D3DDECLTYPE_FLOAT1,
+    2: D3DDECLTYPE_FLOAT2,
+    3: D3DDECLTYPE_FLOAT3,
+    4: D3DDECLTYPE_FLOAT4,
+}
 
 
 def declaration_of_fvf(fvf: int) -> list[D3DVERTEXELEMENT9]:
@@ -163,8 +168,10 @@ def fvf_of_declaration(declaration: Any) -> int:
             raise ValueError(f"texture coordinate set {index} is not FLOAT1..FLOAT4")
         fvf |= {1: 3, 2: 0, 3: 1, 4: 2}[size] << (index * 2 + 16)
     if sorted(map(_key, elements)) != sorted(map(_key, declaration_of_fvf(fvf)[:-1])):
-        raise ValueError("the declaration is not laid out as an FVF (without vertex declarations here, a "
-                         "mesh's vertices must be)")
+        raise ValueError(
+            "the declaration is not laid out as an FVF (without vertex declarations here, a "
+            "mesh's vertices must be)"
+        )
     return fvf
 
 
@@ -201,7 +208,12 @@ class ID3DXMesh(D3DObject):
 
     @classmethod
     def from_arrays(
-        cls, device: Any, fvf: int, vertices: np.ndarray, faces: np.ndarray, options: int = D3DXMESH_MANAGED,
+        cls,
+        device: Any,
+        fvf: int,
+        vertices: np.ndarray,
+        faces: np.ndarray,
+        options: int = D3DXMESH_MANAGED,
         attributes: np.ndarray | None = None,
     ) -> ID3DXMesh:
         """A mesh holding ``vertices`` (raw bytes or float32 rows of the FVF) and ``faces`` ((F, 3))."""
@@ -273,7 +285,11 @@ class ID3DXMesh(D3DObject):
             for entry in self._attribute_table:
                 if entry.AttribId == attribute and entry.FaceCount:
                     return device.DrawIndexedPrimitive(
-                        D3DPT_TRIANGLELIST, 0, entry.VertexStart, entry.VertexCount, entry.FaceStart * 3,
+                        D3DPT_TRIANGLELIST,
+                        0,
+                        entry.VertexStart,
+                        entry.VertexCount,
+                        entry.FaceStart * 3,
                         entry.FaceCount,
                     )
             return D3D_OK
@@ -375,12 +391,18 @@ class ID3DXMesh(D3DObject):
         """HRESULT SetAttributeTable(const D3DXATTRIBUTERANGE *pAttribTable, DWORD cAttribTableSize)"""
         entries = list(pAttribTable or [])
         count = len(entries) if cAttribTableSize is None else dword("cAttribTableSize", cAttribTableSize)
-        self._attribute_table = [copy.copy(of_type("pAttribTable", e, D3DXATTRIBUTERANGE)) for e in entries[:count]]
+        self._attribute_table = [
+            copy.copy(of_type("pAttribTable", e, D3DXATTRIBUTERANGE)) for e in entries[:count]
+        ]
         return D3D_OK
 
     @d3d_method
     def OptimizeInplace(
-        self, Flags: int, pAdjacencyIn: Any = None, pAdjacencyOut: Any = None, pFaceRemap: Any = None,
+        self,
+        Flags: int,
+        pAdjacencyIn: Any = None,
+        pAdjacencyOut: Any = None,
+        pFaceRemap: Any = None,
         ppVertexRemap: Any = None,
     ) -> HRESULT:
         """HRESULT OptimizeInplace(DWORD Flags, const DWORD *pAdjacencyIn, DWORD *pAdjacencyOut,
@@ -490,8 +512,10 @@ def adjacency_of(positions: np.ndarray, faces: np.ndarray) -> np.ndarray:
     # D3D9: duplicated vertices (a vertex split for its normals) still join their faces (oracle:
     # mesh_probe full.x adjacency).
     reps: dict[bytes, int] = {}
-    point = np.array([reps.setdefault(p.tobytes(), i) for i, p in enumerate(np.asarray(positions, np.float32))],
-                     dtype=np.int64)
+    point = np.array(
+        [reps.setdefault(p.tobytes(), i) for i, p in enumerate(np.asarray(positions, np.float32))],
+        dtype=np.int64,
+    )
     edges: dict[tuple[int, int], list[tuple[int, int]]] = {}
     rep_faces = point[faces.astype(np.int64)] if len(faces) else np.zeros((0, 3), np.int64)
     for f, (a, b, c) in enumerate(rep_faces.tolist()):
@@ -667,8 +691,10 @@ def D3DXSaveSurfaceToFile(
 
 
 def _new_mesh(num_faces: Any, num_vertices: Any, options: Any, fvf: int, pDevice: Any) -> ID3DXMesh:
-    faces, vertices, flags = dword("NumFaces", num_faces), dword("NumVertices", num_vertices), dword(
-        "Options", options
+    faces, vertices, flags = (
+        dword("NumFaces", num_faces),
+        dword("NumVertices", num_vertices),
+        dword("Options", options),
     )
     # D3D9: no faces, no vertices or no device is D3DERR_INVALIDCALL (oracle: mesh_probe special
     # create_mesh_fvf_zero_faces, _zero_vertices, _null_device); 70000 vertices with 16-bit indices succeed.
@@ -694,7 +720,9 @@ def D3DXCreateMeshFVF(NumFaces: int, NumVertices: int, Options: int, FVF: int, p
 
 
 @d3dx_function
-def D3DXCreateMesh(NumFaces: int, NumVertices: int, Options: int, pDeclaration: Any, pD3DDevice: Any) -> ID3DXMesh:
+def D3DXCreateMesh(
+    NumFaces: int, NumVertices: int, Options: int, pDeclaration: Any, pD3DDevice: Any
+) -> ID3DXMesh:
     """HRESULT D3DXCreateMesh(DWORD NumFaces, DWORD NumVertices, DWORD Options,
     const D3DVERTEXELEMENT9 *pDeclaration, LPDIRECT3DDEVICE9 pD3DDevice, LPD3DXMESH *ppMesh)
 
@@ -759,7 +787,9 @@ def _d3dx_material(material: xfile.XMaterial, default: bool) -> D3DXMATERIAL:
     )
 
 
-def _loaded_geometry(meshes: list[xfile.XMesh]) -> tuple[int, np.ndarray, np.ndarray, np.ndarray, list[D3DXMATERIAL]]:
+def _loaded_geometry(
+    meshes: list[xfile.XMesh],
+) -> tuple[int, np.ndarray, np.ndarray, np.ndarray, list[D3DXMATERIAL]]:
     """(FVF, (N, stride) uint8 vertices, (F, 3) faces, attributes, materials) of the meshes of a file."""
     has_normals = any(m.normals is not None for m in meshes)
     has_colors = any(m.colors is not None for m in meshes)
@@ -835,7 +865,9 @@ def _loaded_geometry(meshes: list[xfile.XMesh]) -> tuple[int, np.ndarray, np.nda
     return fvf, raw, faces[order], attributes[order], materials
 
 
-def _load(data: bytes, options: Any, pD3DDevice: Any) -> tuple[ID3DXMesh, np.ndarray, list[D3DXMATERIAL], int]:
+def _load(
+    data: bytes, options: Any, pD3DDevice: Any
+) -> tuple[ID3DXMesh, np.ndarray, list[D3DXMATERIAL], int]:
     flags = dword("Options", options)
     device = _device(pD3DDevice)
     try:
@@ -918,18 +950,27 @@ def _xmesh_of(mesh: ID3DXMesh, materials: list[D3DXMATERIAL]) -> xfile.XMesh:
     out.material_indices = [int(a) for a in mesh.attributes()]
     for m in materials:
         d = of_type("pMaterials element", m, D3DXMATERIAL).MatD3D
-        out.materials.append(xfile.XMaterial(
-            (d.Diffuse.r, d.Diffuse.g, d.Diffuse.b, d.Diffuse.a), d.Power,
-            (d.Specular.r, d.Specular.g, d.Specular.b), (d.Emissive.r, d.Emissive.g, d.Emissive.b),
-            m.pTextureFilename,
-        ))
+        out.materials.append(
+            xfile.XMaterial(
+                (d.Diffuse.r, d.Diffuse.g, d.Diffuse.b, d.Diffuse.a),
+                d.Power,
+                (d.Specular.r, d.Specular.g, d.Specular.b),
+                (d.Emissive.r, d.Emissive.g, d.Emissive.b),
+                m.pTextureFilename,
+            )
+        )
     return out
 
 
 @d3dx_function
 def D3DXSaveMeshToX(
-    pFilename: str, pMesh: Any, pAdjacency: Any = None, pMaterials: Any = None, pEffectInstances: Any = None,
-    NumMaterials: int = 0, Format: int = D3DXF_FILEFORMAT_TEXT,
+    pFilename: str,
+    pMesh: Any,
+    pAdjacency: Any = None,
+    pMaterials: Any = None,
+    pEffectInstances: Any = None,
+    NumMaterials: int = 0,
+    Format: int = D3DXF_FILEFORMAT_TEXT,
 ) -> HRESULT:
     """HRESULT D3DXSaveMeshToX(LPCTSTR pFilename, LPD3DXMESH pMesh, const DWORD *pAdjacency,
     const D3DXMATERIAL *pMaterials, const D3DXEFFECTINSTANCE *pEffectInstances, DWORD NumMaterials,

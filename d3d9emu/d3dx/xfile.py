@@ -53,11 +53,34 @@ TOKEN_COMMA = 19
 TOKEN_SEMICOLON = 20
 TOKEN_TEMPLATE = 31
 # Keyword tokens of binary template definitions (WORD .. ARRAY): skipped with the template.
-_KEYWORDS = {40: "WORD", 41: "DWORD", 42: "FLOAT", 43: "DOUBLE", 44: "CHAR", 45: "UCHAR", 46: "SWORD",
-             47: "SDWORD", 48: "VOID", 49: "LPSTR", 50: "UNICODE", 51: "CSTRING", 52: "ARRAY"}
-_PUNCTUATION = {TOKEN_OBRACE: "{", TOKEN_CBRACE: "}", TOKEN_OPAREN: "(", TOKEN_CPAREN: ")",
-                TOKEN_OBRACKET: "[", TOKEN_CBRACKET: "]", TOKEN_OANGLE: "<", TOKEN_CANGLE: ">",
-                TOKEN_DOT: ".", TOKEN_COMMA: ",", TOKEN_SEMICOLON: ";"}
+_KEYWORDS = {
+    40: "WORD",
+    41: "DWORD",
+    42: "FLOAT",
+    43: "DOUBLE",
+    44: "CHAR",
+    45: "UCHAR",
+    46: "SWORD",
+    47: "SDWORD",
+    48: "VOID",
+    49: "LPSTR",
+    50: "UNICODE",
+    51: "CSTRING",
+    52: "ARRAY",
+}
+_PUNCTUATION = {
+    TOKEN_OBRACE: "{",
+    TOKEN_CBRACE: "}",
+    TOKEN_OPAREN: "(",
+    TOKEN_CPAREN: ")",
+    TOKEN_OBRACKET: "[",
+    TOKEN_CBRACKET: "]",
+    TOKEN_OANGLE: "<",
+    TOKEN_CANGLE: ">",
+    TOKEN_DOT: ".",
+    TOKEN_COMMA: ",",
+    TOKEN_SEMICOLON: ";",
+}
 
 
 DXFILEERR_BADFILEFLOATSIZE = 0x8876035F
@@ -179,7 +202,9 @@ def _binary_tokens(data: bytes, float_size: int) -> list[_Token]:
                 tokens.append(_Token(",", None, where))
         elif token == TOKEN_FLOAT_LIST:
             for _ in range(dword()):
-                tokens.append(_Token("float", float(struct.unpack(float_format, take(float_bytes))[0]), where))
+                tokens.append(
+                    _Token("float", float(struct.unpack(float_format, take(float_bytes))[0]), where)
+                )
                 tokens.append(_Token(",", None, where))
         elif token in _PUNCTUATION:
             tokens.append(_Token(_PUNCTUATION[token], None, where))
@@ -240,7 +265,9 @@ class _Reader:
         # D3D9: a FLOAT written without a decimal point ("1;") fails to load (oracle: mesh_probe
         # int_positions); binary FLOAT_LIST values are floats already.
         if token.kind != "float":
-            raise XFileError(token.where, f"expected a FLOAT (with a decimal point), found {self._show(token)}")
+            raise XFileError(
+                token.where, f"expected a FLOAT (with a decimal point), found {self._show(token)}"
+            )
         self.separators(required=True)
         return float(np.float32(token.value))  # D3DX keeps every FLOAT as a 32-bit float
 
@@ -312,7 +339,9 @@ class _Reader:
             if self.peek().kind == "guid":
                 self.pos += 1
         else:
-            raise XFileError(token.where, f"expected a reference to a named object, found {self._show(token)}")
+            raise XFileError(
+                token.where, f"expected a reference to a named object, found {self._show(token)}"
+            )
         self.expect("}")
         return name
 
@@ -326,7 +355,9 @@ class _Reader:
             if n < 3:
                 raise XFileError(where, f"a {what} face has {n} indices (3 or more needed)")
             if count_vertices is not None and max(indices) >= count_vertices:
-                raise XFileError(where, f"a {what} face index {max(indices)} is past the {count_vertices} entries")
+                raise XFileError(
+                    where, f"a {what} face index {max(indices)} is past the {count_vertices} entries"
+                )
             faces.append(indices)
         self.separators(required=False)
         return faces
@@ -481,7 +512,9 @@ def parse_xfile(data: bytes) -> list[XMesh]:
     if float_size not in (b"0032", b"0064"):
         # D3D9: Wine's D3DX returns its .x reader's DXFILEERR_BADFILEFLOATSIZE (0x8876035F) here (oracle:
         # mesh_probe bad_header); what Windows returns is not known.
-        raise XFileError("byte 12", f"bad float size {float_size!r} (0032 or 0064)", DXFILEERR_BADFILEFLOATSIZE)
+        raise XFileError(
+            "byte 12", f"bad float size {float_size!r} (0032 or 0064)", DXFILEERR_BADFILEFLOATSIZE
+        )
     if fmt == b"txt ":
         tokens = _text_tokens(data[16:].decode("latin-1"))
     elif fmt == b"bin ":
@@ -541,9 +574,13 @@ def _text_mesh(mesh: XMesh) -> str:
         out += [" MeshMaterialList {", f"  {len(mesh.materials)};", f"  {len(indices)};"]
         out.append(",\n".join(f"  {i}" for i in indices) + ";;")
         for m in mesh.materials:
-            out += ["  Material {", f"   {'; '.join(_fmt(c) for c in m.face_color)};;", f"   {_fmt(m.power)};",
-                    f"   {'; '.join(_fmt(c) for c in m.specular)};;",
-                    f"   {'; '.join(_fmt(c) for c in m.emissive)};;"]
+            out += [
+                "  Material {",
+                f"   {'; '.join(_fmt(c) for c in m.face_color)};;",
+                f"   {_fmt(m.power)};",
+                f"   {'; '.join(_fmt(c) for c in m.specular)};;",
+                f"   {'; '.join(_fmt(c) for c in m.emissive)};;",
+            ]
             if m.texture_filename is not None:
                 out += ["   TextureFilename {", f'    "{m.texture_filename}";', "   }"]
             out.append("  }")

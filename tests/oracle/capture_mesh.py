@@ -31,16 +31,21 @@ def main() -> int:
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         exe = folder / "mesh_probe.exe"
-        subprocess.run(["x86_64-w64-mingw32-gcc", "-O1", str(SOURCE), "-o", str(exe), "-ld3d9", "-ld3dx9"],
-                       check=True)
-        files: dict[str, bytes] = {n: t.encode() for n, t in {**xfiles.TEXT_FILES, **xfiles.MALFORMED}.items()}
+        subprocess.run(
+            ["x86_64-w64-mingw32-gcc", "-O1", str(SOURCE), "-o", str(exe), "-ld3d9", "-ld3dx9"], check=True
+        )
+        files: dict[str, bytes] = {
+            n: t.encode() for n, t in {**xfiles.TEXT_FILES, **xfiles.MALFORMED}.items()
+        }
         files.update(xfiles.binary_files())
         files.update(xfiles.saved_files(tmp))
         for name, data in files.items():
             (folder / f"{name}.x").write_bytes(data)
         args = [wine_path(folder / f"{name}.x") for name in files]
         args += [wine_path(folder / "missing.x"), "special"]
-        run = subprocess.run(["timeout", "120", wine, str(exe), *args], capture_output=True, text=True, env=env)
+        run = subprocess.run(
+            ["timeout", "120", wine, str(exe), *args], capture_output=True, text=True, env=env
+        )
         if run.returncode != 0:
             print(run.stdout[-2000:], run.stderr[-2000:])
             return 1

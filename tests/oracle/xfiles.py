@@ -29,7 +29,10 @@ template Mesh {
 """
 
 # One quad and one triangle, no normals, no materials: positions and faces only.
-PLAIN = HEADER + TEMPLATES + """
+PLAIN = (
+    HEADER
+    + TEMPLATES
+    + """
 Mesh plain {
  5;
  0.0; 0.0; 0.0;,
@@ -42,10 +45,13 @@ Mesh plain {
  3;1,2,4;;
 }
 """
+)
 
 # A pentagon (fan triangulation), normals with their own indices (a vertex with two normals), texture
 # coordinates, two materials (one textured), per-face material indices, comments of both kinds.
-FULL = HEADER + """// a comment
+FULL = (
+    HEADER
+    + """// a comment
 # another comment
 Mesh full {
  6;
@@ -102,10 +108,13 @@ Mesh full {
  }
 }
 """
+)
 
 # Two meshes in frames: the outer frame translates and scales, the inner frame rotates 90 degrees about y;
 # the second mesh has normals (transformed with the frames) and a material referenced by name.
-FRAMES = HEADER + """Material shared {
+FRAMES = (
+    HEADER
+    + """Material shared {
  0.0; 1.0; 0.0; 1.0;;
  5.0;
  0.0; 0.0; 0.0;;
@@ -174,9 +183,12 @@ Frame outer {
  }
 }
 """
+)
 
 # Vertex colours and a material list with a single index for all faces (D3DX repeats the last one).
-COLORS = HEADER + """Mesh colours {
+COLORS = (
+    HEADER
+    + """Mesh colours {
  4;
  0.0; 0.0; 0.0;,
  1.0; 0.0; 0.0;,
@@ -211,6 +223,7 @@ COLORS = HEADER + """Mesh colours {
  }
 }
 """
+)
 
 MALFORMED = {
     "bad_header": "xof 0303txt 0033\nMesh { 0;; 0;; }\n",
@@ -225,7 +238,9 @@ TEXT_FILES = {"plain": PLAIN, "full": FULL, "frames": FRAMES, "colors": COLORS}
 
 # A strip of three quads whose middle vertices take normals 0, 1, then 0 again: the third corner reuses
 # the vertex, the second gets a copy.
-DUP_REUSE = HEADER + """Mesh strip {
+DUP_REUSE = (
+    HEADER
+    + """Mesh strip {
  4;
  0.0; 0.0; 0.0;,
  1.0; 0.0; 0.0;,
@@ -246,6 +261,7 @@ DUP_REUSE = HEADER + """Mesh strip {
  }
 }
 """
+)
 
 _QUAD = """Mesh q {
  4;
@@ -267,7 +283,9 @@ VARIANTS = {
     "float_leading_dot": HEADER + _QUAD.replace("1.0; 1.0; 0.0", ".5; 1.0; 0.0") + "}\n",
     "float_trailing_dot": HEADER + _QUAD.replace("1.0; 1.0; 0.0", "1.; 1.0; 0.0") + "}\n",
     "float_negative_zero": HEADER + _QUAD.replace("1.0; 1.0; 0.0", "1.0; 1.0; -0.0") + "}\n",
-    "vertex_colors": HEADER + _QUAD + """ MeshVertexColors {
+    "vertex_colors": HEADER
+    + _QUAD
+    + """ MeshVertexColors {
   4;
   0; 1.0; 0.0; 0.0; 1.0;;
   1; 0.0; 1.0; 0.0; 1.0;;
@@ -276,7 +294,9 @@ VARIANTS = {
  }
 }
 """,
-    "texture_names": HEADER + _QUAD + """ MeshMaterialList {
+    "texture_names": HEADER
+    + _QUAD
+    + """ MeshMaterialList {
   2;
   2;
   1,0;;
@@ -300,15 +320,19 @@ VARIANTS = {
     "dup_reuse": DUP_REUSE,
 }
 
-MALFORMED.update({
-    "no_separators": HEADER + "Mesh c {\n 4\n 0.0 0.0 0.0\n 1.0 0.0 0.0\n 1.0 1.0 0.0\n 0.0 1.0 0.0\n 2\n"
-    " 3 0 3 2\n 3 0 2 1\n}\n",
-    "integer_positions": HEADER + _QUAD.replace("1.0;", "1;") + "}\n",
-    "fewer_faces_than_counted": HEADER + _QUAD.replace(" 2;\n 3;0,3,2", " 3;\n 3;0,3,2") + "}\n",
-    "face_index_past_vertices": HEADER + _QUAD.replace("3;0,2,1;;", "3;0,2,9;;") + "}\n",
-    "two_index_face": HEADER + _QUAD.replace("3;0,2,1;;", "2;0,2;;") + "}\n",
-    "zero_faces": HEADER + "Mesh c {\n 3;\n 0.0; 0.0; 0.0;,\n 1.0; 0.0; 0.0;,\n 1.0; 1.0; 0.0;;\n 0;;\n}\n",
-    "material_list_short": HEADER + _QUAD + """ MeshMaterialList {
+MALFORMED.update(
+    {
+        "no_separators": HEADER + "Mesh c {\n 4\n 0.0 0.0 0.0\n 1.0 0.0 0.0\n 1.0 1.0 0.0\n 0.0 1.0 0.0\n 2\n"
+        " 3 0 3 2\n 3 0 2 1\n}\n",
+        "integer_positions": HEADER + _QUAD.replace("1.0;", "1;") + "}\n",
+        "fewer_faces_than_counted": HEADER + _QUAD.replace(" 2;\n 3;0,3,2", " 3;\n 3;0,3,2") + "}\n",
+        "face_index_past_vertices": HEADER + _QUAD.replace("3;0,2,1;;", "3;0,2,9;;") + "}\n",
+        "two_index_face": HEADER + _QUAD.replace("3;0,2,1;;", "2;0,2;;") + "}\n",
+        "zero_faces": HEADER
+        + "Mesh c {\n 3;\n 0.0; 0.0; 0.0;,\n 1.0; 0.0; 0.0;,\n 1.0; 1.0; 0.0;;\n 0;;\n}\n",
+        "material_list_short": HEADER
+        + _QUAD
+        + """ MeshMaterialList {
   1;
   1;
   0;;
@@ -321,8 +345,9 @@ MALFORMED.update({
  }
 }
 """,
-    "empty": HEADER,
-})
+        "empty": HEADER,
+    }
+)
 
 TEXT_FILES.update(VARIANTS)
 
@@ -332,7 +357,9 @@ def binary_files() -> dict[str, bytes]:
     from d3d9emu.d3dx import xfile
 
     names = ("plain", "full", "dup_reuse", "vertex_colors")
-    return {f"bin_{n}": xfile.write_xfile(xfile.parse_xfile(TEXT_FILES[n].encode()), binary=True) for n in names}
+    return {
+        f"bin_{n}": xfile.write_xfile(xfile.parse_xfile(TEXT_FILES[n].encode()), binary=True) for n in names
+    }
 
 
 def saved_files(folder: str) -> dict[str, bytes]:
@@ -347,8 +374,8 @@ def saved_files(folder: str) -> dict[str, bytes]:
         D3DSWAPEFFECT_DISCARD,
         D3DXF_FILEFORMAT_BINARY,
         D3DXF_FILEFORMAT_TEXT,
-        D3DXLoadMeshFromXInMemory,
         D3DXMESH_MANAGED,
+        D3DXLoadMeshFromXInMemory,
         D3DXSaveMeshToX,
         Direct3DCreate9,
     )
