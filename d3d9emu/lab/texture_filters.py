@@ -152,8 +152,8 @@ def exact_image(width: int, height: int) -> tuple[np.ndarray, np.ndarray]:
     for dy in offsets:
         for dx in offsets:
             # D3D9 pixel centres are at integer coordinates: pixel (x, y) covers x - 0.5 .. x + 0.5
-            ndc_x = (xs + dx + 0.5) / width * 2.0 - 1.0
-            ndc_y = 1.0 - (ys + dy + 0.5) / height * 2.0
+            ndc_x = (xs + dx) / width * 2.0 - 1.0
+            ndc_y = 1.0 - (ys + dy) / height * 2.0
             near = np.stack([ndc_x, ndc_y, np.zeros_like(xs), np.ones_like(xs)], axis=-1) @ inverse
             far = np.stack([ndc_x, ndc_y, np.ones_like(xs), np.ones_like(xs)], axis=-1) @ inverse
             near, far = near[..., :3] / near[..., 3:], far[..., :3] / far[..., 3:]
