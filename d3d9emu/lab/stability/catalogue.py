@@ -484,8 +484,8 @@ TEXTURE_MATRIX = (
         "D3DTS_TEXTURE0 (all NaN), COUNT2",
         NAN,
         tex.texture_matrix(tex.all_entries, D3DTTFF_COUNT2),
-        "D3D9 leaves NaN coordinates undefined: llvmpipe clamps them to 1.0 (texel (7, 7)), the reference "
-        "reads texel (0, 0)",
+        "D3D9 leaves NaN coordinates undefined: llvmpipe reads them as +Inf (under CLAMP the last texel, "
+        "(7, 7)), and the reference does the same",
         tolerance=UNDEFINED,
     ),
     texture_nonfinite(
