@@ -2051,15 +2051,17 @@ class IDirect3DDevice9(D3DObject):
     def Release(self) -> int:
         """ULONG Release()
 
-        The device is destroyed when no reference is left: the program's, or one held by an object the
-        device made (D3D9: Wine's device.c test_refcount records Windows).
+        Returns the count D3D9 reports: the program's references plus one per live object the device made
+        (Wine's device.c test_refcount records Windows). The device is destroyed when the program's own
+        references are gone: D3D9 keeps it for the objects it made, which a program may only reach
+        through those objects, and a Python program drops such objects without releasing them.
         """
         with self._call_lock or contextlib.nullcontext():
             if self._released:
                 return 0
             self._refs = max(self._refs - 1, 0)
             count = self.reference_count
-            if count == 0:
+            if self._refs == 0:
                 self._released = True
                 self._seam.release_target(self._target)
                 # the buffers still bound are no longer kept alive by the device
@@ -2094,8 +2096,6 @@ class IDirect3D9(D3DObject):
     def device_released(self) -> None:
         """Beyond D3D9: a device it created was destroyed (each device holds a reference)."""
         self._devices = max(self._devices - 1, 0)
-        if self._refs + self._devices == 0:
-            self._released = True
 
     @d3d_method
     def GetAdapterCount(self) -> int:
@@ -2201,10 +2201,9 @@ class IDirect3D9(D3DObject):
         """ULONG Release()"""
         # D3D9: the object lives on while a device it made does (oracle device_probe refs_d3d).
         self._refs = max(self._refs - 1, 0)
-        count = self._refs + self._devices
-        if count == 0:
+        if self._refs == 0:
             self._released = True
-        return count
+        return self._refs + self._devices
 
 
 def _back_buffer_size(pp: D3DPRESENT_PARAMETERS, focus_window: Any) -> tuple[int, int]:
