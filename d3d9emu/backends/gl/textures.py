@@ -157,24 +157,36 @@ class GLTextures:
     samplers: dict[SamplerState, int] = field(default_factory=dict)
     uploads: int = 0  # levels uploaded
     sampler_objects: int = 0  # sampler objects made
+    # per texture unit: (identity of the texture source, its version, base level, sampler object) bound
+    # there last, so that a draw with the same texture and sampler makes no GL call (a freed texture
+    # clears it: a collected source's identity may be reused only after its GL texture was freed)
+    units: dict[int, tuple[int, int, int, int]] = field(default_factory=dict)
 
     def bind(self, stages: tuple[StageKey, ...], textures: tuple[TextureSource | None, ...],
              samplers: tuple[SamplerState | None, ...]) -> None:
         """Binds each sampling stage's texture and sampler object to the unit of its stage number."""
         fns = self.functions
+        switched = False
         for stage, texture, sampler in zip(stages, textures, samplers, strict=False):
             if texture is None or stage.texture is TextureKind.NONE:
                 continue
-            fns.active_texture(GL_TEXTURE0 + stage.stage)
-            record = self.texture(texture)
             state = sampler or SamplerState()
-            fns.bind_texture(record.target, record.name)
             base = base_level(texture, state)
+            sampler_name = self.sampler(state)
+            bound = (object.__hash__(texture), texture.version, base, sampler_name)
+            if self.units.get(stage.stage) == bound:
+                continue
+            fns.active_texture(GL_TEXTURE0 + stage.stage)
+            switched = True
+            record = self.texture(texture)
+            fns.bind_texture(record.target, record.name)
             if record.base != base:
                 fns.tex_parameter_i(record.target, GL_TEXTURE_BASE_LEVEL, base)
                 record.base = base
-            fns.bind_sampler(stage.stage, self.sampler(state))
-        fns.active_texture(GL_TEXTURE0)
+            fns.bind_sampler(stage.stage, sampler_name)
+            self.units[stage.stage] = bound
+        if switched:
+            fns.active_texture(GL_TEXTURE0)
 
     # --- textures -------------------------------------------------------------------------------
     def texture(self, source: TextureSource) -> GLTexture:
@@ -245,6 +257,8 @@ class GLTextures:
         record.freed = True
         if self.textures.get(record.key) is record:
             del self.textures[record.key]
+        # deleting a texture unbinds it from every unit: forget what the units held
+        self.units.clear()
         name = ctypes.c_uint(record.name)
         self.functions.delete_textures(1, ctypes.byref(name))
 
@@ -264,6 +278,7 @@ class GLTextures:
             oldest = next(iter(self.samplers))
             doomed = ctypes.c_uint(self.samplers.pop(oldest))
             self.functions.delete_samplers(1, ctypes.byref(doomed))
+            self.units.clear()
         name = self.functions.new_sampler()
         self._configure(name, state)
         self.samplers[state] = name
