@@ -43,6 +43,7 @@ from d3d9emu.constants import (
     D3DRS_ZENABLE,
     D3DSBT_ALL,
     D3DSWAPEFFECT_DISCARD,
+    E_NOINTERFACE,
     S_OK,
 )
 from d3d9emu.device import (
@@ -53,6 +54,7 @@ from d3d9emu.device import (
     OUT_OF_SCOPE,
     IDirect3DDevice9,
 )
+from d3d9emu.lab.device_methods_doc import methods_markdown
 
 PROBE = [
     line.split() for line in (Path(__file__).parent / "oracle" / "device_probe.hr").read_text().splitlines()
@@ -78,6 +80,20 @@ def test_every_method_of_d3d9h_exists() -> None:
         body = body[: body.index("};")]
         names = re.findall(r"STDMETHOD_?\((?:[A-Za-z_]+,\s*)?([A-Za-z0-9_]+)\)", body)
         assert tuple(names) == IDIRECT3DDEVICE9_METHODS
+
+
+def test_query_interface_and_cursor_position() -> None:
+    device = make_device(errors="return")
+    assert device.QueryInterface(None) == E_NOINTERFACE
+    assert device.SetCursorPosition(10, 20, 0) is None
+    assert device.SetCursorPosition(2**31, 0, 0) == D3DERR_INVALIDCALL
+
+
+def test_device_methods_page_is_current() -> None:
+    page = Path(__file__).resolve().parent.parent / "docs" / "device_methods.md"
+    expected = methods_markdown()
+    assert page.read_text(encoding="utf-8") == expected, "run: python -m d3d9emu.lab.device_methods_doc"
+    assert "| 119 |" not in expected and "| 118 | `CreateQuery` | implemented |" in expected
 
 
 @pytest.mark.parametrize("name", sorted(OUT_OF_SCOPE))
