@@ -238,8 +238,8 @@ class IDirect3DStateBlock9(D3DObject):
         return self._refs
 
     def _check_not_recording(self) -> None:
-        # D3D9: Capture and Apply while the device records a state block fail (IDirect3DStateBlock9
-        # reference pages: "D3DERR_INVALIDCALL ... if called while recording").
+        # D3D9: Capture and Apply while the device records a state block are D3DERR_INVALIDCALL (oracle
+        # device_probe apply_while_recording, capture_while_recording).
         if getattr(self._device, "is_recording_state_block", False):
             raise fail("the device is recording a state block (BeginStateBlock)")
 
