@@ -161,6 +161,7 @@ class GLTextures:
     # there last, so that a draw with the same texture and sampler makes no GL call (a freed texture
     # clears it: a collected source's identity may be reused only after its GL texture was freed)
     units: dict[int, tuple[int, int, int, int]] = field(default_factory=dict)
+    last_sampler: dict[int, tuple[SamplerState, int]] = field(default_factory=dict)
 
     def bind(self, stages: tuple[StageKey, ...], textures: tuple[TextureSource | None, ...],
              samplers: tuple[SamplerState | None, ...]) -> None:
@@ -172,7 +173,14 @@ class GLTextures:
                 continue
             state = sampler or SamplerState()
             base = base_level(texture, state)
-            sampler_name = self.sampler(state)
+            # the device hands the same SamplerState object while the sampler states are unchanged: look
+            # its sampler object up by identity, not by hashing its eleven fields
+            memo = self.last_sampler.get(stage.stage)
+            if memo is not None and memo[0] is state:
+                sampler_name = memo[1]
+            else:
+                sampler_name = self.sampler(state)
+                self.last_sampler[stage.stage] = (state, sampler_name)
             bound = (object.__hash__(texture), texture.version, base, sampler_name)
             if self.units.get(stage.stage) == bound:
                 continue
@@ -279,6 +287,7 @@ class GLTextures:
             doomed = ctypes.c_uint(self.samplers.pop(oldest))
             self.functions.delete_samplers(1, ctypes.byref(doomed))
             self.units.clear()
+            self.last_sampler.clear()
         name = self.functions.new_sampler()
         self._configure(name, state)
         self.samplers[state] = name
