@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from d3d9emu.constants import D3DERR_INVALIDCALL
+from d3d9emu.constants import D3DERR_INVALIDCALL, D3DFVF_NORMAL, D3DFVF_XYZ
 from d3d9emu.d3dx import (
     D3DXMATRIX,
     D3DXPLANE,
@@ -298,7 +298,7 @@ def test_intersect_matches_d3dx_intersect_tri_per_face(device) -> None:  # type:
         expected = [(int(t[0], 16), *floats(t[1:4])) for t in np.array(o[1]).reshape(-1, 4).tolist()]
         vertices = np.zeros((nv, 6), dtype=np.float32)
         vertices[:, :3] = positions
-        mesh = ID3DXMesh(device, vertices, faces)
+        mesh = ID3DXMesh.from_arrays(device, D3DFVF_XYZ | D3DFVF_NORMAL, vertices, faces)
         hit, face, u, v, dist, all_hits, count = D3DXIntersect(mesh, pos, direction)
         assert count == len(expected) == len(all_hits)
         assert [(h.FaceIndex, h.U, h.V, h.Dist) for h in all_hits] == expected
