@@ -1160,7 +1160,9 @@ class IDirect3DDevice9(D3DObject):
         kind_changed = (previous is None) != (pTexture is None) or (
             previous is not None and pTexture is not None and previous.kind != pTexture.kind
         )
-        self._state.changed(Feeds.SAMPLERS | (Feeds.KEY if kind_changed else Feeds.NOTHING))
+        # the draw reads the bound textures afresh; only a change of texture type changes the key (the
+        # sampler states, cached per Feeds.SAMPLERS, are not the binding's)
+        self._state.changed(Feeds.KEY if kind_changed else Feeds.NOTHING)
         return D3D_OK
 
     @d3d_method

@@ -396,10 +396,6 @@ SAMPLER_STATES: dict[int, StageStateInfo] = {
     number: StageStateInfo(number, name, defaults, kind, feeds)
     for name, number, defaults, kind, feeds in _SAMPLER_TABLE
 }
-TEXTURE_FEEDS = (
-    Feeds.KEY | Feeds.SAMPLERS
-)  # binding a texture: its type is in the key, its levels reach the sampler
-TEXTURE_TRANSFORM_FEEDS = Feeds.TEXTURE_CONSTANTS
 
 
 def default_stage_states(stage: int) -> dict[int, int]:
