@@ -1482,6 +1482,8 @@ D3DXF_FILEFORMAT_TEXT = 1
 D3DXF_FILEFORMAT_COMPRESSED = 2
 MAX_FVF_DECL_SIZE = MAXD3DDECLLENGTH + 1
 __all__ += [
-    name for name in list(globals()) if name.startswith(("D3DXMESH", "D3DXF_FILEFORMAT")) and name not in __all__
+    name
+    for name in list(globals())
+    if name.startswith(("D3DXMESH", "D3DXF_FILEFORMAT")) and name not in __all__
 ]
 __all__ += ["MAX_FVF_DECL_SIZE"]

@@ -31,8 +31,11 @@ def main() -> int:
         subprocess.run(["x86_64-w64-mingw32-gcc", "-O1", str(SOURCE), "-o", str(exe), "-ld3d9"], check=True)
         crashed: list[str] = []
         while True:
-            run = subprocess.run(["timeout", "60", wine, str(exe), *crashed], capture_output=True, text=True, env=env)
-            lines = [line for line in run.stdout.splitlines() if line.strip() and not line.startswith("setup ")]
+            command = ["timeout", "60", wine, str(exe), *crashed]
+            run = subprocess.run(command, capture_output=True, text=True, env=env)
+            lines = [
+                line for line in run.stdout.splitlines() if line.strip() and not line.startswith("setup ")
+            ]
             if run.returncode == 0:
                 break
             if not lines or len(lines[-1].split()) != 1:
