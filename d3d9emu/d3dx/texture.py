@@ -410,6 +410,22 @@ def _load(
     return texture
 
 
+# What the functions without Ex pass: D3DX_DEFAULT sizes and filters, the whole chain, the file's format,
+# the managed pool, no colour key, no image info
+_DEFAULT_LOAD = (
+    D3DX_DEFAULT,
+    D3DX_DEFAULT,
+    D3DX_DEFAULT,
+    0,
+    D3DFMT_UNKNOWN,
+    D3DPOOL_MANAGED,
+    D3DX_DEFAULT,
+    D3DX_DEFAULT,
+    0,
+    None,
+)
+
+
 @d3dx_function
 def D3DXCreateTextureFromFileInMemoryEx(
     pDevice: Any,
@@ -463,16 +479,7 @@ def D3DXCreateTextureFromFileInMemory(pDevice: Any, pSrcData: Any, SrcDataSize: 
         pDevice,
         data,
         False,
-        D3DX_DEFAULT,
-        D3DX_DEFAULT,
-        D3DX_DEFAULT,
-        0,
-        D3DFMT_UNKNOWN,
-        D3DPOOL_MANAGED,
-        D3DX_DEFAULT,
-        D3DX_DEFAULT,
-        0,
-        None,
+        *_DEFAULT_LOAD,
     )
 
 
@@ -530,16 +537,7 @@ def D3DXCreateTextureFromFile(pDevice: Any, pSrcFile: Any) -> Any:
         pDevice,
         data,
         False,
-        D3DX_DEFAULT,
-        D3DX_DEFAULT,
-        D3DX_DEFAULT,
-        0,
-        D3DFMT_UNKNOWN,
-        D3DPOOL_MANAGED,
-        D3DX_DEFAULT,
-        D3DX_DEFAULT,
-        0,
-        None,
+        *_DEFAULT_LOAD,
     )
 
 
@@ -580,16 +578,7 @@ def D3DXCreateCubeTextureFromFileInMemory(pDevice: Any, pSrcData: Any, SrcDataSi
         pDevice,
         data,
         True,
-        D3DX_DEFAULT,
-        D3DX_DEFAULT,
-        D3DX_DEFAULT,
-        0,
-        D3DFMT_UNKNOWN,
-        D3DPOOL_MANAGED,
-        D3DX_DEFAULT,
-        D3DX_DEFAULT,
-        0,
-        None,
+        *_DEFAULT_LOAD,
     )
 
 
@@ -629,16 +618,7 @@ def D3DXCreateCubeTextureFromFile(pDevice: Any, pSrcFile: Any) -> Any:
         pDevice,
         data,
         True,
-        D3DX_DEFAULT,
-        D3DX_DEFAULT,
-        D3DX_DEFAULT,
-        0,
-        D3DFMT_UNKNOWN,
-        D3DPOOL_MANAGED,
-        D3DX_DEFAULT,
-        D3DX_DEFAULT,
-        0,
-        None,
+        *_DEFAULT_LOAD,
     )
 
 
