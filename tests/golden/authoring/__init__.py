@@ -8,8 +8,19 @@ the SDK tutorial, the lecture's exercise), ``validation`` (HRESULTs) and ``catal
 catalogue's cases).
 """
 
-from . import catalogue, fog, lights, materials, programs, raster, samples_textured, textures, validation
+from . import (
+    catalogue,
+    fog,
+    lights,
+    materials,
+    programs,
+    raster,
+    samples_sdk,
+    samples_textured,
+    textures,
+    validation,
+)
 from .registry import SCENES, Scene, scene
 
 __all__ = ["SCENES", "Scene", "catalogue", "fog", "lights", "materials", "programs", "raster",
-           "samples_textured", "scene", "textures", "validation"]
+           "samples_sdk", "samples_textured", "scene", "textures", "validation"]
