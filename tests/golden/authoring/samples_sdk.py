@@ -89,6 +89,7 @@ def tut01_160x120(dev: ScriptDevice) -> None:
 
 def _tut02_frames(dev: ScriptDevice, times: tuple[int, ...]) -> None:
     vertices, fvf = sample_vertices("tut02_vertices", "InitVB")
+    # D3D9: ZENABLE starts D3DZB_FALSE without EnableAutoDepthStencil (D3DRENDERSTATETYPE reference page)
     dev.SetRenderState(D3DRS_ZENABLE, D3DZB_FALSE)
     for t in times:
         _clear_target(dev, BLUE)
@@ -118,6 +119,7 @@ def tut02_400x300(dev: ScriptDevice) -> None:
 def _tut03_frames(dev: ScriptDevice, times: tuple[int, ...]) -> None:
     sample = load_sample("tut03_matrices")
     vertices, fvf = sample_vertices("tut03_matrices", "InitGeometry")
+    # D3D9: as in Tutorial 2, the sample's device has no depth buffer, so depth testing starts off
     dev.SetRenderState(D3DRS_ZENABLE, D3DZB_FALSE)
     dev.SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE)
     dev.SetRenderState(D3DRS_LIGHTING, FALSE)
