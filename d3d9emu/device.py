@@ -72,6 +72,7 @@ from .constants import (
     D3DPOOL_SYSTEMMEM,
     D3DPRESENTFLAG_LOCKABLE_BACKBUFFER,
     D3DPRIMITIVETYPE,
+    D3DPT_POINTLIST,
     D3DQUERYTYPE_EVENT,
     D3DQUERYTYPE_OCCLUSION,
     D3DRS_ZENABLE,
@@ -104,11 +105,13 @@ from .resources import (
     IDirect3DVertexBuffer9,
 )
 from .state import (
+    CLIP_PLANE_FEEDS,
     D3D9_LIGHT_TYPES,
     FVF_FEEDS,
     LIGHT_FEEDS,
     MATERIAL_FEEDS,
     MAX_TEXTURE_STAGES,
+    MAX_USER_CLIP_PLANES,
     RENDER_STATES,
     SAMPLER_SLOTS,
     SAMPLER_STATES,
@@ -557,9 +560,11 @@ class IDirect3DDevice9(D3DObject):
         self._in_scene = False
         self._presented = False
         self._stream: tuple[IDirect3DVertexBuffer9 | None, int, int] = (None, 0, 0)
+        self._extra_clip_planes: dict[int, tuple[float, float, float, float]] = {}
         self._indices: IDirect3DIndexBuffer9 | None = None
         self._warned: set[object] = set()
         self._key_cache: tuple[tuple[Any, ...], ShaderKey] | None = None
+        self._lines_key_cache: tuple[ShaderKey, ShaderKey] | None = None
         self._raster_cache: tuple[tuple[int, bool], RasterState] | None = None
         self._sampler_cache: tuple[tuple[Any, ...], tuple[SamplerState | None, ...]] | None = None
         self._constants = ConstantsCache()
@@ -584,6 +589,7 @@ class IDirect3DDevice9(D3DObject):
             list(state.enabled_lights),
             list(state.light_slots),
             repr(state.viewport),
+            list(state.clip_planes),
             state.fvf,
             [dict(stage) for stage in state.texture_stage_states],
             [dict(sampler) for sampler in state.sampler_states],
@@ -774,6 +780,39 @@ class IDirect3DDevice9(D3DObject):
         self._state.viewport = vp
         self._state.changed(VIEWPORT_FEEDS)
         return D3D_OK
+
+    # --- user clip planes -----------------------------------------------------------------------
+    @d3d_method
+    def SetClipPlane(self, Index: int, pPlane: Any) -> HRESULT:
+        """HRESULT SetClipPlane(DWORD Index, const float *pPlane)
+
+        pPlane: the four floats A, B, C, D of the plane A x + B y + C z + D w = 0 in world space; a point
+        is clipped where the sum is negative.
+        """
+        index = dword("Index", Index)
+        plane = _plane("pPlane", pPlane)
+        if self._recording is not None:
+            return self._record(("clip_plane", index), plane)
+        if index >= MAX_USER_CLIP_PLANES:
+            # D3D9: an index beyond MaxUserClipPlanes is accepted and clips nothing (oracle scene
+            # clip_plane_index: SetClipPlane(6, 7, 31, 32, 0xFFFFFFFF) return D3D_OK, and plane 7 does not
+            # become plane 5); kept for GetClipPlane
+            self._extra_clip_planes[index] = plane
+            return D3D_OK
+        self._state.clip_planes[index] = plane
+        self._state.changed(CLIP_PLANE_FEEDS)
+        return D3D_OK
+
+    @d3d_method
+    def GetClipPlane(self, Index: int) -> tuple[float, float, float, float]:
+        """HRESULT GetClipPlane(DWORD Index, float *pPlane)
+
+        Returns the four floats of the plane (0, 0, 0, 0 until one is set).
+        """
+        index = dword("Index", Index)
+        if index >= MAX_USER_CLIP_PLANES:
+            return self._extra_clip_planes.get(index, (0.0, 0.0, 0.0, 0.0))
+        return self._state.clip_planes[index]
 
     @d3d_method
     def SetFVF(self, FVF: int) -> HRESULT:
@@ -1343,8 +1382,11 @@ class IDirect3DDevice9(D3DObject):
             vertices, stride = _packed_vertices(vertices, stride, vertex_count, layout.size), layout.size
             source, source_offset = None, 0
         prepared = self._prepare()
+        key = prepared.key
+        if key.has_point_fields and primitive_type != D3DPT_POINTLIST:
+            key = self._lines_key(key)
         call = DrawCall(
-            prepared.key,
+            key,
             prepared.constants,
             prepared.raster,
             primitive_type,
@@ -1366,6 +1408,13 @@ class IDirect3DDevice9(D3DObject):
         self._drawn_since_present = True
         for observer in self.emu.observers:
             observer.on_draw(call)
+
+    def _lines_key(self, key: ShaderKey) -> ShaderKey:
+        """``key`` for a draw of lines or triangles (the same object while ``key`` is)."""
+        # D3D9: point sizes and sprite coordinates act on point lists only (D3DRS_POINTSPRITEENABLE page)
+        if self._lines_key_cache is None or self._lines_key_cache[0] is not key:
+            self._lines_key_cache = (key, key.without_points())
+        return self._lines_key_cache[1]
 
     def _stream_vertices(self, first_vertex: int, vertex_count: int) -> tuple[Any, np.ndarray, int, int]:
         """(buffer, its bytes from ``first_vertex``, stride, byte offset) of stream 0, whose buffer must hold
@@ -1638,6 +1687,8 @@ class IDirect3DDevice9(D3DObject):
             return self._indices
         if kind == "texture":
             return state.textures[_SLOT_OF_SAMPLER[key[1]]]
+        if kind == "clip_plane":
+            return self.GetClipPlane(key[1])
         raise KeyError(key)
 
     def _write_state(self, key: Key, value: Any) -> None:
@@ -1667,6 +1718,8 @@ class IDirect3DDevice9(D3DObject):
             self.SetIndices(value)
         elif kind == "texture":
             self.SetTexture(key[1], value)
+        elif kind == "clip_plane":
+            self.SetClipPlane(key[1], value)
 
     def _new_state_block(self) -> IDirect3DStateBlock9:
         return self._adopt(IDirect3DStateBlock9(self, self._read_state, self._write_state, lambda _: None))
@@ -2208,6 +2261,17 @@ class IDirect3D9(D3DObject):
         return self._refs + self._devices
 
 
+def _plane(name: str, value: Any) -> tuple[float, float, float, float]:
+    """Four floats A, B, C, D (rounded to float32) of a plane argument."""
+    if value is None:
+        # D3D9: a NULL plane is D3DERR_INVALIDCALL (Wine's device tests)
+        raise fail(f"{name} is NULL")
+    if isinstance(value, (str, bytes)) or not hasattr(value, "__len__") or len(value) != 4:
+        raise fail(f"{name} must be four floats A, B, C, D, got {value!r}")
+    a, b, c, d = (float32(f"{name}[{i}]", v) for i, v in enumerate(value))
+    return (a, b, c, d)
+
+
 def _back_buffer_size(pp: D3DPRESENT_PARAMETERS, focus_window: Any) -> tuple[int, int]:
     width, height = pp.BackBufferWidth, pp.BackBufferHeight
     window = focus_window if focus_window is not None else pp.hDeviceWindow
@@ -2354,14 +2418,6 @@ OUT_OF_SCOPE: dict[str, tuple[str, str]] = {
 # Not emulated yet: they need rendering work that other parts of issue 13 bring. Each raises
 # D3DError(D3DERR_NOTAVAILABLE) saying so, until that part defines the method on the class.
 NOT_YET: dict[str, tuple[str, str]] = {
-    "SetClipPlane": (
-        "HRESULT SetClipPlane(DWORD Index, const float *pPlane)",
-        "user clip planes",
-    ),
-    "GetClipPlane": (
-        "HRESULT GetClipPlane(DWORD Index, float *pPlane)",
-        "user clip planes",
-    ),
     "SetScissorRect": (
         "HRESULT SetScissorRect(const RECT *pRect)",
         "the scissor test",

@@ -112,7 +112,7 @@ _TABLE: tuple[tuple[str, int, int, Kind, Feeds], ...] = (
     ("D3DRS_STENCILWRITEMASK", 59, 0xFFFFFFFF, Kind.DWORD, NONE),
     ("D3DRS_TEXTUREFACTOR", 60, 0xFFFFFFFF, Kind.COLOR, Feeds.TEXTURE_CONSTANTS),
     *((f"D3DRS_WRAP{i}", 128 + i, 0, Kind.DWORD, K) for i in range(8)),
-    ("D3DRS_CLIPPING", 136, 1, Kind.BOOL, NONE),
+    ("D3DRS_CLIPPING", 136, 1, Kind.BOOL, K),
     ("D3DRS_LIGHTING", 137, 1, Kind.BOOL, K),
     ("D3DRS_AMBIENT", 139, 0, Kind.COLOR, C),
     ("D3DRS_FOGVERTEXMODE", 140, 0, Kind.ENUM, K),
@@ -123,21 +123,21 @@ _TABLE: tuple[tuple[str, int, int, Kind, Feeds], ...] = (
     ("D3DRS_SPECULARMATERIALSOURCE", 146, 2, Kind.ENUM, K),
     ("D3DRS_AMBIENTMATERIALSOURCE", 147, 0, Kind.ENUM, K),
     ("D3DRS_EMISSIVEMATERIALSOURCE", 148, 0, Kind.ENUM, K),
-    ("D3DRS_VERTEXBLEND", 151, 0, Kind.ENUM, NONE),
-    ("D3DRS_CLIPPLANEENABLE", 152, 0, Kind.DWORD, NONE),
-    ("D3DRS_POINTSIZE", 154, _f(1.0), Kind.FLOAT, NONE),
-    ("D3DRS_POINTSIZE_MIN", 155, _f(1.0), Kind.FLOAT, NONE),
-    ("D3DRS_POINTSPRITEENABLE", 156, 0, Kind.BOOL, NONE),
-    ("D3DRS_POINTSCALEENABLE", 157, 0, Kind.BOOL, NONE),
-    ("D3DRS_POINTSCALE_A", 158, _f(1.0), Kind.FLOAT, NONE),
-    ("D3DRS_POINTSCALE_B", 159, _f(0.0), Kind.FLOAT, NONE),
-    ("D3DRS_POINTSCALE_C", 160, _f(0.0), Kind.FLOAT, NONE),
+    ("D3DRS_VERTEXBLEND", 151, 0, Kind.ENUM, K),
+    ("D3DRS_CLIPPLANEENABLE", 152, 0, Kind.DWORD, K),
+    ("D3DRS_POINTSIZE", 154, _f(1.0), Kind.FLOAT, R | C),
+    ("D3DRS_POINTSIZE_MIN", 155, _f(1.0), Kind.FLOAT, R | C),
+    ("D3DRS_POINTSPRITEENABLE", 156, 0, Kind.BOOL, K),
+    ("D3DRS_POINTSCALEENABLE", 157, 0, Kind.BOOL, K),
+    ("D3DRS_POINTSCALE_A", 158, _f(1.0), Kind.FLOAT, C),
+    ("D3DRS_POINTSCALE_B", 159, _f(0.0), Kind.FLOAT, C),
+    ("D3DRS_POINTSCALE_C", 160, _f(0.0), Kind.FLOAT, C),
     ("D3DRS_MULTISAMPLEANTIALIAS", 161, 1, Kind.BOOL, NONE),
     ("D3DRS_MULTISAMPLEMASK", 162, 0xFFFFFFFF, Kind.DWORD, NONE),
     ("D3DRS_PATCHEDGESTYLE", 163, 0, Kind.ENUM, NONE),
     ("D3DRS_DEBUGMONITORTOKEN", 165, 0, Kind.ENUM, NONE),
-    ("D3DRS_POINTSIZE_MAX", 166, _f(64.0), Kind.FLOAT, NONE),
-    ("D3DRS_INDEXEDVERTEXBLENDENABLE", 167, 0, Kind.BOOL, NONE),
+    ("D3DRS_POINTSIZE_MAX", 166, _f(64.0), Kind.FLOAT, R | C),
+    ("D3DRS_INDEXEDVERTEXBLENDENABLE", 167, 0, Kind.BOOL, K),
     ("D3DRS_COLORWRITEENABLE", 168, 0xF, Kind.DWORD, R),
     ("D3DRS_TWEENFACTOR", 170, _f(0.0), Kind.FLOAT, NONE),
     ("D3DRS_BLENDOP", 171, 1, Kind.ENUM, R),
@@ -205,6 +205,7 @@ def default_light() -> D3DLIGHT9:
 
 
 MAX_ACTIVE_LIGHTS = 8
+MAX_USER_CLIP_PLANES = 6  # D3DCAPS9.MaxUserClipPlanes of the emulated device
 D3D9_LIGHT_TYPES = (D3DLIGHT_POINT, D3DLIGHT_SPOT, D3DLIGHT_DIRECTIONAL)
 IDENTITY = np.eye(4, dtype=np.float64)
 # What the device state other than render states feeds. World and view make the transforms; the view
@@ -214,7 +215,11 @@ TRANSFORM_FEEDS: dict[int, Feeds] = {
     D3DTS_VIEW: Feeds.TRANSFORMS | Feeds.LIGHTS,
     D3DTS_PROJECTION: Feeds.TRANSFORMS | Feeds.KEY,
     **{16 + stage: Feeds.TEXTURE_CONSTANTS for stage in range(8)},  # D3DTS_TEXTURE0..7
+    # D3DTS_WORLDMATRIX(1..255): the matrices of vertex blending
+    **{256 + index: Feeds.TRANSFORMS for index in range(1, 256)},
 }
+# SetClipPlane: the planes are moved into view space with the transforms
+CLIP_PLANE_FEEDS = Feeds.TRANSFORMS
 MATERIAL_FEEDS = Feeds.MATERIAL
 LIGHT_FEEDS = Feeds.KEY | Feeds.LIGHTS
 VIEWPORT_FEEDS = Feeds.VIEWPORT | Feeds.RASTER
@@ -237,6 +242,10 @@ class DeviceState:
     # The eight light slots a vertex is lit by: light indices, or None where a slot is free.
     light_slots: list[int | None] = field(default_factory=lambda: [None] * MAX_ACTIVE_LIGHTS)
     viewport: D3DVIEWPORT9 = field(default_factory=D3DVIEWPORT9)
+    # SetClipPlane's six planes (A, B, C, D) in world space, as float32 values
+    clip_planes: list[tuple[float, float, float, float]] = field(
+        default_factory=lambda: [(0.0, 0.0, 0.0, 0.0)] * MAX_USER_CLIP_PLANES
+    )
     fvf: int = 0
     texture_stage_states: list[dict[int, int]] = field(
         default_factory=lambda: [default_stage_states(stage) for stage in range(MAX_TEXTURE_STAGES)]

@@ -28,6 +28,7 @@ from .constants import (
     D3DDEVCAPS_HWRASTERIZATION,
     D3DDEVCAPS_HWTRANSFORMANDLIGHT,
     D3DDEVTYPE_HAL,
+    D3DFVFCAPS_PSIZE,
     D3DPBLENDCAPS_BLENDFACTOR,
     D3DPBLENDCAPS_DESTALPHA,
     D3DPBLENDCAPS_DESTCOLOR,
@@ -617,7 +618,7 @@ def emulator_caps() -> D3DCAPS9:
         TextureOpCaps=((1 << 26) - 1) & ~D3DTEXOPCAPS_PREMODULATE,
         MaxTextureBlendStages=8,
         # the D3DFVFCAPS_TEXCOORDCOUNTMASK field: 8 texture coordinate sets; DONOTSTRIPELEMENTS clear
-        FVFCaps=8,
+        FVFCaps=8 | D3DFVFCAPS_PSIZE,
         MaxSimultaneousTextures=8,
         VertexProcessingCaps=D3DVTXPCAPS_DIRECTIONALLIGHTS
         | D3DVTXPCAPS_POSITIONALLIGHTS
@@ -626,9 +627,11 @@ def emulator_caps() -> D3DCAPS9:
         | D3DVTXPCAPS_TEXGEN
         | D3DVTXPCAPS_TEXGEN_SPHEREMAP,
         MaxActiveLights=8,
-        MaxUserClipPlanes=0,
-        MaxVertexBlendMatrices=0,
-        MaxPointSize=1.0,
+        MaxUserClipPlanes=6,
+        # VERTEXBLEND 3WEIGHTS blends four matrices; indexed blending picks from D3DTS_WORLDMATRIX(0..255)
+        MaxVertexBlendMatrices=4,
+        MaxVertexBlendMatrixIndex=255,
+        MaxPointSize=255.0,
         MaxPrimitiveCount=0xFFFFF,
         MaxVertexIndex=0xFFFFFF,
         MaxStreams=1,

@@ -224,13 +224,13 @@ def test_emulator_caps() -> None:
     assert isinstance(caps, D3DCAPS9)
     assert caps.DeviceType == 1 and caps.AdapterOrdinal == 0
     assert caps.MaxActiveLights == 8
-    assert caps.MaxUserClipPlanes == 0
-    assert caps.MaxVertexBlendMatrices == 0
+    assert caps.MaxUserClipPlanes == 6
+    assert caps.MaxVertexBlendMatrices == 4 and caps.MaxVertexBlendMatrixIndex == 255
     assert caps.MaxStreams == 1
     assert caps.MaxPrimitiveCount == 0xFFFFF
     assert caps.MaxVertexIndex == 0xFFFFFF
     assert caps.MaxTextureWidth == 16384 and caps.MaxTextureHeight == 16384
-    assert caps.MaxPointSize == 1.0
+    assert caps.MaxPointSize == 255.0
     assert caps.VertexShaderVersion == 0 and caps.PixelShaderVersion == 0
     assert caps.MaxSimultaneousTextures == 8 and caps.MaxTextureBlendStages == 8
     assert caps.TextureOpCaps == 0x3FFFFFF & ~0x10000  # every D3DTOP, DISABLE .. LERP, but PREMODULATE

@@ -16,6 +16,10 @@ from ..state import DeviceState, Feeds, decode_color
 from ..structs import D3DCOLORVALUE, D3DLIGHT9
 from .key import LIGHT_GROUPS, ShaderKey
 
+MAX_POINT_SIZE = 255.0
+"""D3DCAPS9.MaxPointSize of the emulated device: the largest point GL draws (llvmpipe: 255); ffp.drawcall
+clamps with it too."""
+
 FLT_MAX = float(np.finfo(np.float32).max)
 
 
@@ -111,6 +115,18 @@ class FFConstants:
     directional: list[LightConstants] = field(default_factory=list)
     point: list[LightConstants] = field(default_factory=list)
     spot: list[LightConstants] = field(default_factory=list)
+    # user clip planes in view space, the key's enabled ones in plane order (a point is inside where
+    # (x, y, z, w) . plane >= 0)
+    clip_planes: np.ndarray = field(default_factory=lambda: np.zeros((0, 4)))
+    # vertex blending: world*view and its normal matrix per blended matrix (per index 0..255 when
+    # indexed)
+    blend_world_view: np.ndarray = field(default_factory=lambda: np.zeros((0, 4, 4)))
+    blend_normal_matrices: np.ndarray = field(default_factory=lambda: np.zeros((0, 3, 3)))
+    # points: D3DRS_POINTSIZE, the clamp [POINTSIZE_MIN, min(POINTSIZE_MAX, MaxPointSize)], POINTSCALE_A/B/C
+    point_size: float = 1.0
+    point_size_min: float = 1.0
+    point_size_max: float = 64.0
+    point_scale: np.ndarray = field(default_factory=lambda: np.array([1.0, 0.0, 0.0]))
     # The part objects these fields came from, in PARTS order (ConstantsCache): while a part is the
     # same object its fields are unchanged, which lets a backend skip them. Empty: unknown.
     parts: tuple[object, ...] = ()
@@ -118,7 +134,15 @@ class FFConstants:
 
 PARTS = ("transforms", "viewport", "material", "rs", "lights", "textures")
 PART_FIELDS = {
-    "transforms": ("world_view", "world_view_projection", "projection", "normal_matrix"),
+    "transforms": (
+        "world_view",
+        "world_view_projection",
+        "projection",
+        "normal_matrix",
+        "clip_planes",
+        "blend_world_view",
+        "blend_normal_matrices",
+    ),
     "viewport": ("viewport", "depth_range"),
     "material": (
         "material_diffuse",
@@ -127,7 +151,19 @@ PART_FIELDS = {
         "material_emissive",
         "material_power",
     ),
-    "rs": ("global_ambient", "fog_color", "fog_start", "fog_end", "fog_density", "alpha_ref", "alpha_func"),
+    "rs": (
+        "global_ambient",
+        "fog_color",
+        "fog_start",
+        "fog_end",
+        "fog_density",
+        "alpha_ref",
+        "alpha_func",
+        "point_size",
+        "point_size_min",
+        "point_size_max",
+        "point_scale",
+    ),
     "lights": ("directional", "point", "spot"),
     "textures": (
         "texture_factor",
@@ -163,15 +199,45 @@ def light_constants(light: D3DLIGHT9, view: np.ndarray) -> LightConstants:
     )
 
 
-def _transform_part(state: DeviceState, has_normal: bool) -> dict[str, Any]:
-    world_view = state.transform(d3d.D3DTS_WORLD) @ state.transform(d3d.D3DTS_VIEW)
+BLEND_MATRIX_INDICES = 256
+"""D3DTS_WORLDMATRIX(0..255): the matrices indexed vertex blending picks from."""
+
+
+def view_space_planes(planes: np.ndarray, view: np.ndarray) -> np.ndarray:
+    """(P, 4) world-space planes as view-space ones: p_world . n == p_view . (V^-1 n)."""
+    with np.errstate(all="ignore"):
+        try:
+            inverse = np.linalg.inv(view)
+        except np.linalg.LinAlgError:
+            inverse = np.linalg.pinv(view)
+    return (inverse @ planes.T).T
+
+
+def _transform_part(state: DeviceState, key: ShaderKey) -> dict[str, Any]:
+    view = state.transform(d3d.D3DTS_VIEW)
+    world_view = state.transform(d3d.D3DTS_WORLD) @ view
     projection = state.transform(d3d.D3DTS_PROJECTION)
-    return {
+    part = {
         "world_view": world_view,
         "world_view_projection": world_view @ projection,
         "projection": projection,
-        "normal_matrix": normal_matrix(world_view) if has_normal else np.eye(3),
+        "normal_matrix": normal_matrix(world_view) if key.has_normal else np.eye(3),
     }
+    if key.clip_planes:
+        enabled = [i for i in range(len(state.clip_planes)) if key.clip_planes >> i & 1]
+        planes = np.array([state.clip_planes[i] for i in enabled], dtype=np.float64)
+        # D3D9: the fixed-function pipeline's clip planes are in world space, applied with the view
+        # matrix of the draw, not of the SetClipPlane (SetClipPlane page; oracle scene clip_planes,
+        # dumps view, projection, world and set_under_other_view)
+        part["clip_planes"] = view_space_planes(planes, view)
+    if key.blend_matrices:
+        count = BLEND_MATRIX_INDICES if key.blend_indices else key.blend_matrices
+        matrices = np.array([state.transform(d3d.D3DTS_WORLD + i) @ view for i in range(count)])
+        part["blend_world_view"] = matrices
+        part["blend_normal_matrices"] = (
+            np.array([normal_matrix(m) for m in matrices]) if key.has_normal else np.zeros((count, 3, 3))
+        )
+    return part
 
 
 def _viewport_part(state: DeviceState) -> dict[str, Any]:
@@ -210,6 +276,15 @@ def _render_state_part(state: DeviceState) -> dict[str, Any]:
         "fog_density": state.rs_float(d3d.D3DRS_FOGDENSITY),
         "alpha_ref": (rs[d3d.D3DRS_ALPHAREF] & 0xFF) / 255.0,
         "alpha_func": rs[d3d.D3DRS_ALPHAFUNC],
+        "point_size": state.rs_float(d3d.D3DRS_POINTSIZE),
+        "point_size_min": state.rs_float(d3d.D3DRS_POINTSIZE_MIN),
+        # D3D9: the largest size is the smaller of D3DRS_POINTSIZE_MAX and D3DCAPS9.MaxPointSize
+        # ("Point Sprites" page)
+        "point_size_max": min(state.rs_float(d3d.D3DRS_POINTSIZE_MAX), MAX_POINT_SIZE),
+        "point_scale": np.array(
+            [state.rs_float(d3d.D3DRS_POINTSCALE_A), state.rs_float(d3d.D3DRS_POINTSCALE_B),
+             state.rs_float(d3d.D3DRS_POINTSCALE_C)]
+        ),
     }
 
 
@@ -278,8 +353,8 @@ class ConstantsCache:
         v = state.versions
         transforms = self._part(
             "transforms",
-            (v[Feeds.TRANSFORMS], key.has_normal),
-            lambda: _transform_part(state, key.has_normal),
+            (v[Feeds.TRANSFORMS], key.has_normal, key.clip_planes, key.blend_matrices, key.blend_indices),
+            lambda: _transform_part(state, key),
         )
         viewport = self._part("viewport", (v[Feeds.VIEWPORT],), lambda: _viewport_part(state))
         material = self._part("material", (v[Feeds.MATERIAL],), lambda: _material_part(state))

@@ -23,6 +23,9 @@ from ..constants import (
     D3DRS_DESTBLEND,
     D3DRS_DESTBLENDALPHA,
     D3DRS_FILLMODE,
+    D3DRS_POINTSIZE,
+    D3DRS_POINTSIZE_MAX,
+    D3DRS_POINTSIZE_MIN,
     D3DRS_SEPARATEALPHABLENDENABLE,
     D3DRS_SRCBLEND,
     D3DRS_SRCBLENDALPHA,
@@ -43,7 +46,7 @@ from ..constants import (
 )
 from ..fvf import VertexLayout
 from ..state import DeviceState, dword_to_float
-from .constants import FFConstants
+from .constants import MAX_POINT_SIZE, FFConstants
 from .key import ShaderKey
 
 MIN_DEPTH_SPAN = 0.001
@@ -70,6 +73,7 @@ class RasterState:
     viewport: tuple[int, int, int, int]
     depth_range: tuple[float, float]
     z_clip: bool = True  # clip at 0 <= z <= w (False: pretransformed vertices without a depth test)
+    point_size: float = 1.0  # the size of points whose key computes none, clamped as D3D9 clamps it
 
     @staticmethod
     def from_state(state: DeviceState) -> RasterState:
@@ -95,7 +99,18 @@ class RasterState:
             # D3D9: a depth range that is empty or inverted draws as MinZ .. MinZ + 0.001 (Windows in
             # Wine's visual.c test_viewport: MinZ = MaxZ = 0 gives depth 0.001, MinZ 0.5, MaxZ 0 gives 0.501).
             depth_range=(vp.MinZ, max(vp.MaxZ, vp.MinZ + MIN_DEPTH_SPAN)),
+            point_size=clamped_point_size(state, state.rs_float(D3DRS_POINTSIZE)),
         )
+
+
+
+
+def clamped_point_size(state: DeviceState, size: float) -> float:
+    """``size`` clamped to [POINTSIZE_MIN, min(POINTSIZE_MAX, MaxPointSize)], the minimum winning."""
+    # D3D9: S = max(Pmin, min(Pmax, S)), Pmax the smaller of D3DRS_POINTSIZE_MAX and MaxPointSize
+    # ("Point Sprites" page; oracle scene points, dumps min_4 and max_6)
+    largest = min(state.rs_float(D3DRS_POINTSIZE_MAX), MAX_POINT_SIZE)
+    return float(max(state.rs_float(D3DRS_POINTSIZE_MIN), min(largest, size)))
 
 
 class TextureSource(Protocol):

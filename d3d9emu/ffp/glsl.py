@@ -56,7 +56,7 @@ from ..constants import (
     D3DTOP_SELECTARG1,
     D3DTOP_SUBTRACT,
 )
-from .key import Fog, FogSource, LightingTerm, ShaderKey, Source
+from .key import BlendIndices, Fog, FogSource, LightingTerm, ShaderKey, Source
 from .stages import NO_ARG, StageKey, TexCoordKey, TexCoordSource, TextureKind
 from .uniforms import UNIFORM_BY_NAME, UNIFORMS, Uniform
 
@@ -153,6 +153,7 @@ def vertex_stage(key: ShaderKey, saturate_colors: bool = True) -> StageSource:
         _vertex_lighting(w, key)
         vertex_texcoords(w, key)
         _vertex_fog(w, key)
+        _point_size(w, key)
     return w.stage(key)
 
 
@@ -175,7 +176,52 @@ def _vertex_inputs(w: GlslWriter, key: ShaderKey) -> None:
         w.line("in vec4 in_diffuse;  // D3DCOLOR bytes B, G, R, A as 0..255")
     if key.has_specular:
         w.line("in vec4 in_specular;  // D3DCOLOR bytes B, G, R, A as 0..255")
+    if key.point_size_input:
+        w.line("in float in_psize;")
+    if key.blend_weights:
+        w.line(f"in {_float_type(key.blend_weights)} in_blend_weights;")
+    if key.blend_indices:
+        w.line("in vec4 in_blend_indices;  // the last beta's four bytes as 0..255")
     vertex_texcoord_inputs(w, key)
+
+
+def _float_type(count: int) -> str:
+    return "float" if count == 1 else f"vec{count}"
+
+
+def _normal_value(key: ShaderKey) -> str:
+    """The view-space normal before NORMALIZENORMALS: blended, or through the normal matrix."""
+    if not key.has_normal:
+        return "vec3(0.0)"
+    return "blended_normal" if key.blend_matrices else "in_normal * normal_matrix"
+
+
+# D3DCOLOR indices: colour component i is memory byte 2, 1, 0, 3
+_INDEX_COMPONENTS = {BlendIndices.UBYTE4: "xyzw", BlendIndices.D3DCOLOR: "zyxw"}
+
+
+def _blended_position(w: GlslWriter, key: ShaderKey) -> None:
+    """``view_position4`` (and ``blended_normal``): the vertex blended between the world matrices."""
+    # D3D9: the position is sum_i w_i (P W_i V), the last weight 1 - the sum of the others; normals
+    # are blended by the inverse-transpose of each W_i V (D3D9 "Geometry Blending" and "Indexed Vertex
+    # Blending" pages; oracle probe of 1WEIGHTS, 2WEIGHTS, 3WEIGHTS)
+    w.line("vec4 view_position4 = vec4(0.0);")
+    if key.has_normal:
+        w.line("vec3 blended_normal = vec3(0.0);")
+    w.line("float weight_sum = 0.0;")
+    components = _INDEX_COMPONENTS.get(BlendIndices(key.blend_indices), "")
+    for i in range(key.blend_matrices):
+        if i < key.blend_weights:
+            weight = "in_blend_weights" if key.blend_weights == 1 else f"in_blend_weights[{i}]"
+            w.line(f"float weight_{i} = {weight};")
+            w.line(f"weight_sum += weight_{i};")
+        else:
+            w.line(f"float weight_{i} = 1.0 - weight_sum;")
+        index = f"int(in_blend_indices.{components[i]})" if components else str(i)
+        w.line(f"int matrix_{i} = {index};")
+        w.line(f"view_position4 += weight_{i} * (position * blend_world_view[matrix_{i}]);")
+        if key.has_normal:
+            w.line(f"blended_normal += weight_{i} * (in_normal * blend_normal_matrix[matrix_{i}]);")
 
 
 def _vertex_outputs(w: GlslWriter, key: ShaderKey) -> None:
@@ -211,21 +257,45 @@ def _screen_position(w: GlslWriter) -> None:
 
 def _projected_position(w: GlslWriter, key: ShaderKey) -> None:
     w.line("vec4 position = vec4(in_position, 1.0);  // D3D9 ignores the input W of XYZW")
-    w.line("vec4 clip = position * world_view_projection;")
+    if key.blend_matrices:
+        _blended_position(w, key)
+        w.line("vec4 clip = view_position4 * projection;")
+    else:
+        w.line("vec4 clip = position * world_view_projection;")
     w.line("// D3D9 -> GL: flip y (GL row 0 is D3D's top row) and move by half a pixel")
     w.line("gl_Position = vec4(clip.x + clip.w / viewport.z, -clip.y + clip.w / viewport.w, clip.z, clip.w);")
-    if key.lighting or key.fog_source in VERTEX_FOG or vertex_view_position(key):
+    view = key.lighting or key.fog_source in VERTEX_FOG or vertex_view_position(key) or key.point_scale
+    if (view or key.clip_planes) and not key.blend_matrices:
         w.line("vec4 view_position4 = position * world_view;")
+    if view:
         w.line(
             "vec3 view_position = view_position4.w != 0.0 ? view_position4.xyz / view_position4.w"
             " : view_position4.xyz;"
         )
+    for k in range(key.clip_plane_count):
+        w.line(f"gl_ClipDistance[{k}] = dot(view_position4, clip_plane[{k}]);")
+
+
+def _point_size(w: GlslWriter, key: ShaderKey) -> None:
+    """``gl_PointSize``: the vertex's or D3DRS_POINTSIZE, scaled by distance, clamped."""
+    if not key.writes_point_size:
+        return
+    w.line(f"float size = {'in_psize' if key.point_size_input else 'point_size'};")
+    if key.point_scale:
+        # D3D9: S = Vh * Si * sqrt(1 / (A + B De + C De^2)), De the distance to the eye in view space
+        # ("Point Sprites" page; oracle scene points, dumps scale_*)
+        w.line("float eye_distance = length(view_position);")
+        w.line("float scale_denominator = point_scale.x + point_scale.y * eye_distance"
+               " + point_scale.z * eye_distance * eye_distance;")
+        w.line("size = viewport.w * size * sqrt(1.0 / scale_denominator);")
+    # D3D9: S = max(Pmin, min(Pmax, S)) ("Point Sprites" page)
+    w.line("gl_PointSize = max(point_size_min, min(point_size_max, size));")
 
 
 def _vertex_lighting(w: GlslWriter, key: ShaderKey) -> None:
     """Lights the vertex, or hands the view-space position and normal on to per-pixel lighting."""
     if key.lighting:
-        _view_normal(w, key, "in_normal * normal_matrix" if key.has_normal else "vec3(0.0)")
+        _view_normal(w, key, _normal_value(key))
         if not key.per_pixel:
             w.line("light_vertex(view_position, normal, vertex_diffuse, vertex_specular, color0, color1);")
             return
@@ -328,6 +398,10 @@ def geometry_shader(key: ShaderKey, primitive: str) -> str:
                     w.line(f"{value} += wrap_shift({value} - {name}_0.{component});")
         for k in range(count):
             w.line(f"gl_Position = gl_in[{k}].gl_Position;")
+            for j in range(key.clip_plane_count):
+                w.line(f"gl_ClipDistance[{j}] = gl_in[{k}].gl_ClipDistance[{j}];")
+            if key.writes_point_size and primitive == "points":
+                w.line(f"gl_PointSize = gl_in[{k}].gl_PointSize;")
             for _, _, name in varyings:
                 w.line(f"{name} = {name}_{k};" if name in wrapped else f"{name} = vs_{name}[{k}];")
             w.line("EmitVertex();")
@@ -512,7 +586,7 @@ def vertex_texcoords(w: GlslWriter, key: ShaderKey) -> None:
         return
     if any(stage.texcoord is not None and stage.texcoord.source in _NORMAL_SOURCES for stage in stages):
         if not key.lighting:
-            _view_normal(w, key, "in_normal * normal_matrix" if key.has_normal else "vec3(0.0)")
+            _view_normal(w, key, _normal_value(key))
         if any(
             stage.texcoord is not None and stage.texcoord.source is not TexCoordSource.CAMERASPACENORMAL
             for stage in stages
@@ -656,7 +730,12 @@ def _stage_coords(w: GlslWriter, key: ShaderKey, stage: StageKey) -> str:
     """The coordinates stage ``stage`` samples at, divided per pixel where D3DTTFF_PROJECTED asks."""
     tc = stage.texcoord
     s = stage.stage
-    if stage.texture is TextureKind.CUBE:
+    if key.point_sprite and stage.texture is TextureKind.TEX2D:
+        # D3D9: a point sprite's coordinates run from (0, 0) at its top left to (1, 1) ("Point Sprites"
+        # page; oracle scene points, dump sprite). GL's origin is the upper left in GL's window, which
+        # is D3D's bottom row.
+        w.line(f"vec2 coords_{s} = vec2(gl_PointCoord.x, 1.0 - gl_PointCoord.y);")
+    elif stage.texture is TextureKind.CUBE:
         w.line(f"vec3 coords_{s} = texcoord_{s}.xyz;")
     else:
         dims = "xyz" if stage.texture is TextureKind.VOLUME else "xy"

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Iterable
 from dataclasses import dataclass
 from enum import IntEnum, IntFlag
@@ -23,25 +24,35 @@ from ..constants import (
     D3DRS_ALPHAFUNC,
     D3DRS_ALPHATESTENABLE,
     D3DRS_AMBIENTMATERIALSOURCE,
+    D3DRS_CLIPPING,
+    D3DRS_CLIPPLANEENABLE,
     D3DRS_COLORVERTEX,
     D3DRS_DIFFUSEMATERIALSOURCE,
     D3DRS_EMISSIVEMATERIALSOURCE,
     D3DRS_FOGENABLE,
     D3DRS_FOGTABLEMODE,
     D3DRS_FOGVERTEXMODE,
+    D3DRS_INDEXEDVERTEXBLENDENABLE,
     D3DRS_LIGHTING,
     D3DRS_LOCALVIEWER,
     D3DRS_NORMALIZENORMALS,
+    D3DRS_POINTSCALEENABLE,
+    D3DRS_POINTSPRITEENABLE,
     D3DRS_RANGEFOGENABLE,
     D3DRS_SHADEMODE,
     D3DRS_SPECULARENABLE,
     D3DRS_SPECULARMATERIALSOURCE,
+    D3DRS_VERTEXBLEND,
     D3DSHADE_FLAT,
     D3DTA_SPECULAR,
     D3DTS_PROJECTION,
+    D3DVBF_0WEIGHTS,
+    D3DVBF_1WEIGHTS,
+    D3DVBF_2WEIGHTS,
+    D3DVBF_3WEIGHTS,
 )
-from ..fvf import PositionKind, VertexLayout
-from ..state import DeviceState
+from ..fvf import LASTBETA_D3DCOLOR, LASTBETA_UBYTE4, PositionKind, VertexLayout
+from ..state import MAX_USER_CLIP_PLANES, DeviceState
 from .stages import StageKey, TexCoordSource, reads_argument, stage_keys
 
 LIGHT_GROUPS: tuple[tuple[str, int], ...] = (
@@ -79,6 +90,14 @@ class FogSource(IntEnum):
     VERTEX_RANGE = 3  # |V| in view space, per vertex
     TABLE_Z = 4  # per pixel, z/w
     TABLE_W = 5  # per pixel, w
+
+
+class BlendIndices(IntEnum):
+    """Where indexed vertex blending reads a vertex's matrix indices (D3DRS_INDEXEDVERTEXBLENDENABLE)."""
+
+    NONE = 0  # not indexed: weight i goes with D3DTS_WORLDMATRIX(i)
+    UBYTE4 = 1  # D3DFVF_LASTBETA_UBYTE4: the last beta's bytes 0..3
+    D3DCOLOR = 2  # D3DFVF_LASTBETA_D3DCOLOR: the last beta read as a colour, bytes 2, 1, 0, 3
 
 
 class LightingTerm(IntFlag):
@@ -139,9 +158,41 @@ class ShaderKey:
     lighting_terms: LightingTerm = ALL_TERMS
     per_pixel: bool = False
     stages: tuple[StageKey, ...] = ()  # the active texture stages; () passes the diffuse colour on
+    clip_planes: int = 0  # the mask of user clip planes that clip (D3DRS_CLIPPLANEENABLE)
+    # point lists: a size per vertex (D3DFVF_PSIZE), scaled by distance, sprite texture coordinates
+    point_size_input: bool = False
+    point_scale: bool = False
+    point_sprite: bool = False
+    # vertex blending: the world matrices blended (0: the world matrix alone), the weights read from
+    # the vertex, and where the indices of indexed blending come from (BlendIndices)
+    blend_matrices: int = 0
+    blend_weights: int = 0
+    blend_indices: int = 0
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "lighting_terms", lighting_terms(self.lighting_terms))
+
+    @property
+    def clip_plane_count(self) -> int:
+        return bin(self.clip_planes).count("1")
+
+    @property
+    def blend_matrix_count(self) -> int:
+        """The world*view matrices the vertex stage reads: all 256 when indexed."""
+        return 256 if self.blend_indices else self.blend_matrices
+
+    @property
+    def writes_point_size(self) -> bool:
+        """Whether the vertex stage computes each point's size (else the raster state's size is drawn)."""
+        return self.point_size_input or self.point_scale
+
+    @property
+    def has_point_fields(self) -> bool:
+        return self.point_size_input or self.point_scale or self.point_sprite
+
+    def without_points(self) -> ShaderKey:
+        """The key of a draw of lines or triangles: the point fields act on point lists only."""
+        return dataclasses.replace(self, point_size_input=False, point_scale=False, point_sprite=False)
 
     @property
     def light_count(self) -> int:
@@ -259,6 +310,7 @@ def shader_key(
     # Generated coordinates read the view-space normal (and the eye direction) whether or not lighting is on.
     texgen_normal = bool(generated & _NORMAL_TEXGEN) and layout.has_normal
     texgen_eye = bool(generated & _EYE_TEXGEN)
+    vertex_fields = _vertex_op_fields(state, layout, transformed)
     if not lighting:
         uses_specular_colour = (
             specular or fog_source is FogSource.SPECULAR_ALPHA or reads_argument(stages, D3DTA_SPECULAR)
@@ -276,6 +328,7 @@ def shader_key(
             flat=flat,
             alpha_test=alpha_test,
             stages=stages,
+            **vertex_fields,
         )
 
     counts = _light_counts(state)
@@ -311,4 +364,51 @@ def shader_key(
         lighting_terms=terms,
         per_pixel=per_pixel and has_lights,
         stages=stages,
+        **vertex_fields,
     )
+
+
+_BLEND_WEIGHTS = {D3DVBF_0WEIGHTS: 0, D3DVBF_1WEIGHTS: 1, D3DVBF_2WEIGHTS: 2, D3DVBF_3WEIGHTS: 3}
+
+
+def _blend_fields(state: DeviceState, layout: VertexLayout, transformed: bool) -> dict[str, int]:
+    """blend_matrices, blend_weights and blend_indices of the key."""
+    rs = state.render_states
+    weights = _BLEND_WEIGHTS.get(rs[D3DRS_VERTEXBLEND])
+    if transformed or weights is None:
+        # D3DVBF_DISABLE; D3DVBF_TWEENING needs a second position stream (vertex declarations): not
+        # emulated, drawn as DISABLE
+        return {}
+    last_beta = layout.fvf & (LASTBETA_UBYTE4 | LASTBETA_D3DCOLOR)
+    betas = layout.blend_weights
+    indexed = bool(rs[D3DRS_INDEXEDVERTEXBLENDENABLE]) and bool(last_beta) and betas > 0
+    available = betas - 1 if last_beta and betas else betas
+    # D3D9: VERTEXBLEND nWEIGHTS blends n + 1 matrices with the vertex's first n weights, the last
+    # matrix taking 1 - their sum (D3DVERTEXBLENDFLAGS page; oracle probe: 2WEIGHTS with XYZB3 reads
+    # two weights). A vertex with fewer weights than that blends the ones it has.
+    used = min(weights, available)
+    if not indexed:
+        if used == 0:
+            return {}  # one matrix of weight 1: the world matrix, as without blending
+        return {"blend_matrices": used + 1, "blend_weights": used}
+    indices = BlendIndices.D3DCOLOR if last_beta == LASTBETA_D3DCOLOR else BlendIndices.UBYTE4
+    return {"blend_matrices": used + 1, "blend_weights": used, "blend_indices": int(indices)}
+
+
+def _vertex_op_fields(state: DeviceState, layout: VertexLayout, transformed: bool) -> dict[str, object]:
+    """The key's fields of user clip planes, points and vertex blending."""
+    rs = state.render_states
+    fields: dict[str, object] = {}
+    # D3D9: user clip planes clip only vertices the device transforms, and only while D3DRS_CLIPPING is TRUE
+    # (oracle scene clip_planes: XYZRHW quads and CLIPPING FALSE draw whole)
+    if rs[D3DRS_CLIPPING] and not transformed:
+        fields["clip_planes"] = rs[D3DRS_CLIPPLANEENABLE] & ((1 << MAX_USER_CLIP_PLANES) - 1)
+    if layout.psize >= 0:
+        fields["point_size_input"] = True
+    # D3D9: pretransformed points are never scaled: their size is in pixels ("Point Sprites" page)
+    if rs[D3DRS_POINTSCALEENABLE] and not transformed:
+        fields["point_scale"] = True
+    if rs[D3DRS_POINTSPRITEENABLE]:
+        fields["point_sprite"] = True
+    fields.update(_blend_fields(state, layout, transformed))
+    return fields

@@ -27,6 +27,7 @@ class Uniform:
     source: str  # the FFConstants field, or the LightConstants attribute of a per-light array
     group: str | None = None  # the light group (ffp.key.LIGHT_GROUPS) of a per-light array
     length: int = 0  # a fixed array length (per texture stage: indexed by the D3D9 stage number)
+    sized_by: str = ""  # a ShaderKey property giving the array length
 
     @property
     def constants_field(self) -> str:
@@ -42,6 +43,8 @@ class Uniform:
         """The array length: the fixed one, or the lights of the group in ``key``; 0 for a single value."""
         if self.length:
             return self.length
+        if self.sized_by:
+            return int(getattr(key, self.sized_by))
         return key.lights_in(self.group) if self.group else 0
 
     def declaration(self, key: ShaderKey) -> str:
@@ -56,6 +59,11 @@ class Uniform:
             values = np.array([getattr(light, self.source) for light in lights], dtype=np.float64)
             return _floats(values, self.glsl_type)
         value = getattr(constants, self.source)
+        if self.sized_by:
+            value = np.asarray(value, dtype=np.float64)
+            if self.glsl_type in MATRIX_TYPES:
+                return np.ascontiguousarray(np.swapaxes(value, -1, -2), dtype=np.float32).tobytes()
+            return _floats(value, self.glsl_type)
         if self.glsl_type == "int" and not self.length:
             return _int32.pack(int(value))
         if self.glsl_type == "float" and not self.length:
@@ -78,6 +86,7 @@ UNIFORMS: tuple[Uniform, ...] = (
     Uniform("world_view_projection", "mat4", "world_view_projection"),
     Uniform("viewport", "vec4", "viewport"),
     Uniform("world_view", "mat4", "world_view"),
+    Uniform("projection", "mat4", "projection"),
     Uniform("material_diffuse", "vec4", "material_diffuse"),
     Uniform("material_ambient", "vec4", "material_ambient"),
     Uniform("material_specular", "vec4", "material_specular"),
@@ -91,12 +100,19 @@ UNIFORMS: tuple[Uniform, ...] = (
     Uniform("fog_density", "float", "fog_density"),
     Uniform("alpha_ref", "float", "alpha_ref"),
     Uniform("alpha_func", "int", "alpha_func"),
+    Uniform("point_size", "float", "point_size"),
+    Uniform("point_size_min", "float", "point_size_min"),
+    Uniform("point_size_max", "float", "point_size_max"),
+    Uniform("point_scale", "vec3", "point_scale"),
     Uniform("texture_factor", "vec4", "texture_factor"),
     Uniform("stage_constant", "vec4", "stage_constants", length=8),
     Uniform("texture_matrix", "mat4", "texture_matrices", length=8),
     Uniform("bump_env_matrix", "mat2", "bump_env_matrices", length=8),
     Uniform("bump_env_lscale", "float", "bump_env_lscale", length=8),
     Uniform("bump_env_loffset", "float", "bump_env_loffset", length=8),
+    Uniform("clip_plane", "vec4", "clip_planes", sized_by="clip_plane_count"),
+    Uniform("blend_world_view", "mat4", "blend_world_view", sized_by="blend_matrix_count"),
+    Uniform("blend_normal_matrix", "mat3", "blend_normal_matrices", sized_by="blend_matrix_count"),
     Uniform("directional_diffuse", "vec3", "diffuse", "directional"),
     Uniform("directional_ambient", "vec3", "ambient", "directional"),
     Uniform("directional_specular", "vec3", "specular", "directional"),

@@ -25,7 +25,7 @@ from ...ffp.glsl import (
 )
 from ...ffp.key import ShaderKey
 from ...ffp.uniforms import Uniform
-from ...fvf import PositionKind
+from ...fvf import LASTBETA_D3DCOLOR, LASTBETA_UBYTE4, PositionKind
 from .context import GLContext, GLFunctions, shared_context
 from .textures import GLTexture, GLTextures, TextureFunctions
 
@@ -33,6 +33,7 @@ GL_FRONT_AND_BACK, GL_POINT, GL_LINE, GL_FILL = 0x0408, 0x1B00, 0x1B01, 0x1B02
 GL_PACK_ALIGNMENT, GL_BGRA, GL_UNSIGNED_BYTE = 0x0D05, 0x80E1, 0x1401
 GL_UPPER_LEFT, GL_LOWER_LEFT, GL_ZERO_TO_ONE = 0x8CA2, 0x8CA1, 0x935F
 GL_DEPTH_CLAMP = 0x864F
+GL_CLIP_DISTANCE0, GL_PROGRAM_POINT_SIZE = 0x3000, 0x8642
 GL_SRC_ALPHA_SATURATE, GL_CONSTANT_COLOR, GL_ONE_MINUS_CONSTANT_COLOR = 0x0308, 0x8001, 0x8002
 _MODES = {
     "points": moderngl.POINTS,
@@ -152,6 +153,8 @@ class GLBackend:
         self._target: GLTarget | None = None
         self._scratch: moderngl.Framebuffer | None = None
         self._last_key: ShaderKey | None = None
+        self._clip_distances = 0  # the GL_CLIP_DISTANCEi enabled
+        self._program_point_size = False
         self._last_program: CachedProgram | None = None
         with self.gl:
             self.functions = GLFunctions(self.gl)
@@ -194,7 +197,9 @@ class GLBackend:
         self.compilations += 1
         attributes = {}
         texcoord_sets = [f"in_texcoord{index}" for index in range(MAX_TEXCOORD_SETS)]
-        for name in ("in_position", "in_normal", "in_diffuse", "in_specular", *texcoord_sets):
+        inputs = ("in_position", "in_normal", "in_diffuse", "in_specular", "in_psize", "in_blend_weights",
+                  "in_blend_indices", *texcoord_sets)
+        for name in inputs:
             if name in program:
                 attributes[name] = program[name].location  # type: ignore[union-attr]
         for stage in key.stages:
@@ -246,9 +251,10 @@ class GLBackend:
                 continue
             cached.sources[name] = source
             data = uniform.data(constants)
-            if uniform.length and location.array_length != uniform.length:
+            elements = uniform.length or (len(source) if uniform.sized_by else 0)
+            if elements and location.array_length < elements:
                 # the GLSL compiler keeps an array only up to the highest index the code reads
-                data = data[: len(data) // uniform.length * location.array_length]
+                data = data[: len(data) // elements * location.array_length]
             if cached.uploaded.get(name) != data:
                 location.write(data)
                 cached.uploaded[name] = data
@@ -341,6 +347,20 @@ class GLBackend:
         fbo.use()
         self.functions.depth_range(*raster.depth_range)
         self._raster = raster
+
+    def _apply_vertex_ops(self, key: ShaderKey, raster: RasterState) -> None:
+        """The clip distances the program writes, and who sizes points: the program or glPointSize."""
+        count = key.clip_plane_count
+        if count != self._clip_distances:
+            for i in range(min(count, self._clip_distances), max(count, self._clip_distances)):
+                (self.functions.enable if i < count else self.functions.disable)(GL_CLIP_DISTANCE0 + i)
+            self._clip_distances = count
+        if key.writes_point_size != self._program_point_size:
+            switch = self.functions.enable if key.writes_point_size else self.functions.disable
+            switch(GL_PROGRAM_POINT_SIZE)
+            self._program_point_size = key.writes_point_size
+        if not key.writes_point_size and self.ctx.point_size != raster.point_size:
+            self.ctx.point_size = raster.point_size
 
     def _apply_cull(self, cull: int) -> None:
         # D3D9 front faces are clockwise on screen; with y flipped into GL they are GL's CCW ones.
@@ -508,6 +528,7 @@ class GLBackend:
             index_buffer = (self._index_stream, 4)
         if call.key.stages:
             self.textures.bind(call.key.stages, call.textures, call.samplers)
+        self._apply_vertex_ops(call.key, call.raster)
         vao = self._vertex_array(cached, call, buffer, offset, index_buffer, (vertex_record, index_record))
         vao.render(_MODES[topology], vertices=needed, first=first)
 
@@ -604,6 +625,14 @@ def bind_vertex_attributes(
             vao.bind(location, "f", buffer, "4f1", offset=offset + layout.diffuse, stride=stride)
         elif name == "in_specular":
             vao.bind(location, "f", buffer, "4f1", offset=offset + layout.specular, stride=stride)
+        elif name == "in_psize":
+            vao.bind(location, "f", buffer, "1f", offset=offset + layout.psize, stride=stride)
+        elif name == "in_blend_weights":
+            weights = layout.blend_weights - (1 if layout.fvf & (LASTBETA_UBYTE4 | LASTBETA_D3DCOLOR) else 0)
+            vao.bind(location, "f", buffer, f"{weights}f", offset=offset + 12, stride=stride)
+        elif name == "in_blend_indices":
+            start = offset + 12 + 4 * (layout.blend_weights - 1)
+            vao.bind(location, "f", buffer, "4f1", offset=start, stride=stride)
         elif name.startswith("in_texcoord"):
             index = int(name[len("in_texcoord"):])
             if index < len(layout.texcoords):  # a set the FVF lacks reads GL's (0, 0, 0, 1)
