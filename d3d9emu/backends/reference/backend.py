@@ -27,12 +27,20 @@ from __future__ import annotations
 import numpy as np
 
 from ...color import d3dcolor_to_floats
+from ...constants import D3DPT_POINTLIST
 from ...ffp.drawcall import DrawCall
 from .cascade import StageInputs
 from .memory import allocating, reserve
 from .output import Batch, ReferenceTarget, merge, quantize_depth, to_unorm8
 from .pixel import alpha_passes, quad_columns, shade, used_columns, viewport_depth
-from .primitives import ATTRIBUTES, CLIP_COLUMNS, draws_nothing, primitive_chunks, texture_columns
+from .primitives import (
+    ATTRIBUTES,
+    CLIP_COLUMNS,
+    VertexExtras,
+    draws_nothing,
+    primitive_chunks,
+    texture_columns,
+)
 from .raster import CHUNK, Scissor
 from .rasterise import Fragments, rasterise
 from .texture import Levels
@@ -129,9 +137,11 @@ class ReferenceBackend:
         columns = used_columns(call.key)
         quad = quad_columns(call.key)
         levels = Levels()
+        extras = VertexExtras.of(call.key, call.primitive_type == D3DPT_POINTLIST)
         with allocating(what, nbytes):
             for first, rows in primitive_chunks(call, PRIMITIVES_PER_CHUNK):
-                for fragments in rasterise(rows, call.raster, scissor, columns, quad_columns=quad):
+                batches = rasterise(rows, call.raster, scissor, columns, quad_columns=quad, extras=extras)
+                for fragments in batches:
                     batch = shaded(call, fragments, first_id + first, target.width, levels)
                     if batch is not None:
                         merge(target, call.raster, *batch)

@@ -39,9 +39,21 @@ def clip_planes(z_planes: bool = True) -> np.ndarray:
     return planes
 
 
-def _distances(vertices: np.ndarray, plane: np.ndarray, index: int) -> np.ndarray:
+def _distances(vertices: np.ndarray, plane: np.ndarray | int, index: int) -> np.ndarray:
+    """Signed distances to ``plane``: a clip-space plane, or (an int) the column holding a user clip
+    plane's distance."""
+    if isinstance(plane, int):
+        return vertices[..., plane]
     d = vertices[..., :4] @ plane
     return d - W_EPSILON if index == 2 else d
+
+
+def all_planes(z_planes: bool, user: int, width: int) -> list[np.ndarray | int]:
+    """The view-volume planes, then the columns of the ``user`` clip distances that end rows ``width``
+    wide."""
+    # D3D9: user clip planes clip like the view volume's, by the distance interpolated along the
+    # primitive (SetClipPlane page); GL's gl_ClipDistance does the same
+    return [*clip_planes(z_planes), *range(width - user, width)]
 
 
 def _finite_only(vertices: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -107,10 +119,11 @@ def _clip_polygons(
     )
 
 
-def clip_triangles(vertices: np.ndarray, z_planes: bool = True) -> ClippedTriangles:
-    """Clips (T, 3, 4 + K) triangles against the planes of ``clip_planes``; fans the polygons back."""
+def clip_triangles(vertices: np.ndarray, z_planes: bool = True, user: int = 0) -> ClippedTriangles:
+    """Clips (T, 3, 4 + K) triangles against the planes of ``clip_planes`` and the ``user`` clip distances
+    that end each row; fans the polygons back."""
     n_tri = vertices.shape[0]
-    planes = clip_planes(z_planes)
+    planes = all_planes(z_planes, user, vertices.shape[2])
     finite, vertices = _finite_only(vertices)
     d = np.stack([_distances(vertices, p, i) for i, p in enumerate(planes)], axis=-1)  # (T, 3, P)
     needs = (d < 0.0).any(axis=(1, 2)) | ~finite
@@ -154,12 +167,13 @@ def clip_triangles(vertices: np.ndarray, z_planes: bool = True) -> ClippedTriang
     )
 
 
-def clip_lines(vertices: np.ndarray, z_planes: bool = True) -> tuple[np.ndarray, np.ndarray]:
-    """Clips (S, 2, 4 + K) segments (Liang-Barsky); returns the kept segments and their input index."""
+def clip_lines(vertices: np.ndarray, z_planes: bool = True, user: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """Clips (S, 2, 4 + K) segments (Liang-Barsky), the last ``user`` columns user clip distances;
+    returns the kept segments and their input index."""
     t0 = np.zeros(vertices.shape[0])
     t1 = np.ones(vertices.shape[0])
     alive, vertices = _finite_only(vertices)
-    for i, plane in enumerate(clip_planes(z_planes)):
+    for i, plane in enumerate(all_planes(z_planes, user, vertices.shape[2])):
         d = _distances(vertices, plane, i)
         d0, d1 = d[:, 0], d[:, 1]
         alive &= ~((d0 < 0.0) & (d1 < 0.0))
@@ -178,9 +192,19 @@ def clip_lines(vertices: np.ndarray, z_planes: bool = True) -> tuple[np.ndarray,
     return np.stack([start, end], axis=1), keep
 
 
-def clip_points(vertices: np.ndarray, z_planes: bool = True) -> np.ndarray:
-    """Indices of the (N, 4 + K) points inside every clip plane."""
+def clip_points(
+    vertices: np.ndarray, z_planes: bool = True, user: int = 0, viewport: tuple[int, int] | None = None
+) -> np.ndarray:
+    """Indices of the (N, 4 + K) points inside every clip plane (the last ``user`` columns user clip
+    distances). With the ``viewport``'s (width, height) a point must also lie inside the viewport, as
+    GL's clip volume sees it, half a pixel up and left of D3D9's (pixel centres at integers)."""
     inside, rows = _finite_only(vertices[:, None, :])
-    for i, plane in enumerate(clip_planes(z_planes)):
+    for i, plane in enumerate(all_planes(z_planes, user, vertices.shape[1])):
         inside &= _distances(rows[:, 0], plane, i) >= 0.0
+    if viewport is not None:
+        # D3D9: a point whose centre lies outside the viewport is not drawn, however large (oracle scene
+        # points: a size-5 point one pixel left of the target draws nothing)
+        x, y, w = rows[:, 0, 0], rows[:, 0, 1], rows[:, 0, 3]
+        gx, gy = x + w / viewport[0], -y + w / viewport[1]
+        inside &= (np.abs(gx) <= w) & (np.abs(gy) <= w)
     return np.nonzero(inside)[0]

@@ -48,11 +48,29 @@ def texture_columns(key: ShaderKey) -> int:
     return 4 * len(sampling_stages(key)) if key.stages else 0
 
 
+@dataclass(frozen=True)
+class VertexExtras:
+    """The columns after the texture ones (attribute numbers): the point size, the user clip distances."""
+
+    point_size: int | None = None  # the column of each point's size (None: the raster state's size)
+    clip_distances: int = 0  # how many user clip distances end each row
+    sprite_columns: tuple[int, ...] = ()  # the first of each sampling stage's (s, t, r, q) for sprites
+
+    @staticmethod
+    def of(key: ShaderKey, points: bool) -> VertexExtras:
+        texture = texture_columns(key)
+        size = TEXCOORDS + texture if key.writes_point_size else None
+        sprites = tuple(range(TEXCOORDS, TEXCOORDS + texture, 4)) if points and key.point_sprite else ()
+        return VertexExtras(size, key.clip_plane_count, sprites)
+
+
 def vertex_rows(out: VertexOutput) -> np.ndarray:
-    """(N, CLIP_COLUMNS + ATTRIBUTES + texture columns) rows of the vertex stage's output; absent
-    attributes are zero."""
-    extra = 0 if out.texcoords is None else out.texcoords.shape[1]
-    rows = np.zeros((out.clip.shape[0], CLIP_COLUMNS + ATTRIBUTES + extra))
+    """(N, CLIP_COLUMNS + ATTRIBUTES + texture columns + extras) rows of the vertex stage's output;
+    absent attributes are zero. The extras (VertexExtras) follow: the point size, the clip distances."""
+    texture = 0 if out.texcoords is None else out.texcoords.shape[1]
+    size = 0 if out.point_sizes is None else 1
+    distances = 0 if out.clip_distances is None else out.clip_distances.shape[1]
+    rows = np.zeros((out.clip.shape[0], CLIP_COLUMNS + ATTRIBUTES + texture + size + distances))
     rows[:, :CLIP_COLUMNS] = out.clip
     attributes = rows[:, CLIP_COLUMNS:]
     attributes[:, COLOR0] = out.color0
@@ -66,7 +84,11 @@ def vertex_rows(out: VertexOutput) -> np.ndarray:
     if out.normals is not None:
         attributes[:, NORMAL] = out.normals
     if out.texcoords is not None:
-        attributes[:, TEXCOORDS:] = out.texcoords
+        attributes[:, TEXCOORDS : TEXCOORDS + texture] = out.texcoords
+    if out.point_sizes is not None:
+        attributes[:, TEXCOORDS + texture] = out.point_sizes
+    if out.clip_distances is not None:
+        attributes[:, TEXCOORDS + texture + size :] = out.clip_distances
     return rows
 
 

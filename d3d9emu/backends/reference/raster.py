@@ -215,6 +215,30 @@ def point_pixels(sx: np.ndarray, sy: np.ndarray, scissor: Scissor) -> tuple[np.n
     return index, px[index], py[index]
 
 
+def square_pixels(
+    sx: np.ndarray, sy: np.ndarray, sizes: np.ndarray, scissor: Scissor
+) -> tuple[np.ndarray, ...]:
+    """(index, x, y) of the pixels of points drawn as squares ``sizes`` wide centred on (sx, sy)."""
+    # D3D9: a point of size S covers the pixel centres inside the S x S square centred on it, the top
+    # and left edges included, the bottom and right ones not (D3D9 "Point Rules"; oracle scene points:
+    # sizes 1 to 5 and 2.5 at integer, half and quarter positions)
+    # The square's edges are snapped to 1/256 pixel like vertices (a size 12 computed as 11.9999996 covers
+    # 12 pixels, as on the oracle: scene point_scale, dump c).
+    half = sizes / 2.0
+    s = SUBPIXEL
+    x0, x1 = -((-snap(sx - half)) // s), -((-snap(sx + half)) // s)
+    y0, y1 = -((-snap(sy - half)) // s), -((-snap(sy + half)) // s)
+    x0, x1 = np.maximum(x0, scissor.x0), np.minimum(x1, scissor.x1)
+    y0, y1 = np.maximum(y0, scissor.y0), np.minimum(y1, scissor.y1)
+    width, height = np.maximum(x1 - x0, 0), np.maximum(y1 - y0, 0)
+    counts = width * height
+    index = np.repeat(np.arange(sx.shape[0]), counts)
+    local = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
+    px = x0[index] + local % np.maximum(width[index], 1)
+    py = y0[index] + local // np.maximum(width[index], 1)
+    return index, px, py
+
+
 COMPARISONS: dict[int, Callable[[np.ndarray, np.ndarray | float], np.ndarray]] = {
     D3DCMP_LESS: np.less,
     D3DCMP_EQUAL: np.equal,

@@ -21,7 +21,7 @@ import numpy as np
 from ...constants import D3DFILL_POINT, D3DFILL_WIREFRAME
 from ...ffp.drawcall import RasterState
 from .clip import clip_lines, clip_points, clip_triangles
-from .primitives import CLIP_COLUMNS
+from .primitives import CLIP_COLUMNS, VertexExtras
 from .raster import (
     CHUNK,
     SUBPIXEL,
@@ -31,6 +31,7 @@ from .raster import (
     point_pixels,
     signed_area,
     snap,
+    square_pixels,
     to_screen,
     triangle_fragments,
 )
@@ -57,14 +58,17 @@ def rasterise(
     columns: np.ndarray | None = None,
     with_weights: bool = False,
     quad_columns: np.ndarray | None = None,
+    extras: VertexExtras | None = None,
 ) -> Iterator[Fragments]:
     """The fragments of (P, k, CLIP_COLUMNS + A) primitives (k = 1 points, 2 lines, 3 triangles).
 
     ``columns`` names the attribute columns the caller reads (all when None); of the others a
     fragment may hold zero. ``with_weights`` adds to each fragment the weights of its primitive's own
     k vertices (before clipping), as the attributes were interpolated. ``quad_columns`` (among
-    ``columns``) adds ``Fragments.quad``, the values at the fragment's quad's pixels.
+    ``columns``) adds ``Fragments.quad``, the values at the fragment's quad's pixels. ``extras`` names the
+    columns after the texture ones: point sizes, user clip distances, point sprite coordinates.
     """
+    extras = extras or VertexExtras()
     count, k, width = vertices.shape
     n_attributes = width - CLIP_COLUMNS
     columns = np.arange(n_attributes) if columns is None else np.asarray(columns)
@@ -74,7 +78,7 @@ def rasterise(
         # that they come out as the weights of the primitive's own vertices.
         vertices = np.concatenate([vertices, np.broadcast_to(np.eye(k), (count, k, k))], axis=2)
         columns = np.concatenate([columns, n_attributes + np.arange(k)])
-    for batch in _primitive_fragments(vertices, raster, scissor, columns, quad):
+    for batch in _primitive_fragments(vertices, raster, scissor, columns, quad, extras):
         if quad is not None and batch.quad is None:
             batch.quad = np.repeat(batch.attributes[:, None, quad], 3, axis=1)
         if with_weights:
@@ -84,23 +88,34 @@ def rasterise(
 
 
 def _primitive_fragments(
-    vertices: np.ndarray, raster: RasterState, scissor: Scissor, columns: np.ndarray, quad: np.ndarray | None
+    vertices: np.ndarray,
+    raster: RasterState,
+    scissor: Scissor,
+    columns: np.ndarray,
+    quad: np.ndarray | None,
+    extras: VertexExtras,
 ) -> Iterator[Fragments]:
+    user = extras.clip_distances
     if vertices.shape[1] == 3:
-        yield from _triangles(vertices, raster, scissor, columns, quad)
+        yield from _triangles(vertices, raster, scissor, columns, quad, user)
     elif vertices.shape[1] == 2:
-        segments, parent = clip_lines(vertices, raster.z_clip)
+        segments, parent = clip_lines(vertices, raster.z_clip, user)
         yield from _lines(segments, parent, raster, scissor, columns)
     else:
         points = vertices[:, 0]
-        keep = clip_points(points, raster.z_clip)
-        yield from _points(points[keep], keep, raster, scissor)
+        keep = clip_points(points, raster.z_clip, user, raster.viewport[2:])
+        yield from _point_squares(points[keep], keep, raster, scissor, extras, quad)
 
 
 def _triangles(
-    vertices: np.ndarray, raster: RasterState, scissor: Scissor, columns: np.ndarray, quad: np.ndarray | None
+    vertices: np.ndarray,
+    raster: RasterState,
+    scissor: Scissor,
+    columns: np.ndarray,
+    quad: np.ndarray | None,
+    user: int = 0,
 ) -> Iterator[Fragments]:
-    clipped = clip_triangles(vertices, raster.z_clip)
+    clipped = clip_triangles(vertices, raster.z_clip, user)
     tri = clipped.vertices
     if tri.shape[0] == 0:
         return
@@ -233,6 +248,51 @@ def _points(
     sx, sy, z, inv_w = to_screen(points, raster.viewport)
     index, px, py = point_pixels(sx, sy, scissor)
     yield Fragments(primitive[index], px, py, z[index], 1.0 / inv_w[index], points[index, CLIP_COLUMNS:])
+
+
+def _point_squares(
+    points: np.ndarray,
+    primitive: np.ndarray,
+    raster: RasterState,
+    scissor: Scissor,
+    extras: VertexExtras,
+    quad: np.ndarray | None,
+) -> Iterator[Fragments]:
+    """The pixels of point-list points: squares of their sizes, sprite coordinates where asked."""
+    if points.shape[0] == 0:
+        return
+    sx, sy, z, inv_w = to_screen(points, raster.viewport)
+    if extras.point_size is None:
+        sizes = np.full(points.shape[0], raster.point_size)
+    else:
+        sizes = points[:, CLIP_COLUMNS + extras.point_size]
+    index, px, py = square_pixels(sx, sy, sizes, scissor)
+    attributes = points[index, CLIP_COLUMNS:].copy()
+    batch = Fragments(primitive[index], px, py, z[index], 1.0 / inv_w[index], attributes)
+    if extras.sprite_columns:
+        size = sizes[index]
+        left, top = sx[index] - size / 2.0, sy[index] - size / 2.0
+
+        def sprite(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+            # D3D9: a sprite's coordinates run from (0, 0) at its top left to (1, 1) at its bottom right
+            # over the square, taken at the pixel centres ("Point Sprites" page; oracle scene points,
+            # dump sprite)
+            return (x - left) / size, (y - top) / size
+
+        s, t = sprite(px.astype(np.float64), py.astype(np.float64))
+        for column in extras.sprite_columns:
+            attributes[:, column : column + 4] = np.stack([s, t, np.ones_like(s), np.ones_like(s)], axis=1)
+        if quad is not None:
+            batch.quad = np.repeat(attributes[:, None, quad], 3, axis=1)
+            x0, y0 = (px & ~1).astype(np.float64), (py & ~1).astype(np.float64)
+            for k, (qx, qy) in enumerate(((x0, y0), (x0 + 1, y0), (x0, y0 + 1))):
+                qs, qt = sprite(qx, qy)
+                for column in extras.sprite_columns:
+                    for offset, value in ((0, qs), (1, qt)):
+                        where = np.nonzero(quad == column + offset)[0]
+                        if where.size:
+                            batch.quad[:, k, where[0]] = value
+    yield batch
 
 
 def _perspective_correct(

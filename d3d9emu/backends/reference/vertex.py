@@ -13,8 +13,8 @@ import numpy as np
 
 from ...constants import D3DLIGHT_DIRECTIONAL, D3DLIGHT_SPOT
 from ...ffp.constants import FLT_MAX, FFConstants, LightConstants
-from ...ffp.key import LIGHT_GROUPS, Fog, FogSource, LightingTerm, ShaderKey, Source
-from ...fvf import PositionKind, VertexLayout
+from ...ffp.key import LIGHT_GROUPS, BlendIndices, Fog, FogSource, LightingTerm, ShaderKey, Source
+from ...fvf import LASTBETA_D3DCOLOR, LASTBETA_UBYTE4, PositionKind, VertexLayout
 
 
 @dataclass
@@ -26,6 +26,9 @@ class VertexData:
     diffuse: np.ndarray | None  # (N, 4) RGBA in [0, 1]
     specular: np.ndarray | None  # (N, 4) RGBA in [0, 1]
     texcoords: dict[int, np.ndarray] = field(default_factory=dict)  # set -> (N, floats), those asked for
+    psize: np.ndarray | None = None  # (N,) D3DFVF_PSIZE
+    blend_weights: np.ndarray | None = None  # (N, betas) the betas that are weights
+    blend_indices: np.ndarray | None = None  # (N, 4) the last beta's bytes, in memory order
 
 
 @dataclass
@@ -43,6 +46,8 @@ class VertexOutput:
     texcoord_sets: dict[int, np.ndarray] = field(default_factory=dict)  # the sets the stages read
     object_normals: np.ndarray | None = None  # (N, 3) as decoded, for generated coordinates
     texcoords: np.ndarray | None = None  # (N, 4 S) the S sampling stages' coordinates (primitives fills it)
+    clip_distances: np.ndarray | None = None  # (N, P) to the key's user clip planes, inside where >= 0
+    point_sizes: np.ndarray | None = None  # (N,) the points' sizes in pixels, where the key computes them
 
 
 @dataclass
@@ -129,13 +134,68 @@ def decode_vertices(
         # D3D9: the W of an XYZW position is ignored, the input is taken as (x, y, z, 1) (Windows drivers,
         # the oracle README's known Wine difference).
         positions[:, :3] = _floats(rows, 0, 3)
+    betas = layout.blend_weights
+    last_beta = bool(layout.fvf & (LASTBETA_UBYTE4 | LASTBETA_D3DCOLOR)) and betas > 0
+    weights = betas - 1 if last_beta else betas
     return VertexData(
         positions=positions,
         normals=_floats(rows, layout.normal, 3) if layout.has_normal else None,
         diffuse=_colors(rows, layout.diffuse) if layout.has_diffuse else None,
         specular=_colors(rows, layout.specular) if layout.has_specular else None,
         texcoords={i: _floats(rows, *layout.texcoords[i]) for i in sets if i < len(layout.texcoords)},
+        psize=_floats(rows, layout.psize, 1)[:, 0] if layout.psize >= 0 else None,
+        blend_weights=_floats(rows, 12, weights) if weights else None,
+        blend_indices=rows[:, 12 + 4 * weights : 16 + 4 * weights].astype(np.int64) if last_beta else None,
     )
+
+
+# D3DCOLOR indices: colour component i is memory byte 2, 1, 0, 3
+_INDEX_BYTES = {BlendIndices.UBYTE4: [0, 1, 2, 3], BlendIndices.D3DCOLOR: [2, 1, 0, 3]}
+
+
+def blended(
+    key: ShaderKey, constants: FFConstants, decoded: VertexData
+) -> tuple[np.ndarray, np.ndarray | None]:
+    """(N, 4) view-space positions and (N, 3) view-space normals (None without) of vertex blending."""
+    # D3D9: sum_i w_i (P W_i V), the last weight 1 - the sum of the others; normals by the inverse-
+    # transpose of each W_i V (D3D9 "Geometry Blending", "Indexed Vertex Blending"; oracle probe of
+    # 1WEIGHTS, 2WEIGHTS and 3WEIGHTS)
+    count = decoded.positions.shape[0]
+    weights = np.zeros((count, key.blend_matrices))
+    given = decoded.blend_weights if decoded.blend_weights is not None else np.zeros((count, 0))
+    weights[:, : key.blend_weights] = given[:, : key.blend_weights]
+    weights[:, key.blend_weights :] = 0.0
+    weights[:, key.blend_matrices - 1] = 1.0 - weights[:, : key.blend_matrices - 1].sum(axis=1)
+    if key.blend_indices and decoded.blend_indices is not None:
+        order = _INDEX_BYTES[BlendIndices(key.blend_indices)]
+        indices = decoded.blend_indices[:, order][:, : key.blend_matrices]
+    else:
+        indices = np.broadcast_to(np.arange(key.blend_matrices), (count, key.blend_matrices))
+    view = np.einsum("nk,nj,nkji->ni", weights, decoded.positions, constants.blend_world_view[indices])
+    normals = None
+    if key.has_normal and decoded.normals is not None:
+        matrices = constants.blend_normal_matrices[indices]
+        normals = np.einsum("nk,nj,nkji->ni", weights, decoded.normals, matrices)
+    return view, normals
+
+
+def point_sizes(key: ShaderKey, constants: FFConstants, decoded: VertexData,
+                view_pos: np.ndarray | None) -> np.ndarray | None:
+    """(N,) point sizes in pixels where the key computes them (PSIZE, POINTSCALEENABLE), else None."""
+    if not key.writes_point_size:
+        return None
+    count = decoded.positions.shape[0]
+    given = decoded.psize if key.point_size_input else None
+    size = given if given is not None else np.full(count, constants.point_size)
+    if key.point_scale and view_pos is not None:
+        # D3D9: S = Vh * Si * sqrt(1 / (A + B De + C De^2)), De the eye distance in view space
+        # ("Point Sprites" page; oracle scene points, dumps scale_*)
+        a, b, c = constants.point_scale
+        distance = np.sqrt(np.einsum("ij,ij->i", view_pos, view_pos))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            size = constants.viewport[3] * size * np.sqrt(1.0 / (a + b * distance + c * distance * distance))
+    # D3D9: S = max(Pmin, min(Pmax, S)) ("Point Sprites" page)
+    return np.maximum(constants.point_size_min, np.minimum(constants.point_size_max, size))
 
 
 def safe_normalize_rows(v: np.ndarray) -> np.ndarray:
@@ -483,15 +543,28 @@ def process_vertices(
         vertex_specular = np.zeros((count, 4))
     view_pos: np.ndarray | None = None
     normals: np.ndarray | None = None
+    blended_normals: np.ndarray | None = None
+    clip_distances: np.ndarray | None = None
     if key.transformed:
         clip = pretransformed_clip(constants, decoded.positions)
+    elif key.blend_matrices:
+        view4, blended_normals = blended(key, constants, decoded)
+        clip = view4 @ constants.projection
+        w = np.where(view4[:, 3] != 0.0, view4[:, 3], 1.0)
+        view_pos = view4[:, :3] / w[:, None]
     else:
         # D3D9: row vectors, v * World * View * Projection, composed in float64 (D3D9 "Transforms").
         clip = decoded.positions @ constants.world_view_projection
+        view4 = decoded.positions @ constants.world_view
         view_pos = view_positions(constants, decoded.positions)
+    if key.clip_planes:
+        # D3D9: a vertex is inside a user clip plane where (x, y, z, w) . plane >= 0 (SetClipPlane page)
+        clip_distances = view4 @ constants.clip_planes.T
     if key.lighting:
         assert view_pos is not None
-        if key.has_normal and decoded.normals is not None:
+        if blended_normals is not None:
+            normals = safe_normalize_rows(blended_normals) if key.normalize_normals else blended_normals
+        elif key.has_normal and decoded.normals is not None:
             normals = view_normals(key, constants, decoded.normals)
         else:
             normals = np.zeros((count, 3))
@@ -511,4 +584,6 @@ def process_vertices(
         vertex_specular=vertex_specular,
         texcoord_sets=decoded.texcoords,
         object_normals=decoded.normals,
+        clip_distances=clip_distances,
+        point_sizes=point_sizes(key, constants, decoded, view_pos),
     )

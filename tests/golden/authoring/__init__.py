@@ -19,8 +19,9 @@ from . import (
     samples_textured,
     textures,
     validation,
+    vertexops,
 )
 from .registry import SCENES, Scene, scene
 
 __all__ = ["SCENES", "Scene", "catalogue", "fog", "lights", "materials", "programs", "raster",
-           "samples_sdk", "samples_textured", "scene", "textures", "validation"]
+           "samples_sdk", "samples_textured", "scene", "textures", "validation", "vertexops"]
