@@ -109,6 +109,9 @@ def _light_keys(lights: Iterable[int]) -> list[Key]:
     return [key for index in lights for key in (("light", index), ("light_enable", index))]
 
 
+CLIP_PLANES = 6  # D3DCAPS9.MaxUserClipPlanes: the planes an ALL block captures (D3D9 "Predefined state blocks")
+
+
 def keys_of_type(block_type: int, lights: Iterable[int]) -> list[Key]:
     """The keys a CreateStateBlock(``block_type``) block holds, ``lights`` being the indices of the lights
     the device has now (D3D9: a light set later is not in the block, even after Capture: oracle
@@ -126,6 +129,7 @@ def keys_of_type(block_type: int, lights: Iterable[int]) -> list[Key]:
             *(("stream", n) for n in range(STREAMS)),
             ("indices",),
             *(("texture", s) for s in SAMPLER_SLOTS),
+            *(("clip_plane", i) for i in range(CLIP_PLANES)),
         ]
     if block_type == D3DSBT_PIXELSTATE:
         return [

@@ -202,3 +202,17 @@ def test_state_blocks_count_on_the_device() -> None:
     assert block.Release() == ORACLE["state_block_release"]
     assert device.AddRef() - 1 == ORACLE["refs_device_vb_released"] == 1
     device.Release()
+
+
+def test_d3d9_an_all_state_block_captures_the_clip_planes() -> None:
+    """D3D9 "Predefined state blocks": D3DSBT_ALL holds the user clip planes; Apply puts them back."""
+    from d3d9emu.constants import D3DSBT_ALL
+    from d3d9emu.headless import headless_device
+
+    device = headless_device(16, 16, "reference")
+    device.SetClipPlane(2, (1.0, 2.0, 3.0, 4.0))
+    block = device.CreateStateBlock(D3DSBT_ALL)
+    device.SetClipPlane(2, (0.0, 0.0, 0.0, 0.0))
+    block.Apply()
+    assert device.GetClipPlane(2) == (1.0, 2.0, 3.0, 4.0)
+    device.Release()
