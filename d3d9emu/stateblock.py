@@ -109,7 +109,7 @@ def _light_keys(lights: Iterable[int]) -> list[Key]:
     return [key for index in lights for key in (("light", index), ("light_enable", index))]
 
 
-CLIP_PLANES = 6  # D3DCAPS9.MaxUserClipPlanes: the planes an ALL block captures (D3D9 "Predefined state blocks")
+CLIP_PLANES = 6  # MaxUserClipPlanes: the planes an ALL block captures (D3D9 "Predefined state blocks")
 
 
 def keys_of_type(block_type: int, lights: Iterable[int]) -> list[Key]:
