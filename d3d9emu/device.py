@@ -64,6 +64,8 @@ from .constants import (
     D3DFMT_INDEX32,
     D3DFMT_UNKNOWN,
     D3DFMT_X8R8G8B8,
+    D3DISSUE_BEGIN,
+    D3DISSUE_END,
     D3DLIGHT_POINT,
     D3DLIGHT_SPOT,
     D3DPOOL_DEFAULT,
@@ -75,6 +77,8 @@ from .constants import (
     D3DPT_POINTLIST,
     D3DQUERYTYPE_EVENT,
     D3DQUERYTYPE_OCCLUSION,
+    D3DRS_SCISSORTESTENABLE,
+    D3DRS_SRGBWRITEENABLE,
     D3DRS_ZENABLE,
     D3DTS_PROJECTION,
     D3DTS_TEXTURE0,
@@ -89,6 +93,7 @@ from .constants import (
     E_NOINTERFACE,
     E_OUTOFMEMORY,
     HRESULT,
+    S_FALSE,
     S_OK,
 )
 from .d3dx.math import matrix_from_array
@@ -115,6 +120,7 @@ from .state import (
     RENDER_STATES,
     SAMPLER_SLOTS,
     SAMPLER_STATES,
+    SCISSOR_FEEDS,
     TEXTURE_STAGE_STATES,
     TRANSFORM_FEEDS,
     VIEWPORT_FEEDS,
@@ -130,6 +136,7 @@ from .structs import (
     D3DPRESENT_PARAMETERS,
     D3DRECT,
     D3DVIEWPORT9,
+    RECT,
     Struct,
     d3dstruct,
     emulator_caps,
@@ -158,6 +165,8 @@ DEPTH_FORMATS = {
     D3DFMT_D32F_LOCKABLE,
     D3DFMT_D24FS8,
 }
+# D3D9: the depth-stencil formats with a stencil buffer (D3DFORMAT reference page)
+STENCIL_FORMATS = {D3DFMT_D24S8, D3DFMT_D24X4S4, D3DFMT_D15S1, D3DFMT_D24FS8}
 # plain ints: the checks of SetTransform run on every call
 VIEW_AND_PROJECTION = (int(D3DTS_VIEW), int(D3DTS_PROJECTION))
 TEXTURE_TRANSFORMS = (int(D3DTS_TEXTURE0), int(D3DTS_TEXTURE7))
@@ -448,13 +457,16 @@ class IDirect3DSwapChain9(D3DObject):
 
 
 class IDirect3DQuery9(D3DObject):
-    """An event query: signalled once issued, as every call before it has run when it returns here."""
+    """An event query (signalled once issued, as every call before it has run when it returns here) or
+    an occlusion query (the samples that passed depth and stencil between Issue(BEGIN) and Issue(END))."""
 
     def __init__(self, device: IDirect3DDevice9, kind: int) -> None:
         super().__init__(owner=device)
         self._device = device
         self._kind = kind
         self._refs = 1
+        self._begun: int | None = None  # the device's sample count at BEGIN, while issued BEGIN
+        self._result: int | None = None  # the count at the last END
 
     def AddRef(self) -> int:
         """ULONG AddRef()"""
@@ -466,6 +478,8 @@ class IDirect3DQuery9(D3DObject):
         if self._refs > 0:
             self._refs -= 1
             self._released = self._refs == 0
+            if self._released and self._begun is not None:
+                self._device._count_samples(self, False)
         return self._refs
 
     @d3d_method
@@ -477,7 +491,8 @@ class IDirect3DQuery9(D3DObject):
     def GetDataSize(self) -> int:
         """DWORD GetDataSize()
 
-        4: an event query's data is a BOOL (oracle device_probe event_get_data_size).
+        4: an event query's data is a BOOL (oracle device_probe event_get_data_size), an occlusion query's a
+        DWORD.
         """
         return 4
 
@@ -491,25 +506,48 @@ class IDirect3DQuery9(D3DObject):
         """HRESULT Issue(DWORD dwIssueFlags)"""
         # D3D9: an event query accepts D3DISSUE_END, D3DISSUE_BEGIN and 0 (oracle device_probe
         # event_issue_end, event_issue_begin, event_issue_0).
-        dword("dwIssueFlags", dwIssueFlags)
+        flags = dword("dwIssueFlags", dwIssueFlags)
+        if self._kind != D3DQUERYTYPE_OCCLUSION:
+            return D3D_OK
+        if flags & D3DISSUE_BEGIN:
+            # D3D9: a BEGIN while begun starts the count again (oracle pixelops_probe occlusion_begin_twice)
+            self._begun = self._device._count_samples(self, True)
+        elif flags & D3DISSUE_END:
+            now = self._device._count_samples(self, False)
+            if self._begun is not None:
+                self._result = now - self._begun
+            elif self._result is None:
+                # D3D9: an END that no BEGIN preceded counts nothing: 0 (occlusion_end_only); a second END
+                # leaves the count (occlusion_end_twice)
+                self._result = 0
+            self._begun = None
         return D3D_OK
 
     @d3d_method
     def GetData(self, pData: Any = None, dwSize: int = 4, dwGetDataFlags: int = 0) -> Any:
         """HRESULT GetData(void *pData, DWORD dwSize, DWORD dwGetDataFlags)
 
-        Returns S_OK and the event's BOOL, TRUE: d3d9emu runs each call to its end before it returns, so
-        every event is reached as soon as it is issued (real D3D9 may return S_FALSE while the GPU is
-        behind: the oracle does at the first poll, device_probe event_get_data_flush). ``pData=None``
-        with ``dwSize=0`` only polls, as in C.
+        An event query: S_OK and the event's BOOL, TRUE: d3d9emu runs each call to its end before it
+        returns, so every event is reached as soon as it is issued (real D3D9 may return S_FALSE while the
+        GPU is behind: the oracle does at the first poll, device_probe event_get_data_flush). An occlusion
+        query: the DWORD count of samples that passed depth and stencil between Issue(BEGIN) and
+        Issue(END), as soon as END is issued; S_FALSE (an HRESULT, not an int count) between the two.
+        ``pData=None`` with ``dwSize=0`` only polls, as in C.
         """
         size = dword("dwSize", dwSize)
         dword("dwGetDataFlags", dwGetDataFlags)
+        if size and size < 4:
+            raise fail(f"dwSize {size} is smaller than the query's data (GetDataSize 4)")
+        if self._kind != D3DQUERYTYPE_OCCLUSION:
+            return S_OK if size == 0 else 1
+        if self._begun is not None:
+            # D3D9: S_FALSE while BEGIN is issued and END not yet (oracle pixelops_probe
+            # occlusion_get_data_begun): the data is not there
+            return S_FALSE
         if size == 0:
             return S_OK
-        if size < 4:
-            raise fail(f"dwSize {size} is smaller than the query's data (GetDataSize 4)")
-        return 1
+        # D3D9: a query never issued answers S_OK with undefined data (occlusion_get_data_unissued): 0 here
+        return 0 if self._result is None else self._result
 
 
 class IDirect3DDevice9(D3DObject):
@@ -536,6 +574,8 @@ class IDirect3DDevice9(D3DObject):
         width, height = pp.BackBufferWidth, pp.BackBufferHeight
         self._state = DeviceState(width, height)
         self._has_depth = bool(pp.EnableAutoDepthStencil)
+        self._has_stencil = self._has_depth and pp.AutoDepthStencilFormat in STENCIL_FORMATS
+        self._counting: list[IDirect3DQuery9] = []  # occlusion queries between BEGIN and END
         # D3D9: D3DRS_ZENABLE defaults to D3DZB_TRUE only with an automatic depth stencil
         # (D3DRENDERSTATETYPE reference page).
         self._state.render_states[D3DRS_ZENABLE] = D3DZB_TRUE if self._has_depth else D3DZB_FALSE
@@ -976,6 +1016,15 @@ class IDirect3DDevice9(D3DObject):
             return D3D_OK
         if flags & (D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL) and not self._has_depth:
             raise fail("D3DCLEAR_ZBUFFER or STENCIL without a depth stencil surface")
+        if flags & D3DCLEAR_STENCIL and not self._has_stencil:
+            # D3D9: "if you specify the D3DCLEAR_STENCIL flag when the depth-buffer format does not contain
+            # stencil buffer information, this method will fail" (IDirect3DDevice9::Clear reference page):
+            # D3DERR_INVALIDCALL for D16, D24X8, D32. Wine returns D3D_OK (oracle pixelops_probe
+            # clear_stencil_d16, clear_stencil_d24x8); Windows is followed.
+            raise fail(
+                f"D3DCLEAR_STENCIL: the depth buffer's format {self._pp.AutoDepthStencilFormat} has no "
+                "stencil"
+            )
         if count and rect_list is None:
             raise fail(f"Count is {count} but pRects is NULL")
         vp = self._state.viewport
@@ -990,7 +1039,18 @@ class IDirect3DDevice9(D3DObject):
             ]
         clear_color = color if flags & D3DCLEAR_TARGET else None
         clear_z = z if flags & D3DCLEAR_ZBUFFER else None
-        self._backend.clear(self._target, rects, clear_color, clear_z)
+        clear_stencil = int(Stencil) & 0xFF if flags & D3DCLEAR_STENCIL else None
+        if self._state.render_states[D3DRS_SCISSORTESTENABLE]:
+            # D3D9: with SCISSORTESTENABLE a clear stays inside the scissor rectangle too (oracle scene
+            # scissor_srgb, dump scissor)
+            left, top, right, bottom = self._state.scissor_rect
+            rects = [
+                (max(x1, left), max(y1, top), min(x2, right), min(y2, bottom)) for x1, y1, x2, y2 in rects
+            ]
+        # D3D9: a colour clear is encoded to sRGB while SRGBWRITEENABLE is on (oracle scene scissor_srgb,
+        # dump srgb; Wine's visual.c clear_test: 0x7f clears to 0xbb)
+        srgb = bool(self._state.render_states[D3DRS_SRGBWRITEENABLE])
+        self._backend.clear(self._target, rects, clear_color, clear_z, clear_stencil, srgb)
         self._drawn_since_present = True
         for observer in self.emu.observers:
             observer.on_clear(rects, clear_color, clear_z)
@@ -1344,6 +1404,10 @@ class IDirect3DDevice9(D3DObject):
             raster = RasterState.from_state(self._state)
             if not self._has_depth:
                 raster = dataclasses.replace(raster, z_enable=False)
+            if raster.stencil is not None and raster.stencil.enabled and not self._has_stencil:
+                # D3D9: without a stencil buffer the stencil test passes and nothing is written
+                no_test = dataclasses.replace(raster.stencil, enabled=False)
+                raster = dataclasses.replace(raster, stencil=no_test)
             if key.transformed and not raster.z_enable:
                 # D3D9: pretransformed vertices are not clipped in z when there is no depth test (Windows in
                 # Wine's visual.c zenable_test: quads at z -0.5 .. 1.5 draw whole with ZENABLE FALSE, or
@@ -1689,6 +1753,8 @@ class IDirect3DDevice9(D3DObject):
             return state.textures[_SLOT_OF_SAMPLER[key[1]]]
         if kind == "clip_plane":
             return self.GetClipPlane(key[1])
+        if kind == "scissor":
+            return state.scissor_rect
         raise KeyError(key)
 
     def _write_state(self, key: Key, value: Any) -> None:
@@ -1720,6 +1786,8 @@ class IDirect3DDevice9(D3DObject):
             self.SetTexture(key[1], value)
         elif kind == "clip_plane":
             self.SetClipPlane(key[1], value)
+        elif kind == "scissor":
+            self.SetScissorRect(value)
 
     def _new_state_block(self) -> IDirect3DStateBlock9:
         return self._adopt(IDirect3DStateBlock9(self, self._read_state, self._write_state, lambda _: None))
@@ -1804,28 +1872,69 @@ class IDirect3DDevice9(D3DObject):
         """float GetNPatchMode()"""
         return 0.0
 
+    # --- scissor --------------------------------------------------------------------------------
+    @d3d_method
+    def SetScissorRect(self, pRect: RECT) -> HRESULT:
+        """HRESULT SetScissorRect(const RECT *pRect)
+
+        Takes effect while D3DRS_SCISSORTESTENABLE is TRUE. A RECT or 4 integers (left, top, right,
+        bottom).
+        """
+        if pRect is None:
+            raise fail("pRect is NULL")
+        if isinstance(pRect, RECT):
+            values: tuple[Any, ...] = (pRect.left, pRect.top, pRect.right, pRect.bottom)
+        elif _four_integers(pRect):
+            values = tuple(pRect)
+        else:
+            raise fail(f"pRect must be a RECT or 4 integers, got {pRect!r:.60}")
+        names = ("left", "top", "right", "bottom")
+        rect = tuple(int32(f"pRect.{name}", v) for name, v in zip(names, values, strict=True))
+        if self._recording is not None:
+            return self._record(("scissor",), rect)
+        if rect != self._state.scissor_rect:
+            self._state.scissor_rect = rect  # type: ignore[assignment]
+            self._state.changed(SCISSOR_FEEDS)
+        return D3D_OK
+
+    @d3d_method
+    def GetScissorRect(self) -> RECT:
+        """HRESULT GetScissorRect(RECT *pRect)
+
+        D3D9: the whole back buffer until SetScissorRect (oracle pixelops_probe scissor_default_*).
+        """
+        return RECT(*self._state.scissor_rect)
+
     # --- queries --------------------------------------------------------------------------------
     @d3d_method
     def CreateQuery(self, Type: int, ppQuery: Any = True) -> Any:
         """HRESULT CreateQuery(D3DQUERYTYPE Type, IDirect3DQuery9 **ppQuery)
 
-        D3DQUERYTYPE_EVENT only. ``ppQuery=None`` asks whether the type is supported, as C's NULL does:
-        D3D_OK, or D3DERR_NOTAVAILABLE.
+        D3DQUERYTYPE_EVENT and D3DQUERYTYPE_OCCLUSION. ``ppQuery=None`` asks whether the type is
+        supported, as C's NULL does: D3D_OK, or D3DERR_NOTAVAILABLE.
         """
         kind = dword("Type", Type)
-        if kind != D3DQUERYTYPE_EVENT:
+        if kind not in (D3DQUERYTYPE_EVENT, D3DQUERYTYPE_OCCLUSION):
             # D3D9: unsupported types are D3DERR_NOTAVAILABLE (oracle device_probe create_query_vcache_null,
-            # create_query_0_null). The oracle supports OCCLUSION and TIMESTAMP; d3d9emu does not count
-            # samples yet.
-            what = (
-                "occlusion queries are not emulated yet" if kind == D3DQUERYTYPE_OCCLUSION else "unsupported"
-            )
+            # create_query_0_null). The oracle supports TIMESTAMP too; d3d9emu has no GPU clock.
             raise fail(
-                f"query Type {kind}: {what}; d3d9emu supports D3DQUERYTYPE_EVENT (8)", D3DERR_NOTAVAILABLE
+                f"query Type {kind}: unsupported; d3d9emu supports D3DQUERYTYPE_EVENT (8) and "
+                "D3DQUERYTYPE_OCCLUSION (9)",
+                D3DERR_NOTAVAILABLE,
             )
         if ppQuery is None:
             return D3D_OK
         return self._adopt(IDirect3DQuery9(self, kind))
+
+    def _count_samples(self, query: IDirect3DQuery9, on: bool) -> int:
+        """An occlusion query's BEGIN (on) or END: the backend's sample counter now, counting while any
+        query is between the two."""
+        if on and query not in self._counting:
+            self._counting.append(query)
+        elif not on and query in self._counting:
+            self._counting.remove(query)
+        self._backend.count_samples(self._target, bool(self._counting))
+        return self._backend.samples_passed(self._target)
 
     # --- swap chain, display, creation parameters ----------------------------------------------
     def _swap_chain_index(self, iSwapChain: Any) -> None:
@@ -2087,6 +2196,7 @@ class IDirect3DDevice9(D3DObject):
             self.emu.observers[:] = old.observers
         self._pp = copy.copy(pp)
         self._has_depth = bool(pp.EnableAutoDepthStencil)
+        self._has_stencil = self._has_depth and pp.AutoDepthStencilFormat in STENCIL_FORMATS
         self.emu.has_depth_buffer = self._has_depth
         self._back_buffer = _ImplicitSurface(self, self._seam, pp, self._target)
         self._bind_stream((None, 0, 0))
@@ -2418,14 +2528,6 @@ OUT_OF_SCOPE: dict[str, tuple[str, str]] = {
 # Not emulated yet: they need rendering work that other parts of issue 13 bring. Each raises
 # D3DError(D3DERR_NOTAVAILABLE) saying so, until that part defines the method on the class.
 NOT_YET: dict[str, tuple[str, str]] = {
-    "SetScissorRect": (
-        "HRESULT SetScissorRect(const RECT *pRect)",
-        "the scissor test",
-    ),
-    "GetScissorRect": (
-        "HRESULT GetScissorRect(RECT *pRect)",
-        "the scissor test",
-    ),
     "CreateVertexDeclaration": (
         "HRESULT CreateVertexDeclaration(const D3DVERTEXELEMENT9 *pVertexElements, "
         "IDirect3DVertexDeclaration9 **ppDecl)",

@@ -85,14 +85,14 @@ _TABLE: tuple[tuple[str, int, int, Kind, Feeds], ...] = (
     ("D3DRS_SHADEMODE", 9, 2, Kind.ENUM, K),
     ("D3DRS_ZWRITEENABLE", 14, 1, Kind.BOOL, R),
     ("D3DRS_ALPHATESTENABLE", 15, 0, Kind.BOOL, K),
-    ("D3DRS_LASTPIXEL", 16, 1, Kind.BOOL, NONE),
+    ("D3DRS_LASTPIXEL", 16, 1, Kind.BOOL, R),
     ("D3DRS_SRCBLEND", 19, 2, Kind.ENUM, R),
     ("D3DRS_DESTBLEND", 20, 1, Kind.ENUM, R),
     ("D3DRS_CULLMODE", 22, 3, Kind.ENUM, R),
     ("D3DRS_ZFUNC", 23, 4, Kind.ENUM, R),
     ("D3DRS_ALPHAREF", 24, 0, Kind.DWORD, C),
     ("D3DRS_ALPHAFUNC", 25, 8, Kind.ENUM, K | C),
-    ("D3DRS_DITHERENABLE", 26, 0, Kind.BOOL, NONE),
+    ("D3DRS_DITHERENABLE", 26, 0, Kind.BOOL, R),
     ("D3DRS_ALPHABLENDENABLE", 27, 0, Kind.BOOL, R),
     ("D3DRS_FOGENABLE", 28, 0, Kind.BOOL, K),
     ("D3DRS_SPECULARENABLE", 29, 0, Kind.BOOL, K),
@@ -102,14 +102,14 @@ _TABLE: tuple[tuple[str, int, int, Kind, Feeds], ...] = (
     ("D3DRS_FOGEND", 37, _f(1.0), Kind.FLOAT, C),
     ("D3DRS_FOGDENSITY", 38, _f(1.0), Kind.FLOAT, C),
     ("D3DRS_RANGEFOGENABLE", 48, 0, Kind.BOOL, K),
-    ("D3DRS_STENCILENABLE", 52, 0, Kind.BOOL, NONE),
-    ("D3DRS_STENCILFAIL", 53, 1, Kind.ENUM, NONE),
-    ("D3DRS_STENCILZFAIL", 54, 1, Kind.ENUM, NONE),
-    ("D3DRS_STENCILPASS", 55, 1, Kind.ENUM, NONE),
-    ("D3DRS_STENCILFUNC", 56, 8, Kind.ENUM, NONE),
-    ("D3DRS_STENCILREF", 57, 0, Kind.DWORD, NONE),
-    ("D3DRS_STENCILMASK", 58, 0xFFFFFFFF, Kind.DWORD, NONE),
-    ("D3DRS_STENCILWRITEMASK", 59, 0xFFFFFFFF, Kind.DWORD, NONE),
+    ("D3DRS_STENCILENABLE", 52, 0, Kind.BOOL, R),
+    ("D3DRS_STENCILFAIL", 53, 1, Kind.ENUM, R),
+    ("D3DRS_STENCILZFAIL", 54, 1, Kind.ENUM, R),
+    ("D3DRS_STENCILPASS", 55, 1, Kind.ENUM, R),
+    ("D3DRS_STENCILFUNC", 56, 8, Kind.ENUM, R),
+    ("D3DRS_STENCILREF", 57, 0, Kind.DWORD, R),
+    ("D3DRS_STENCILMASK", 58, 0xFFFFFFFF, Kind.DWORD, R),
+    ("D3DRS_STENCILWRITEMASK", 59, 0xFFFFFFFF, Kind.DWORD, R),
     ("D3DRS_TEXTUREFACTOR", 60, 0xFFFFFFFF, Kind.COLOR, Feeds.TEXTURE_CONSTANTS),
     *((f"D3DRS_WRAP{i}", 128 + i, 0, Kind.DWORD, K) for i in range(8)),
     ("D3DRS_CLIPPING", 136, 1, Kind.BOOL, K),
@@ -143,8 +143,8 @@ _TABLE: tuple[tuple[str, int, int, Kind, Feeds], ...] = (
     ("D3DRS_BLENDOP", 171, 1, Kind.ENUM, R),
     ("D3DRS_POSITIONDEGREE", 172, 3, Kind.ENUM, NONE),
     ("D3DRS_NORMALDEGREE", 173, 1, Kind.ENUM, NONE),
-    ("D3DRS_SCISSORTESTENABLE", 174, 0, Kind.BOOL, NONE),
-    ("D3DRS_SLOPESCALEDEPTHBIAS", 175, _f(0.0), Kind.FLOAT, NONE),
+    ("D3DRS_SCISSORTESTENABLE", 174, 0, Kind.BOOL, R),
+    ("D3DRS_SLOPESCALEDEPTHBIAS", 175, _f(0.0), Kind.FLOAT, R),
     ("D3DRS_ANTIALIASEDLINEENABLE", 176, 0, Kind.BOOL, NONE),
     ("D3DRS_MINTESSELLATIONLEVEL", 178, _f(1.0), Kind.FLOAT, NONE),
     ("D3DRS_MAXTESSELLATIONLEVEL", 179, _f(1.0), Kind.FLOAT, NONE),
@@ -153,17 +153,17 @@ _TABLE: tuple[tuple[str, int, int, Kind, Feeds], ...] = (
     ("D3DRS_ADAPTIVETESS_Z", 182, _f(1.0), Kind.FLOAT, NONE),
     ("D3DRS_ADAPTIVETESS_W", 183, _f(0.0), Kind.FLOAT, NONE),
     ("D3DRS_ENABLEADAPTIVETESSELLATION", 184, 0, Kind.BOOL, NONE),
-    ("D3DRS_TWOSIDEDSTENCILMODE", 185, 0, Kind.BOOL, NONE),
-    ("D3DRS_CCW_STENCILFAIL", 186, 1, Kind.ENUM, NONE),
-    ("D3DRS_CCW_STENCILZFAIL", 187, 1, Kind.ENUM, NONE),
-    ("D3DRS_CCW_STENCILPASS", 188, 1, Kind.ENUM, NONE),
-    ("D3DRS_CCW_STENCILFUNC", 189, 8, Kind.ENUM, NONE),
+    ("D3DRS_TWOSIDEDSTENCILMODE", 185, 0, Kind.BOOL, R),
+    ("D3DRS_CCW_STENCILFAIL", 186, 1, Kind.ENUM, R),
+    ("D3DRS_CCW_STENCILZFAIL", 187, 1, Kind.ENUM, R),
+    ("D3DRS_CCW_STENCILPASS", 188, 1, Kind.ENUM, R),
+    ("D3DRS_CCW_STENCILFUNC", 189, 8, Kind.ENUM, R),
     ("D3DRS_COLORWRITEENABLE1", 190, 0xF, Kind.DWORD, NONE),
     ("D3DRS_COLORWRITEENABLE2", 191, 0xF, Kind.DWORD, NONE),
     ("D3DRS_COLORWRITEENABLE3", 192, 0xF, Kind.DWORD, NONE),
     ("D3DRS_BLENDFACTOR", 193, 0xFFFFFFFF, Kind.COLOR, R),
-    ("D3DRS_SRGBWRITEENABLE", 194, 0, Kind.BOOL, NONE),
-    ("D3DRS_DEPTHBIAS", 195, _f(0.0), Kind.FLOAT, NONE),
+    ("D3DRS_SRGBWRITEENABLE", 194, 0, Kind.BOOL, R),
+    ("D3DRS_DEPTHBIAS", 195, _f(0.0), Kind.FLOAT, R),
     *((f"D3DRS_WRAP{i}", 198 + i - 8, 0, Kind.DWORD, K) for i in range(8, 16)),
     ("D3DRS_SEPARATEALPHABLENDENABLE", 206, 0, Kind.BOOL, R),
     ("D3DRS_SRCBLENDALPHA", 207, 2, Kind.ENUM, R),
@@ -223,6 +223,7 @@ CLIP_PLANE_FEEDS = Feeds.TRANSFORMS
 MATERIAL_FEEDS = Feeds.MATERIAL
 LIGHT_FEEDS = Feeds.KEY | Feeds.LIGHTS
 VIEWPORT_FEEDS = Feeds.VIEWPORT | Feeds.RASTER
+SCISSOR_FEEDS = Feeds.RASTER
 FVF_FEEDS = Feeds.KEY
 
 
@@ -246,6 +247,8 @@ class DeviceState:
     clip_planes: list[tuple[float, float, float, float]] = field(
         default_factory=lambda: [(0.0, 0.0, 0.0, 0.0)] * MAX_USER_CLIP_PLANES
     )
+    # SetScissorRect's RECT (left, top, right, bottom); the whole target until set
+    scissor_rect: tuple[int, int, int, int] = (0, 0, 0, 0)
     fvf: int = 0
     texture_stage_states: list[dict[int, int]] = field(
         default_factory=lambda: [default_stage_states(stage) for stage in range(MAX_TEXTURE_STAGES)]
@@ -263,6 +266,7 @@ class DeviceState:
 
     def __post_init__(self) -> None:
         self.viewport = D3DVIEWPORT9(X=0, Y=0, Width=self.width, Height=self.height, MinZ=0.0, MaxZ=1.0)
+        self.scissor_rect = (0, 0, self.width, self.height)
 
     def changed(self, feeds: Feeds) -> None:
         """Counts a change of state that feeds ``feeds``."""

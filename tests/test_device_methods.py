@@ -139,7 +139,7 @@ def test_event_queries() -> None:
     assert device.CreateQuery(D3DQUERYTYPE_EVENT, None) == ORACLE["create_query_event_null"]
     assert device.CreateQuery(D3DQUERYTYPE_VCACHE, None) == ORACLE["create_query_vcache_null"]
     assert device.CreateQuery(0, None) == ORACLE["create_query_0_null"] == D3DERR_NOTAVAILABLE
-    assert device.CreateQuery(D3DQUERYTYPE_OCCLUSION, None) == D3DERR_NOTAVAILABLE  # not emulated yet
+    assert device.CreateQuery(D3DQUERYTYPE_OCCLUSION, None) == ORACLE["create_query_occlusion_null"] == D3D_OK
     query = device.CreateQuery(D3DQUERYTYPE_EVENT)
     assert (
         query.GetType() == ORACLE["event_get_type"] and query.GetDataSize() == ORACLE["event_get_data_size"]

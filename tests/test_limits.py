@@ -202,13 +202,13 @@ def test_a_reference_target_larger_than_the_memory_available_is_e_outofmemory(
     after a minute), and returns it on an errors="return" device; 256x256 (1.3 MB) still fits."""
     monkeypatch.setenv(reference_memory.LIMIT_VARIABLE, str(1 << 30))
     with pytest.raises(
-        D3DError, match="16384x16384 reference render target .* needs 5368709120 bytes"
+        D3DError, match="16384x16384 reference render target .* needs 5637144576 bytes"
     ) as error:
         make_device(16384, 16384, backend="reference")
     assert error.value.hr == E_OUTOFMEMORY
     assert make_device(16384, 16384, backend="reference", errors="return") == E_OUTOFMEMORY
     monkeypatch.setenv(reference_memory.LIMIT_VARIABLE, str(1 << 20))
-    with pytest.raises(D3DError, match=f"needs {256 * 256 * 20} bytes; 1048576 bytes are available"):
+    with pytest.raises(D3DError, match=f"needs {256 * 256 * 21} bytes; 1048576 bytes are available"):
         make_device(256, 256, backend="reference")
     monkeypatch.setenv(reference_memory.LIMIT_VARIABLE, str(2 << 20))
     make_device(256, 256, backend="reference").Release()

@@ -18,17 +18,36 @@ from ..constants import (
     D3DRS_BLENDFACTOR,
     D3DRS_BLENDOP,
     D3DRS_BLENDOPALPHA,
+    D3DRS_CCW_STENCILFAIL,
+    D3DRS_CCW_STENCILFUNC,
+    D3DRS_CCW_STENCILPASS,
+    D3DRS_CCW_STENCILZFAIL,
     D3DRS_COLORWRITEENABLE,
     D3DRS_CULLMODE,
+    D3DRS_DEPTHBIAS,
     D3DRS_DESTBLEND,
     D3DRS_DESTBLENDALPHA,
+    D3DRS_DITHERENABLE,
     D3DRS_FILLMODE,
+    D3DRS_LASTPIXEL,
     D3DRS_POINTSIZE,
     D3DRS_POINTSIZE_MAX,
     D3DRS_POINTSIZE_MIN,
+    D3DRS_SCISSORTESTENABLE,
     D3DRS_SEPARATEALPHABLENDENABLE,
+    D3DRS_SLOPESCALEDEPTHBIAS,
     D3DRS_SRCBLEND,
     D3DRS_SRCBLENDALPHA,
+    D3DRS_SRGBWRITEENABLE,
+    D3DRS_STENCILENABLE,
+    D3DRS_STENCILFAIL,
+    D3DRS_STENCILFUNC,
+    D3DRS_STENCILMASK,
+    D3DRS_STENCILPASS,
+    D3DRS_STENCILREF,
+    D3DRS_STENCILWRITEMASK,
+    D3DRS_STENCILZFAIL,
+    D3DRS_TWOSIDEDSTENCILMODE,
     D3DRS_ZENABLE,
     D3DRS_ZFUNC,
     D3DRS_ZWRITEENABLE,
@@ -50,6 +69,49 @@ from .constants import MAX_POINT_SIZE, FFConstants
 from .key import ShaderKey
 
 MIN_DEPTH_SPAN = 0.001
+STENCIL_BITS = 8  # D3DFMT_D24S8's stencil, the one stencil format emulated
+
+
+@dataclass(frozen=True)
+class StencilFace:
+    """The stencil test and operations of one winding: D3DCMPFUNC and three D3DSTENCILOPs."""
+
+    func: int
+    fail: int
+    z_fail: int
+    pass_op: int
+
+
+@dataclass(frozen=True)
+class StencilState:
+    """D3DRS_STENCIL*: the test (ref & mask) FUNC (stencil & mask), ops by winding, the write mask."""
+
+    enabled: bool  # STENCILENABLE, and the buffer has stencil bits
+    two_sided: bool  # TWOSIDEDSTENCILMODE
+    front: StencilFace  # clockwise triangles (D3D9's front faces), lines and points
+    ccw: StencilFace  # the CCW_* states
+    ref: int
+    mask: int
+    write_mask: int
+
+    @property
+    def back(self) -> StencilFace:
+        """What counter-clockwise triangles take."""
+        # D3D9: with TWOSIDEDSTENCILMODE the CCW_* states apply to counter-clockwise triangles
+        # (D3DRENDERSTATETYPE reference page), whatever CULLMODE says; without it the front states.
+        return self.ccw if self.two_sided else self.front
+
+    @staticmethod
+    def from_states(rs: dict[int, int]) -> StencilState:
+        front = StencilFace(rs[D3DRS_STENCILFUNC], rs[D3DRS_STENCILFAIL], rs[D3DRS_STENCILZFAIL],
+                            rs[D3DRS_STENCILPASS])
+        ccw = StencilFace(rs[D3DRS_CCW_STENCILFUNC], rs[D3DRS_CCW_STENCILFAIL], rs[D3DRS_CCW_STENCILZFAIL],
+                          rs[D3DRS_CCW_STENCILPASS])
+        top = (1 << STENCIL_BITS) - 1
+        # D3D9: the reference and the masks act on the buffer's stencil bits only.
+        return StencilState(bool(rs[D3DRS_STENCILENABLE]), bool(rs[D3DRS_TWOSIDEDSTENCILMODE]), front, ccw,
+                            rs[D3DRS_STENCILREF] & top, rs[D3DRS_STENCILMASK] & top,
+                            rs[D3DRS_STENCILWRITEMASK] & top)
 
 
 @dataclass(frozen=True)
@@ -74,12 +136,23 @@ class RasterState:
     depth_range: tuple[float, float]
     z_clip: bool = True  # clip at 0 <= z <= w (False: pretransformed vertices without a depth test)
     point_size: float = 1.0  # the size of points whose key computes none, clamped as D3D9 clamps it
+    stencil: StencilState | None = None  # None or not enabled: no stencil test
+    scissor: tuple[int, int, int, int] | None = None  # (x, y, width, height) with SCISSORTESTENABLE
+    depth_bias: float = 0.0  # D3DRS_DEPTHBIAS: added to the depth of triangles
+    slope_scale_depth_bias: float = 0.0  # times the triangle's largest depth slope per pixel
+    srgb_write: bool = False  # linear colour to sRGB on write, blending in linear space
+    last_pixel: bool = True  # lines draw their last pixel
+    dither: bool = False  # accepted, no effect: 8-bit targets are not dithered
 
     @staticmethod
     def from_state(state: DeviceState) -> RasterState:
         rs = state.render_states
         vp = state.viewport
         separate = bool(rs[D3DRS_SEPARATEALPHABLENDENABLE])
+        scissor = None
+        if rs[D3DRS_SCISSORTESTENABLE]:
+            left, top, right, bottom = state.scissor_rect
+            scissor = (left, top, max(right - left, 0), max(bottom - top, 0))
         return RasterState(
             cull=rs[D3DRS_CULLMODE],
             fill=rs[D3DRS_FILLMODE],
@@ -100,7 +173,31 @@ class RasterState:
             # Wine's visual.c test_viewport: MinZ = MaxZ = 0 gives depth 0.001, MinZ 0.5, MaxZ 0 gives 0.501).
             depth_range=(vp.MinZ, max(vp.MaxZ, vp.MinZ + MIN_DEPTH_SPAN)),
             point_size=clamped_point_size(state, state.rs_float(D3DRS_POINTSIZE)),
+            stencil=StencilState.from_states(rs),
+            scissor=scissor,
+            depth_bias=dword_to_float(rs[D3DRS_DEPTHBIAS]),
+            slope_scale_depth_bias=dword_to_float(rs[D3DRS_SLOPESCALEDEPTHBIAS]),
+            srgb_write=bool(rs[D3DRS_SRGBWRITEENABLE]),
+            last_pixel=bool(rs[D3DRS_LASTPIXEL]),
+            # D3D9: DITHERENABLE dithers only targets of fewer than 8 bits a channel; X8R8G8B8 and
+            # A8R8G8B8 look the same either way (Windows drivers and the oracle draw the same pixels).
+            dither=bool(rs[D3DRS_DITHERENABLE]),
         )
+
+    def draw_box(self, width: int, height: int) -> tuple[int, int, int, int]:
+        """The pixels a draw may touch, (x0, y0, x1, y1): the viewport, inside the scissor rectangle
+        when the scissor test is on, inside the target."""
+        x, y, w, h = self.viewport
+        x0, y0, x1, y1 = max(x, 0), max(y, 0), min(x + w, width), min(y + h, height)
+        if self.scissor is not None:
+            sx, sy, sw, sh = self.scissor
+            x0, y0, x1, y1 = max(x0, sx), max(y0, sy), min(x1, sx + sw), min(y1, sy + sh)
+        return x0, y0, max(x1, x0), max(y1, y0)
+
+    @property
+    def stencil_test(self) -> StencilState | None:
+        """The stencil state when the stencil test runs, else None."""
+        return self.stencil if self.stencil is not None and self.stencil.enabled else None
 
 
 
@@ -215,9 +312,19 @@ class Backend(Protocol):
         rects: list[tuple[int, int, int, int]],
         color: int | None,
         z: float | None,
-    ) -> None: ...
+        stencil: int | None = None,
+        srgb: bool = False,
+    ) -> None:
+        """Clears ``rects`` (x1, y1, x2, y2) of the buffers whose value is not None; ``srgb``: the colour
+        is encoded to sRGB (SRGBWRITEENABLE)."""
 
     def draw(self, target: RenderTarget, call: DrawCall) -> None: ...
+
+    def count_samples(self, target: RenderTarget, on: bool) -> None:
+        """Starts or stops counting the samples of draws to ``target`` that pass depth and stencil."""
+
+    def samples_passed(self, target: RenderTarget) -> int:
+        """The samples counted on ``target`` so far (occlusion queries read differences of it)."""
 
     def read_color(self, target: RenderTarget) -> np.ndarray: ...
 

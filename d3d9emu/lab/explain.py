@@ -763,6 +763,13 @@ def _fragment(call: DrawCall, vertices: np.ndarray, x: int, y: int) -> _Fragment
     for batch in rasterise(vertices[None], call.raster, scissor, with_weights=True, quad_columns=quad):
         if batch.x.size:
             found = batch
+    if found is None and vertices.shape[0] == 2 and call.raster.last_pixel:
+        # LASTPIXEL: the pixel a line's diamond-exit rule leaves out is its end vertex drawn as a point
+        ends = vertices[None, 1:]
+        for batch in rasterise(ends, call.raster, scissor, with_weights=True, quad_columns=quad):
+            if batch.x.size and batch.weights is not None:
+                batch.weights = np.concatenate([np.zeros_like(batch.weights), batch.weights], axis=1)
+                found = batch
     if found is None or found.weights is None:
         raise RuntimeError(
             f"explain_pixel: the recorded primitive owning pixel ({x}, {y}) gives it no fragment when "

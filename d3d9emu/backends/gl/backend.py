@@ -27,6 +27,7 @@ from ...ffp.key import ShaderKey
 from ...ffp.uniforms import Uniform
 from ...fvf import LASTBETA_D3DCOLOR, LASTBETA_UBYTE4, PositionKind
 from .context import GLContext, GLFunctions, shared_context
+from .pixel_ops import PixelOps
 from .textures import GLTexture, GLTextures, TextureFunctions
 
 GL_FRONT_AND_BACK, GL_POINT, GL_LINE, GL_FILL = 0x0408, 0x1B00, 0x1B01, 0x1B02
@@ -94,8 +95,10 @@ class GLTarget:
     height: int
     fbo: moderngl.Framebuffer
     color: moderngl.Renderbuffer
-    depth: moderngl.Renderbuffer
+    depth: moderngl.Renderbuffer  # D24S8
     finalizer: weakref.finalize | None = None  # frees the objects when the owner is collected
+    samples_passed: int = 0  # samples that passed depth and stencil while counting (occlusion queries)
+    counting: bool = False
 
 
 @dataclass(eq=False)
@@ -158,6 +161,8 @@ class GLBackend:
         self._last_program: CachedProgram | None = None
         with self.gl:
             self.functions = GLFunctions(self.gl)
+            self.pixel_ops = PixelOps(self.gl)
+            self._query = self.ctx.query(samples=True)
             self.textures = GLTextures(TextureFunctions(self.gl), self._doomed)
             self._stream = self.ctx.buffer(reserve=1 << 16, dynamic=True)
             self._index_stream = self.ctx.buffer(reserve=1 << 16, dynamic=True)
@@ -265,7 +270,10 @@ class GLBackend:
             self._free_doomed()
             color = self.ctx.renderbuffer((width, height), components=4)
             depth = self.ctx.depth_renderbuffer((width, height))
-            return GLTarget(width, height, self.ctx.framebuffer([color], depth), color, depth)
+            self.pixel_ops.make_storage(color.glo, depth.glo, width, height)
+            fbo = self.ctx.framebuffer([color], depth)
+            self.pixel_ops.attach_stencil(fbo.glo, depth.glo, self.ctx.fbo.glo)
+            return GLTarget(width, height, fbo, color, depth)
 
     def _use(self, target: GLTarget) -> None:
         # the context is shared: other code (a transform-feedback test, a second device) may have bound
@@ -276,19 +284,40 @@ class GLBackend:
             self._raster = None
 
     def clear(
-        self, target: GLTarget, rects: list[tuple[int, int, int, int]], color: int | None, z: float | None
+        self,
+        target: GLTarget,
+        rects: list[tuple[int, int, int, int]],
+        color: int | None,
+        z: float | None,
+        stencil: int | None = None,
+        srgb: bool = False,
     ) -> None:
         with self.gl:
-            self._clear(target, rects, color, z)
+            self._clear(target, rects, color, z, stencil, srgb)
 
     def _clear(
-        self, target: GLTarget, rects: list[tuple[int, int, int, int]], color: int | None, z: float | None
+        self,
+        target: GLTarget,
+        rects: list[tuple[int, int, int, int]],
+        color: int | None,
+        z: float | None,
+        stencil: int | None = None,
+        srgb: bool = False,
     ) -> None:
         self._use(target)
         fbo = target.fbo
         self._raster = None
         self.ctx.disable(moderngl.BLEND)
         self.functions.depth_range(0.0, 1.0)
+        # D3D9: a colour clear is encoded to sRGB while SRGBWRITEENABLE is on (oracle scene scissor_srgb)
+        self.pixel_ops.set_srgb(srgb and color is not None)
+        if stencil is not None:
+            boxes = [(x1, y1, x2 - x1, y2 - y1) for x1, y1, x2, y2 in rects if x2 > x1 and y2 > y1]
+            self.pixel_ops.clear_stencil(boxes, stencil, srgb)
+        if color is None and z is None:
+            fbo.scissor = None
+            fbo.use()
+            return
         # D3D9: Clear ignores COLORWRITEENABLE and ZWRITEENABLE; the flags alone pick the buffers.
         fbo.color_mask = (color is not None,) * 4
         fbo.depth_mask = z is not None
@@ -313,6 +342,7 @@ class GLBackend:
     def read_color(self, target: GLTarget) -> np.ndarray:
         out = np.empty((target.height, target.width, 4), dtype=np.uint8)
         with self.gl:
+            self.pixel_ops.set_srgb(False)  # read the bytes as stored
             target.fbo.read_into(out, components=4, alignment=1)
         # GL's row 0 is D3D's top row: the projection flips y, so no flip here.
         return out
@@ -323,6 +353,7 @@ class GLBackend:
             raise ValueError(f"read_bgra_into needs a contiguous ({target.height}, {4 * target.width}) array")
         with self.gl:
             self._use(target)
+            self.pixel_ops.set_srgb(False)
             self.functions.pixel_store(GL_PACK_ALIGNMENT, 1)
             self.functions.read_pixels(0, 0, target.width, target.height, GL_BGRA, GL_UNSIGNED_BYTE,
                                        out.ctypes.data)
@@ -341,7 +372,10 @@ class GLBackend:
         self._apply_blend(raster)
         x, y, w, h = raster.viewport
         fbo.viewport = (x, y, w, h)
-        fbo.scissor = (x, y, w, h)
+        x0, y0, x1, y1 = raster.draw_box(self._target.width, self._target.height)  # type: ignore[union-attr]
+        # D3D9: SCISSORTESTENABLE keeps drawing inside SetScissorRect's rectangle (and the viewport)
+        fbo.scissor = (x0, y0, x1 - x0, y1 - y0) if raster.scissor is not None else (x, y, w, h)
+        self.pixel_ops.apply(raster)
         # moderngl hands a framebuffer's colour and depth masks to GL when it is bound (use) or
         # cleared: bind again so the masks just set are the ones GL draws with
         fbo.use()
@@ -530,7 +564,41 @@ class GLBackend:
             self.textures.bind(call.key.stages, call.textures, call.samplers)
         self._apply_vertex_ops(call.key, call.raster)
         vao = self._vertex_array(cached, call, buffer, offset, index_buffer, (vertex_record, index_record))
+        if target.counting:
+            with self._query:
+                self._render(vao, call, topology, needed, first, buffer, offset, vertex_record)
+            target.samples_passed += self._query.samples
+        else:
+            self._render(vao, call, topology, needed, first, buffer, offset, vertex_record)
+
+    def _render(self, vao: moderngl.VertexArray, call: DrawCall, topology: str, needed: int, first: int,
+                buffer: moderngl.Buffer, offset: int, vertex_record: GLBuffer | None) -> None:
         vao.render(_MODES[topology], vertices=needed, first=first)
+        if call.raster.last_pixel and topology in ("lines", "line_strip"):
+            # D3D9: LASTPIXEL TRUE (the default) draws a line's last pixel, which GL's diamond-exit
+            # rule leaves out (D3DRENDERSTATETYPE; Windows draws it, Wine does not: the oracle's README):
+            # each line-list segment's end vertex, a strip's last vertex, drawn as a one-pixel point.
+            if call.indices is not None:
+                drawn = np.asarray(call.indices[:needed], dtype=np.uint32)
+            else:
+                drawn = np.arange(first, first + needed, dtype=np.uint32)
+            ends = np.ascontiguousarray(drawn[1::2] if topology == "lines" else drawn[-1:], dtype=np.uint32)
+            if self._index_stream.size < ends.nbytes:
+                self._index_stream.orphan(max(ends.nbytes, 2 * self._index_stream.size))
+            self._index_stream.write(ends)
+            points = self._program(call.key, "points")
+            self._upload(points, call.constants)
+            point_vao = self._vertex_array(points, call, buffer, offset, (self._index_stream, 4),
+                                           (vertex_record, None))
+            point_vao.render(moderngl.POINTS, vertices=ends.size)
+
+    def count_samples(self, target: GLTarget, on: bool) -> None:
+        """Starts (or stops) counting the samples of the target's draws that pass depth and stencil."""
+        target.counting = on
+
+    def samples_passed(self, target: GLTarget) -> int:
+        """The samples counted so far (GL_SAMPLES_PASSED of every draw while counting)."""
+        return target.samples_passed
 
     def free_with(self, owner: object, target: GLTarget) -> None:
         """Frees ``target``'s GL objects when ``owner`` is garbage-collected before release_target."""

@@ -27,11 +27,11 @@ from __future__ import annotations
 import numpy as np
 
 from ...color import d3dcolor_to_floats
-from ...constants import D3DPT_POINTLIST
-from ...ffp.drawcall import DrawCall
+from ...constants import D3DPRIMITIVETYPE, D3DPT_POINTLIST
+from ...ffp.drawcall import DrawCall, RasterState
 from .cascade import StageInputs
 from .memory import allocating, reserve
-from .output import Batch, ReferenceTarget, merge, quantize_depth, to_unorm8
+from .output import ReferenceTarget, linear_to_srgb, merge, quantize_depth, to_unorm8
 from .pixel import alpha_passes, quad_columns, shade, used_columns, viewport_depth
 from .primitives import (
     ATTRIBUTES,
@@ -48,10 +48,10 @@ from .texture import Levels
 
 def shaded(
     call: DrawCall, fragments: Fragments, first_id: int, width: int, levels: Levels | None = None
-) -> Batch | None:
+) -> tuple[np.ndarray, ...] | None:
     """Shaded, alpha-tested fragments of ``call`` on a target ``width`` pixels wide: (flat pixel index,
-    quantised depth, RGBA, primitive id), or None where none remain. ``levels`` caches the texture
-    levels the draw reads."""
+    quantised depth, RGBA, primitive id, counter-clockwise), or None where none remain. ``levels``
+    caches the texture levels the draw reads."""
     if fragments.x.size == 0:
         return None
     depth = viewport_depth(call.raster, fragments.z)
@@ -59,12 +59,24 @@ def shaded(
     if call.key.stages:
         stages = StageInputs(call.textures, call.samplers, fragments.quad, levels or Levels())
     color = shade(call.key, call.constants, fragments.attributes, depth, fragments.w, stages)
-    depth = quantize_depth(depth)
+    depth = quantize_depth(biased(call.raster, fragments, depth))
     px, py, ids = fragments.x, fragments.y, first_id + fragments.primitive
+    back = fragments.back if fragments.back is not None else np.zeros(px.size, dtype=bool)
     if call.key.alpha_test:
         keep = alpha_passes(call.constants, color)
-        px, py, depth, color, ids = px[keep], py[keep], depth[keep], color[keep], ids[keep]
-    return py * width + px, depth, color, ids
+        px, py, depth, color, ids, back = px[keep], py[keep], depth[keep], color[keep], ids[keep], back[keep]
+    return py * width + px, depth, color, ids, back
+
+
+def biased(raster: RasterState, fragments: Fragments, depth: np.ndarray) -> np.ndarray:
+    """The depth of filled triangles' fragments with DEPTHBIAS and SLOPESCALEDEPTHBIAS added."""
+    # D3D9: the bias is DEPTHBIAS + SLOPESCALEDEPTHBIAS * max(|dz/dx|, |dz/dy|), added to the window
+    # depth of filled triangles (Direct3D 9 "Depth Bias"); lines, points and WIREFRAME or POINT fill
+    # are not biased here (GL offsets only filled polygons, GL_POLYGON_OFFSET_FILL).
+    if fragments.slope is None:
+        return depth
+    span = raster.depth_range[1] - raster.depth_range[0]
+    return depth + (raster.depth_bias + raster.slope_scale_depth_bias * fragments.slope * span)
 
 
 class ReferenceBackend:
@@ -81,7 +93,8 @@ class ReferenceBackend:
         return self._next_primitive
 
     def create_target(self, width: int, height: int) -> ReferenceTarget:
-        what = f"a {width}x{height} reference render target (RGBA8, float64 depth, int64 primitive ids)"
+        what = (f"a {width}x{height} reference render target (RGBA8, float64 depth, int64 primitive ids, "
+                "8-bit stencil)")
         nbytes = width * height * ReferenceTarget.BYTES_PER_PIXEL
         reserve(nbytes, what)
         with allocating(what, nbytes):
@@ -93,8 +106,17 @@ class ReferenceBackend:
         rects: list[tuple[int, int, int, int]],
         color: int | None,
         z: float | None,
+        stencil: int | None = None,
+        srgb: bool = False,
     ) -> None:
-        rgba = None if color is None else to_unorm8(d3dcolor_to_floats(color))
+        rgba = None
+        if color is not None:
+            floats = d3dcolor_to_floats(color)
+            if srgb:
+                # D3D9: a colour clear is encoded to sRGB while SRGBWRITEENABLE is on (oracle scene
+                # scissor_srgb; Wine's visual.c clear_test: 0x7f clears to 0xbb)
+                floats = np.concatenate([linear_to_srgb(floats[:3]), floats[3:]])
+            rgba = to_unorm8(floats)
         for x1, y1, x2, y2 in rects:
             x1, y1 = max(x1, 0), max(y1, 0)
             x2, y2 = min(x2, target.width), min(y2, target.height)
@@ -105,6 +127,14 @@ class ReferenceBackend:
                 target.primitive[y1:y2, x1:x2] = -1
             if z is not None:
                 target.depth[y1:y2, x1:x2] = quantize_depth(np.float64(z))
+            if stencil is not None:
+                target.stencil[y1:y2, x1:x2] = stencil & 0xFF
+
+    def count_samples(self, target: ReferenceTarget, on: bool) -> None:
+        """The reference counts always (a sum per merged layer)."""
+
+    def samples_passed(self, target: ReferenceTarget) -> int:
+        return target.samples_passed
 
     def read_color(self, target: ReferenceTarget) -> np.ndarray:
         return target.color.copy()
@@ -131,7 +161,7 @@ class ReferenceBackend:
         reserve(nbytes, what)
         first_id = self._next_primitive
         self._next_primitive += call.primitive_count
-        scissor = Scissor.of(call.raster.viewport, target.width, target.height)
+        scissor = Scissor(*call.raster.draw_box(target.width, target.height))
         if scissor.x1 <= scissor.x0 or scissor.y1 <= scissor.y0:
             return  # a viewport 0 wide or high: no pixel to draw (and no division by its size)
         columns = used_columns(call.key)
@@ -145,6 +175,32 @@ class ReferenceBackend:
                     batch = shaded(call, fragments, first_id + first, target.width, levels)
                     if batch is not None:
                         merge(target, call.raster, *batch)
+            if call.raster.last_pixel and call.primitive_type in LINES:
+                self._last_pixels(target, call, scissor, columns, first_id, levels)
+
+    def _last_pixels(self, target: ReferenceTarget, call: DrawCall, scissor: Scissor, columns: np.ndarray,
+                     first_id: int, levels: Levels) -> None:
+        """D3DRS_LASTPIXEL TRUE: after the lines, each line-list segment's end vertex (a line strip's last
+        vertex) as a one-pixel point, as the GL backend draws it."""
+        # D3D9: LASTPIXEL TRUE (the default) draws a line's last pixel, which the diamond-exit rule leaves
+        # out (D3DRENDERSTATETYPE reference page; Windows draws it, Wine never does: the oracle's README).
+        strip = call.primitive_type == D3DPRIMITIVETYPE.D3DPT_LINESTRIP
+        for first, rows in primitive_chunks(call, PRIMITIVES_PER_CHUNK):
+            ends = rows[:, 1:2]
+            ids = np.arange(rows.shape[0])
+            if strip:
+                keep = first + ids == call.primitive_count - 1
+                ends, ids = ends[keep], ids[keep]
+            if ends.shape[0] == 0:
+                continue
+            for fragments in rasterise(ends, call.raster, scissor, columns):
+                fragments.primitive = ids[fragments.primitive]
+                batch = shaded(call, fragments, first_id + first, target.width, levels)
+                if batch is not None:
+                    merge(target, call.raster, *batch)
+
+
+LINES = (D3DPRIMITIVETYPE.D3DPT_LINELIST, D3DPRIMITIVETYPE.D3DPT_LINESTRIP)
 
 
 # Primitives through the vertex stage, clipping and rasterisation at a time (with CHUNK candidate pixels per

@@ -33,22 +33,32 @@ from ...constants import (
     D3DBLENDOP_MIN,
     D3DBLENDOP_REVSUBTRACT,
     D3DBLENDOP_SUBTRACT,
+    D3DSTENCILOP_DECR,
+    D3DSTENCILOP_DECRSAT,
+    D3DSTENCILOP_INCR,
+    D3DSTENCILOP_INCRSAT,
+    D3DSTENCILOP_INVERT,
+    D3DSTENCILOP_REPLACE,
+    D3DSTENCILOP_ZERO,
 )
-from ...ffp.drawcall import RasterState
+from ...ffp.drawcall import STENCIL_BITS, RasterState, StencilState
 from .raster import compare
 
 
 @dataclass
 class ReferenceTarget:
-    """A render target: 8-bit RGBA colour, float64 depth, and the primitive that wrote each pixel."""
+    """A render target: 8-bit RGBA colour, float64 depth, 8-bit stencil, and the primitive that wrote
+    each pixel."""
 
     width: int
     height: int
     color: np.ndarray  # (H, W, 4) uint8 RGBA, row 0 the top row
     depth: np.ndarray  # (H, W) float64
     primitive: np.ndarray  # (H, W) int64: id of the primitive last written (-1 after a colour clear)
+    stencil: np.ndarray  # (H, W) uint8 (D3DFMT_D24S8's stencil)
+    samples_passed: int = 0  # fragments that passed depth and stencil (occlusion queries)
 
-    BYTES_PER_PIXEL = 4 + 8 + 8  # RGBA8 colour, float64 depth, int64 primitive id
+    BYTES_PER_PIXEL = 4 + 8 + 8 + 1  # RGBA8 colour, float64 depth, int64 primitive id, stencil
 
     @staticmethod
     def create(width: int, height: int) -> ReferenceTarget:
@@ -58,6 +68,7 @@ class ReferenceTarget:
             np.zeros((height, width, 4), dtype=np.uint8),
             np.ones((height, width), dtype=np.float64),
             np.full((height, width), -1, dtype=np.int64),
+            np.zeros((height, width), dtype=np.uint8),
         )
 
 
@@ -77,6 +88,17 @@ def quantize_depth(depth: np.ndarray) -> np.ndarray:
 def to_unorm8(values: np.ndarray) -> np.ndarray:
     """Colours in [0, 1] to 8 bits, rounding to nearest like a UNORM render target."""
     return np.floor(np.clip(values, 0.0, 1.0) * 255.0 + 0.5).astype(np.uint8)
+
+
+def linear_to_srgb(values: np.ndarray) -> np.ndarray:
+    """Linear values in [0, 1] encoded to sRGB (IEC 61966-2-1)."""
+    values = np.clip(values, 0.0, 1.0)
+    return np.where(values <= 0.0031308, values * 12.92, 1.055 * np.power(values, 1.0 / 2.4) - 0.055)
+
+
+def srgb_to_linear(values: np.ndarray) -> np.ndarray:
+    """sRGB values in [0, 1] decoded to linear."""
+    return np.where(values <= 0.04045, values / 12.92, np.power((values + 0.055) / 1.055, 2.4))
 
 
 def _source_alpha_saturated(src: np.ndarray, dst: np.ndarray, constant: np.ndarray) -> np.ndarray:
@@ -157,6 +179,28 @@ def _layers(pixel: np.ndarray) -> list[np.ndarray]:
     return [order[by_rank[bounds[k] : bounds[k + 1]]] for k in range(bounds.size - 1)]
 
 
+STENCIL_TOP = (1 << STENCIL_BITS) - 1
+
+
+def stencil_op(op: np.ndarray, value: np.ndarray, ref: int) -> np.ndarray:
+    """The D3DSTENCILOP per fragment ``op`` applied to stencil values ``value`` (int64)."""
+    # D3D9: INCRSAT and DECRSAT clamp to 0 .. 2^bits - 1, INCR and DECR wrap, INVERT flips every bit,
+    # REPLACE writes STENCILREF; KEEP and an unknown op leave the value (D3DSTENCILOP reference page).
+    result = value.copy()
+    for code, new in (
+        (D3DSTENCILOP_ZERO, np.zeros_like(value)),
+        (D3DSTENCILOP_REPLACE, np.full_like(value, ref)),
+        (D3DSTENCILOP_INCRSAT, np.minimum(value + 1, STENCIL_TOP)),
+        (D3DSTENCILOP_DECRSAT, np.maximum(value - 1, 0)),
+        (D3DSTENCILOP_INVERT, ~value & STENCIL_TOP),
+        (D3DSTENCILOP_INCR, (value + 1) & STENCIL_TOP),
+        (D3DSTENCILOP_DECR, (value - 1) & STENCIL_TOP),
+    ):
+        chosen = op == code
+        result[chosen] = new[chosen]
+    return result
+
+
 def merge(
     target: ReferenceTarget,
     raster: RasterState,
@@ -164,30 +208,84 @@ def merge(
     depth: np.ndarray,
     color: np.ndarray,
     primitive: np.ndarray,
+    back: np.ndarray | None = None,
 ) -> None:
-    """Writes fragments (flat pixel index, depth, RGBA in [0, 1], primitive id) given in draw order."""
+    """Writes fragments (flat pixel index, depth, RGBA in [0, 1], primitive id, and whether each is of a
+    counter-clockwise triangle) given in draw order."""
     if pixel.size == 0:
         return
+    if back is None:
+        back = np.zeros(pixel.size, dtype=bool)
     for layer in _layers(pixel):
-        _merge_layer(target, raster, (pixel[layer], depth[layer], color[layer], primitive[layer]))
+        fragments = (pixel[layer], depth[layer], color[layer], primitive[layer])
+        _merge_layer(target, raster, fragments, back[layer])
 
 
-def _merge_layer(target: ReferenceTarget, raster: RasterState, fragments: Batch) -> None:
+def _stencil_tested(
+    target: ReferenceTarget,
+    stencil: StencilState,
+    pixel: np.ndarray,
+    back: np.ndarray,
+    depth_passed: np.ndarray,
+) -> np.ndarray:
+    """Runs the stencil test of fragments at distinct ``pixel``s, writes the ops' results, and gives which
+    fragments passed it and the depth test."""
+    buffer = target.stencil.reshape(-1)
+    current = buffer[pixel].astype(np.int64)
+    sides = (stencil.front, stencil.back)
+
+    def per_fragment(field: str) -> np.ndarray:
+        return np.where(back, getattr(sides[1], field), getattr(sides[0], field))
+
+    passed = np.empty(pixel.size, dtype=bool)
+    for side, chosen in ((sides[0], ~back), (sides[1], back)):
+        # D3D9: the test is (STENCILREF & STENCILMASK) FUNC (stencil & STENCILMASK)
+        passed[chosen] = compare(side.func, np.full(int(chosen.sum()), stencil.ref & stencil.mask),
+                                 current[chosen] & stencil.mask)
+    op = np.where(~passed, per_fragment("fail"), np.where(depth_passed, per_fragment("pass_op"),
+                                                         per_fragment("z_fail")))
+    new = stencil_op(op, current, stencil.ref)
+    mask = stencil.write_mask
+    buffer[pixel] = ((current & ~mask) | (new & mask)).astype(np.uint8)
+    return passed & depth_passed
+
+
+def _merge_layer(target: ReferenceTarget, raster: RasterState, fragments: Batch, back: np.ndarray) -> None:
     """Writes fragments of which no two share a pixel."""
     pixel, depth, color, primitive = fragments
     z_buffer = target.depth.reshape(-1)
     # D3D9: the depth test runs after the alpha test and before blending; with ZENABLE FALSE there
     # is neither test nor write, whatever ZWRITEENABLE says (D3DRS_ZENABLE, D3DRS_ZWRITEENABLE).
     if raster.z_enable:
-        passed = compare(raster.z_func, depth, z_buffer[pixel])
+        depth_passed = compare(raster.z_func, depth, z_buffer[pixel])
+    else:
+        depth_passed = np.ones(pixel.size, dtype=bool)
+    stencil = raster.stencil_test
+    if stencil is not None:
+        # D3D9: the stencil test runs with the depth test: a fragment failing it takes STENCILFAIL, one
+        # passing it and failing depth STENCILZFAIL, one passing both STENCILPASS (D3DRS_STENCILFAIL..).
+        passed = _stencil_tested(target, stencil, pixel, back, depth_passed)
+    else:
+        passed = depth_passed
+    if not passed.all():
         pixel, depth, color, primitive = pixel[passed], depth[passed], color[passed], primitive[passed]
-        if raster.z_write:
-            z_buffer[pixel] = depth
+    if raster.z_enable and raster.z_write:
+        z_buffer[pixel] = depth
+    target.samples_passed += int(pixel.size)
     if pixel.size == 0:
         return
     rgba = target.color.reshape(-1, 4)
     src = np.clip(color, 0.0, 1.0)
-    if raster.blend:
+    if raster.srgb_write:
+        # D3D9: SRGBWRITEENABLE encodes the colour to sRGB on write; blending reads the target decoded
+        # to linear and blends in linear space (oracle scene scissor_srgb).
+        if raster.blend:
+            dst = rgba[pixel].astype(np.float64) / 255.0
+            dst[:, :3] = srgb_to_linear(dst[:, :3])
+            src = blend(raster, src, dst)
+        src = src.copy()
+        src[:, :3] = linear_to_srgb(src[:, :3])
+    elif raster.blend:
         src = blend(raster, src, rgba[pixel].astype(np.float64) / 255.0)
     written = to_unorm8(src)
     # D3D9: COLORWRITEENABLE bits 0..3 enable red, green, blue and alpha (D3DCOLORWRITEENABLE).

@@ -49,6 +49,8 @@ class Fragments:
     attributes: np.ndarray  # (F, A) the attribute columns, perspective-correct
     weights: np.ndarray | None = None  # (F, k) perspective-correct weights of the primitive's own vertices
     quad: np.ndarray | None = None  # (F, 3, Q) the quad columns at the quad's top-left, right, below
+    back: np.ndarray | None = None  # (F,) bool: of a counter-clockwise triangle (None: all front)
+    slope: np.ndarray | None = None  # (F,) the filled triangle's largest |dz/dx|, |dz/dy| (z/w per pixel)
 
 
 def rasterise(
@@ -125,15 +127,21 @@ def _triangles(
     kept = front_kept(area, raster.cull) & on_screen(sx, sy)
     tri, x, y, area = tri[kept], x[kept], y[kept], area[kept]
     primitive = clipped.parent[kept]
+    # D3D9: a triangle running counter-clockwise on screen is a back face (two-sided stencil)
+    back_of = np.zeros(vertices.shape[0], dtype=bool)
+    back_of[primitive] = area < 0
     if raster.fill == D3DFILL_POINT:
-        yield from _points(tri.reshape(-1, tri.shape[2]), np.repeat(primitive, 3), raster, scissor)
+        batches = _points(tri.reshape(-1, tri.shape[2]), np.repeat(primitive, 3), raster, scissor)
     elif raster.fill == D3DFILL_WIREFRAME:
         edges = clipped.edges[kept]
         segments = np.stack([tri, np.roll(tri, -1, axis=1)], axis=2)  # (T, 3, 2, C)
         edge_primitive = np.repeat(primitive, 3)[edges.reshape(-1)]
-        yield from _lines(segments[edges], edge_primitive, raster, scissor, columns)
+        batches = _lines(segments[edges], edge_primitive, raster, scissor, columns)
     else:
-        yield from _filled_triangles(tri, x, y, area, primitive, raster, scissor, columns, quad)
+        batches = _filled_triangles(tri, x, y, area, primitive, raster, scissor, columns, quad)
+    for batch in batches:
+        batch.back = back_of[batch.primitive]
+        yield batch
 
 
 def _filled_triangles(
@@ -155,6 +163,9 @@ def _filled_triangles(
     _, _, z, inv_w = to_screen(tri, raster.viewport)
     values = tri[:, :, CLIP_COLUMNS + columns]
     n_attributes = tri.shape[2] - CLIP_COLUMNS
+    slope = None
+    if raster.depth_bias or raster.slope_scale_depth_bias:
+        slope = depth_slopes(x / SUBPIXEL, y / SUBPIXEL, z)
     for frag in triangle_fragments(x, y, scissor):
         t = frag.triangle
         # D3D9: depth (z/w) is interpolated linearly in screen space, colours, fog and texture
@@ -168,7 +179,23 @@ def _filled_triangles(
         batch = _perspective_correct(primitive[t], frag.x, frag.y, depth, q, values[t], columns, n_attributes)
         if quad is not None:
             batch.quad = _quad_values(x[t], y[t], inv_w[t], tri[t][:, :, CLIP_COLUMNS + quad], batch, quad)
+        if slope is not None:
+            batch.slope = slope[t]
         yield batch
+
+
+def depth_slopes(x: np.ndarray, y: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """The largest of |dz/dx| and |dz/dy| of (T, 3) screen triangles (pixels, z/w), their plane's slopes."""
+    # D3D9: SLOPESCALEDEPTHBIAS multiplies max(|dz/dx|, |dz/dy|) of the triangle's depth plane
+    # (Direct3D 9 "Depth Bias"; GL's polygon offset factor takes the same slope).
+    x1, y1, z1 = x[:, 1] - x[:, 0], y[:, 1] - y[:, 0], z[:, 1] - z[:, 0]
+    x2, y2, z2 = x[:, 2] - x[:, 0], y[:, 2] - y[:, 0], z[:, 2] - z[:, 0]
+    det = x1 * y2 - x2 * y1
+    with np.errstate(divide="ignore", invalid="ignore"):
+        dzdx = (z1 * y2 - z2 * y1) / det
+        dzdy = (z2 * x1 - z1 * x2) / det
+    slope = np.maximum(np.abs(dzdx), np.abs(dzdy))
+    return np.where(np.isfinite(slope), slope, 0.0)
 
 
 def _quad_values(

@@ -13,6 +13,7 @@ from . import (
     fog,
     lights,
     materials,
+    pixel_ops,
     programs,
     raster,
     samples_sdk,
@@ -23,5 +24,5 @@ from . import (
 )
 from .registry import SCENES, Scene, scene
 
-__all__ = ["SCENES", "Scene", "catalogue", "fog", "lights", "materials", "programs", "raster",
-           "samples_sdk", "samples_textured", "scene", "textures", "validation", "vertexops"]
+__all__ = ["SCENES", "Scene", "catalogue", "fog", "lights", "materials", "pixel_ops", "programs",
+           "raster", "samples_sdk", "samples_textured", "scene", "textures", "validation", "vertexops"]
