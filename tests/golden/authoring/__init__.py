@@ -16,6 +16,7 @@ from . import (
     pixel_ops,
     programs,
     raster,
+    samples_chapters,
     samples_sdk,
     samples_textured,
     textures,
@@ -25,4 +26,5 @@ from . import (
 from .registry import SCENES, Scene, scene
 
 __all__ = ["SCENES", "Scene", "catalogue", "fog", "lights", "materials", "pixel_ops", "programs",
-           "raster", "samples_sdk", "samples_textured", "scene", "textures", "validation", "vertexops"]
+           "raster", "samples_chapters", "samples_sdk", "samples_textured", "scene", "textures", "validation",
+           "vertexops"]
