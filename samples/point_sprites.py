@@ -75,10 +75,10 @@ class Attribute:
     """struct Attribute: what a particle keeps between frames (here: what it was born with)."""
 
     def __init__(self) -> None:
-        self._velocity = D3DXVECTOR3()
-        self._color = D3DXCOLOR()
-        self._lifeTime = 0.0
-        self._phase = 0.0  # how far into its first life the particle is at t = 0
+        self.velocity = D3DXVECTOR3()
+        self.color = D3DXCOLOR()
+        self.lifeTime = 0.0
+        self.phase = 0.0  # how far into its first life the particle is at t = 0
 
 
 def MakeParticles(count: int = NumParticles, seed: int = Seed) -> list[Attribute]:
@@ -87,11 +87,11 @@ def MakeParticles(count: int = NumParticles, seed: int = Seed) -> list[Attribute
     particles = []
     for _ in range(count):
         a = Attribute()
-        d3d.GetRandomVector(a._velocity, D3DXVECTOR3(*MinVelocity), D3DXVECTOR3(*MaxVelocity))
+        d3d.GetRandomVector(a.velocity, D3DXVECTOR3(*MinVelocity), D3DXVECTOR3(*MaxVelocity))
         # warm water colours: white to pale cyan and blue
-        a._color = D3DXCOLOR(d3d.GetRandomFloat(0.3, 0.8), d3d.GetRandomFloat(0.6, 1.0), 1.0, 1.0)
-        a._lifeTime = d3d.GetRandomFloat(MinLifetime, MaxLifetime)
-        a._phase = d3d.GetRandomFloat(0.0, a._lifeTime)
+        a.color = D3DXCOLOR(d3d.GetRandomFloat(0.3, 0.8), d3d.GetRandomFloat(0.6, 1.0), 1.0, 1.0)
+        a.lifeTime = d3d.GetRandomFloat(MinLifetime, MaxLifetime)
+        a.phase = d3d.GetRandomFloat(0.0, a.lifeTime)
         particles.append(a)
     return particles
 
@@ -105,11 +105,11 @@ def ParticleVertices(t: float, particles: list[Attribute] = PARTICLES) -> np.nda
     out = np.zeros(len(particles), dtype=Particle)
     g = np.array(Gravity, dtype=np.float64)
     for i, a in enumerate(particles):
-        age = (t + a._phase) % a._lifeTime
-        v = np.array([a._velocity.x, a._velocity.y, a._velocity.z], dtype=np.float64)
+        age = (t + a.phase) % a.lifeTime
+        v = np.array([a.velocity.x, a.velocity.y, a.velocity.z], dtype=np.float64)
         out[i]["position"] = np.array(Nozzle) + v * age + 0.5 * g * age * age
-        fade = 1.0 - age / a._lifeTime
-        c = a._color * fade  # D3DXCOLOR c = _color * fade: alpha fades too
+        fade = 1.0 - age / a.lifeTime
+        c = a.color * fade  # D3DXCOLOR c = _color * fade: alpha fades too
         out[i]["diffuse"] = int(c)  # (DWORD)c: D3DXCOLOR's conversion, each channel rounded
     return out
 

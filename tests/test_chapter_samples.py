@@ -300,18 +300,18 @@ def test_point_sprites_particles_are_seeded_and_follow_their_throw() -> None:
     sample = load_sample("point_sprites")
     again = sample.MakeParticles()
     assert len(sample.PARTICLES) == 300
-    assert [(a._velocity.x, a._lifeTime, a._phase) for a in again] == [
-        (a._velocity.x, a._lifeTime, a._phase) for a in sample.PARTICLES]
+    assert [(a.velocity.x, a.lifeTime, a.phase) for a in again] == [
+        (a.velocity.x, a.lifeTime, a.phase) for a in sample.PARTICLES]
     t = 0.9
     vertices = sample.ParticleVertices(t)
     for i in (0, 17, 299):
         a = sample.PARTICLES[i]
-        age = (t + a._phase) % a._lifeTime
-        v = np.array([a._velocity.x, a._velocity.y, a._velocity.z])
+        age = (t + a.phase) % a.lifeTime
+        v = np.array([a.velocity.x, a.velocity.y, a.velocity.z])
         expected = v * age + 0.5 * np.array(sample.Gravity) * age * age
         np.testing.assert_allclose(vertices[i]["position"], expected, atol=1e-5)  # float32 positions
         alpha = int(vertices[i]["diffuse"]) >> 24
-        assert alpha == round(255 * (1 - age / a._lifeTime))  # fading with age
+        assert alpha == round(255 * (1 - age / a.lifeTime))  # fading with age
 
 
 def test_point_sprites_sizes_stay_below_pointsize_max() -> None:
