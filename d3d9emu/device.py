@@ -75,11 +75,14 @@ from .constants import (
     D3DPRESENTFLAG_LOCKABLE_BACKBUFFER,
     D3DPRIMITIVETYPE,
     D3DPT_POINTLIST,
+    D3DPV_DONOTCOPYDATA,
     D3DQUERYTYPE_EVENT,
     D3DQUERYTYPE_OCCLUSION,
     D3DRS_SCISSORTESTENABLE,
     D3DRS_SRGBWRITEENABLE,
     D3DRS_ZENABLE,
+    D3DSTREAMSOURCE_INDEXEDDATA,
+    D3DSTREAMSOURCE_INSTANCEDATA,
     D3DTS_PROJECTION,
     D3DTS_TEXTURE0,
     D3DTS_TEXTURE7,
@@ -100,9 +103,17 @@ from .d3dx.math import matrix_from_array
 from .emu import EmuExtras, Prepared
 from .errors import D3DError
 from .ffp.constants import ConstantsCache
-from .ffp.drawcall import Backend, DrawCall, RasterState, SamplerState, TextureSource, vertex_indices
+from .ffp.drawcall import (
+    Backend,
+    DrawCall,
+    RasterState,
+    SamplerState,
+    StreamInput,
+    TextureSource,
+    vertex_indices,
+)
 from .ffp.key import ShaderKey, shader_key
-from .fvf import PositionKind, VertexLayout, decode_fvf, fvf_is_valid
+from .fvf import MAX_STREAMS, PositionKind, VertexLayout, declaration_of_fvf, decode_fvf, fvf_is_valid
 from .interface import CallFailure, D3DObject, as_hresult, d3d_method, fail, name_failure
 from .resources import (
     IDirect3DIndexBuffer9,
@@ -148,6 +159,7 @@ from .textures import (
     create_cube_texture,
     create_texture,
 )
+from .vertex_input import IDirect3DVertexDeclaration9, checked_elements, processed_vertices, write_vertices
 
 VERTEX_PROCESSING = (
     D3DCREATE_SOFTWARE_VERTEXPROCESSING
@@ -191,6 +203,8 @@ MAX_TARGET_SIZE = 16384
 MAX_BUFFER_LENGTH = 0x7FFFFFFF
 # The widest vertex stride every backend binds (OpenGL 4.4's minimum GL_MAX_VERTEX_ATTRIB_STRIDE).
 MAX_BOUND_STRIDE = 2048
+NO_STREAM: tuple[Any, int, int] = (None, 0, 0)
+FREQUENCY_FLAGS = D3DSTREAMSOURCE_INDEXEDDATA | D3DSTREAMSOURCE_INSTANCEDATA
 
 
 def _buffer_length_and_pool(Length: Any, Pool: Any) -> tuple[int, int]:
@@ -601,6 +615,14 @@ class IDirect3DDevice9(D3DObject):
         self._presented = False
         self._stream: tuple[IDirect3DVertexBuffer9 | None, int, int] = (None, 0, 0)
         self._extra_clip_planes: dict[int, tuple[float, float, float, float]] = {}
+        # streams 1..15 (stream 0 is ``_stream``, read by every draw), their SetStreamSourceFreq settings
+        self._streams: dict[int, tuple[IDirect3DVertexBuffer9 | None, int, int]] = {}
+        self._frequencies = [1] * MAX_STREAMS
+        # the declaration SetVertexDeclaration set (None: the FVF's layout is drawn), and the ones D3D9 made
+        # of FVFs for GetVertexDeclaration
+        self._declaration: IDirect3DVertexDeclaration9 | None = None
+        self._fvf_declarations: dict[int, IDirect3DVertexDeclaration9] = {}
+        self._unbound_layouts: dict[tuple[VertexLayout, frozenset[int]], VertexLayout] = {}
         self._indices: IDirect3DIndexBuffer9 | None = None
         self._warned: set[object] = set()
         self._key_cache: tuple[tuple[Any, ...], ShaderKey] | None = None
@@ -631,6 +653,9 @@ class IDirect3DDevice9(D3DObject):
             repr(state.viewport),
             list(state.clip_planes),
             state.fvf,
+            self._declaration,
+            dict(self._streams),
+            list(self._frequencies),
             [dict(stage) for stage in state.texture_stage_states],
             [dict(sampler) for sampler in state.sampler_states],
             [id(texture) for texture in state.textures],
@@ -873,15 +898,73 @@ class IDirect3DDevice9(D3DObject):
             )
         if self._recording is not None:
             return self._record(("fvf",), fvf)
-        if self._state.fvf != fvf:
+        if self._state.fvf != fvf or self._declaration is not None:
+            # D3D9: SetFVF replaces the vertex declaration (oracle vertex_input_probe decl_after_fvf_*)
             self._state.fvf = fvf
+            self._declaration = None
             self._state.changed(FVF_FEEDS)
         return D3D_OK
 
     @d3d_method
     def GetFVF(self) -> int:
-        """HRESULT GetFVF(DWORD *pFVF)"""
+        """HRESULT GetFVF(DWORD *pFVF)
+
+        After SetVertexDeclaration: D3DFVF_XYZ or D3DFVF_XYZRHW for a declaration of that position alone,
+        else 0 (fvf.fvf_of_declaration).
+        """
         return self._state.fvf
+
+    # --- vertex declarations ----------------------------------------------------------------------
+    @d3d_method
+    def CreateVertexDeclaration(self, pVertexElements: Any) -> IDirect3DVertexDeclaration9:
+        """HRESULT CreateVertexDeclaration(const D3DVERTEXELEMENT9 *pVertexElements,
+        IDirect3DVertexDeclaration9 **ppDecl)
+
+        ``pVertexElements``: a list of D3DVERTEXELEMENT9 ending with D3DDECL_END().
+        """
+        return self._adopt(IDirect3DVertexDeclaration9(self, checked_elements(pVertexElements)))
+
+    @d3d_method
+    def SetVertexDeclaration(self, pDecl: IDirect3DVertexDeclaration9 | None) -> HRESULT:
+        """HRESULT SetVertexDeclaration(IDirect3DVertexDeclaration9 *pDecl)
+
+        Replaces the FVF: draws read the declaration's elements; NULL leaves neither (GetFVF 0).
+        """
+        if pDecl is not None:
+            of_type("pDecl", pDecl, IDirect3DVertexDeclaration9)
+            pDecl.check_alive()
+            if pDecl.device is not self:
+                raise fail("pDecl belongs to another device")
+        if self._recording is not None:
+            return self._record(("vertex_declaration",), pDecl)
+        # D3D9: SetVertexDeclaration(NULL) is D3D_OK and leaves no declaration and FVF 0 (oracle
+        # vertex_input_probe set_decl_null, decl_after_null, fvf_after_decl_null); the device keeps a
+        # declaration it holds alive without a reference the program sees (refs_a_set).
+        self._declaration = pDecl
+        self._state.fvf = 0 if pDecl is None else pDecl.fvf
+        self._state.changed(FVF_FEEDS)
+        return D3D_OK
+
+    @d3d_method
+    def GetVertexDeclaration(self) -> IDirect3DVertexDeclaration9 | None:
+        """HRESULT GetVertexDeclaration(IDirect3DVertexDeclaration9 **ppDecl)
+
+        After SetFVF, the declaration D3D9 makes of the FVF (the same object for the same FVF).
+        """
+        declaration = self._declaration
+        if declaration is None and self._state.fvf:
+            # D3D9: oracle vertex_input_probe decl_after_fvf_xyz_diffuse, decl_after_same_fvf_is_same,
+            # decl_after_fvf_again_is_first.
+            declaration = self._fvf_declarations.get(self._state.fvf)
+            if declaration is None:
+                elements = tuple(declaration_of_fvf(self._state.fvf))
+                declaration = IDirect3DVertexDeclaration9(self, elements)
+                declaration.Release()  # the device's own: the program's references start from 0
+                self._fvf_declarations[self._state.fvf] = declaration
+        if declaration is not None:
+            # D3D9: the program gets a reference (oracle refs_a_after_get).
+            declaration.AddRef()
+        return declaration
 
     @d3d_method
     def CreateVertexBuffer(
@@ -930,18 +1013,26 @@ class IDirect3DDevice9(D3DObject):
             pStreamData.check_alive()
         if self._recording is not None:
             return self._record(("stream", stream), (pStreamData, offset, stride))
-        if stream == 0:
-            self._bind_stream((pStreamData, offset, stride))
+        # D3D9: any offset and stride are accepted, 0 and beyond the buffer included (oracle
+        # vertex_input_probe set_stream_1_stride_0, set_stream_1_offset_beyond, set_stream_1_stride_huge);
+        # draws check the vertices they read.
+        self._bind_stream((pStreamData, offset, stride), stream)
         return D3D_OK
 
-    def _bind_stream(self, binding: tuple[IDirect3DVertexBuffer9 | None, int, int]) -> None:
+    def _bind_stream(self, binding: tuple[IDirect3DVertexBuffer9 | None, int, int], stream: int = 0) -> None:
         # D3D9: the device holds a reference to bound buffers, so a buffer released while bound stays
         # usable until it is unbound (IDirect3DDevice9::SetStreamSource reference page).
+        previous = self._stream if stream == 0 else self._streams.get(stream, NO_STREAM)
         if binding[0] is not None:
             binding[0].AddRef()
-        if self._stream[0] is not None:
-            self._stream[0].Release()
-        self._stream = binding
+        if previous[0] is not None:
+            previous[0].Release()
+        if stream == 0:
+            self._stream = binding
+        elif binding[0] is None:
+            self._streams.pop(stream, None)
+        else:
+            self._streams[stream] = binding
 
     def _bind_indices(self, buffer: IDirect3DIndexBuffer9 | None) -> None:
         # D3D9: as for streams, SetIndices holds a reference to the index buffer.
@@ -955,7 +1046,41 @@ class IDirect3DDevice9(D3DObject):
     def GetStreamSource(self, StreamNumber: int) -> tuple[IDirect3DVertexBuffer9 | None, int, int]:
         """HRESULT GetStreamSource(UINT StreamNumber, IDirect3DVertexBuffer9 **ppStreamData,
         UINT *pOffsetInBytes, UINT *pStride)"""
-        return self._stream if dword("StreamNumber", StreamNumber) == 0 else (None, 0, 0)
+        stream = dword("StreamNumber", StreamNumber)
+        if stream >= MAX_STREAMS:
+            raise fail(f"StreamNumber {stream} is not below 16")  # D3D9: oracle get_stream_16
+        return self._stream if stream == 0 else self._streams.get(stream, NO_STREAM)
+
+    @d3d_method
+    def SetStreamSourceFreq(self, StreamNumber: int, Setting: int) -> HRESULT:
+        """HRESULT SetStreamSourceFreq(UINT StreamNumber, UINT Setting)
+
+        Instancing: D3DSTREAMSOURCE_INDEXEDDATA | n on stream 0 draws n instances, a stream of
+        D3DSTREAMSOURCE_INSTANCEDATA | d reads its vertex instance / d for every vertex of an instance.
+        """
+        stream = dword("StreamNumber", StreamNumber)
+        setting = dword("Setting", Setting)
+        flags, value = setting & FREQUENCY_FLAGS, setting & ~FREQUENCY_FLAGS
+        # D3D9: oracle vertex_input_probe set_freq_*: stream 0 may not hold instance data, no stream both
+        # flags, no setting a divider or count of 0; a StreamNumber of 16 or more is accepted and stores
+        # nothing here.
+        if flags == FREQUENCY_FLAGS:
+            raise fail(f"Setting 0x{setting:08X} holds both INDEXEDDATA and INSTANCEDATA")
+        if stream == 0 and flags == D3DSTREAMSOURCE_INSTANCEDATA:
+            raise fail("stream 0 cannot hold D3DSTREAMSOURCE_INSTANCEDATA")
+        if value == 0:
+            raise fail(f"Setting 0x{setting:08X} has a count or divider of 0")
+        if self._recording is not None:
+            return self._record(("stream_frequency", stream), setting)
+        if stream < MAX_STREAMS:
+            self._frequencies[stream] = setting
+        return D3D_OK
+
+    @d3d_method
+    def GetStreamSourceFreq(self, StreamNumber: int) -> int:
+        """HRESULT GetStreamSourceFreq(UINT StreamNumber, UINT *pSetting)"""
+        stream = dword("StreamNumber", StreamNumber)
+        return self._frequencies[stream] if stream < MAX_STREAMS else 1
 
     @d3d_method
     def SetIndices(self, pIndexData: IDirect3DIndexBuffer9 | None) -> HRESULT:
@@ -1369,11 +1494,13 @@ class IDirect3DDevice9(D3DObject):
         return dword("PrimitiveType", PrimitiveType), dword("PrimitiveCount", PrimitiveCount)
 
     def _layout(self) -> VertexLayout:
-        """The layout of the FVF set; a draw without one is D3DERR_INVALIDCALL."""
+        """The layout of the vertex declaration or FVF set; a draw without either is D3DERR_INVALIDCALL."""
+        if self._declaration is not None:
+            return self._declaration.layout
         # D3D9: a device that never had an FVF rejects draws of one or more primitives (dp_fvf_0,
         # fresh_device_dpup_without_fvf) and DrawPrimitive even of none (fresh_device_dp_count_0_without_fvf).
         if self._state.fvf == 0:
-            raise fail("no FVF is set (SetFVF)")
+            raise fail("no FVF or vertex declaration is set (SetFVF, SetVertexDeclaration)")
         return decode_fvf(self._state.fvf)
 
     def _primitives(self, primitive_type: int, count: int) -> tuple[int, int]:
@@ -1390,13 +1517,18 @@ class IDirect3DDevice9(D3DObject):
             return 0, 0
         return count, vertex_indices(primitive_type, count)[0]
 
-    def _prepare(self) -> Prepared:
-        """The key, constants and raster state of a draw now; each recomputed only when its inputs changed."""
+    def _prepare(self, layout: VertexLayout | None = None) -> Prepared:
+        """The key, constants and raster state of a draw now; each recomputed only when its inputs changed.
+        ``layout``: a declared draw's layout (less the elements of streams without a buffer); None for the
+        FVF's or the declaration's."""
         v = self._state.versions
         terms = self.emu.terms
-        key_stamp = (v[Feeds.KEY], terms, self.emu.per_pixel_lighting)
+        key_stamp: tuple[Any, ...] = (v[Feeds.KEY], terms, self.emu.per_pixel_lighting)
+        if self._declaration is not None:
+            layout = layout or self._declaration.layout
+            key_stamp = (*key_stamp, layout)
         if self._key_cache is None or self._key_cache[0] != key_stamp:
-            layout = decode_fvf(self._state.fvf)
+            layout = layout or decode_fvf(self._state.fvf)
             self._key_cache = (key_stamp, shader_key(self._state, layout, terms, self.emu.per_pixel_lighting))
         key = self._key_cache[1]
         raster_stamp = (v[Feeds.RASTER], key.transformed)
@@ -1431,8 +1563,12 @@ class IDirect3DDevice9(D3DObject):
         source_offset: int = 0,
         index_source: Any = None,
         index_start: int = 0,
+        layout: VertexLayout | None = None,
+        streams: tuple[StreamInput, ...] = (),
     ) -> None:
-        layout = decode_fvf(self._state.fvf)
+        declared = layout is not None
+        if layout is None:
+            layout = decode_fvf(self._state.fvf)
         if count == 0 or layout.position_kind is PositionKind.NONE:
             # D3D9: an FVF without a position draws nothing (oracle scene odd_fvf_draws).
             return
@@ -1445,7 +1581,7 @@ class IDirect3DDevice9(D3DObject):
             # backend binds reach the backend as whole vertices side by side; they read the same bytes.
             vertices, stride = _packed_vertices(vertices, stride, vertex_count, layout.size), layout.size
             source, source_offset = None, 0
-        prepared = self._prepare()
+        prepared = self._prepare(layout if declared else None)
         key = prepared.key
         if key.has_point_fields and primitive_type != D3DPT_POINTLIST:
             key = self._lines_key(key)
@@ -1467,6 +1603,7 @@ class IDirect3DDevice9(D3DObject):
             index_start,
             prepared.textures,
             prepared.samplers,
+            streams,
         )
         self._backend.draw(self._target, call)
         self._drawn_since_present = True
@@ -1480,24 +1617,99 @@ class IDirect3DDevice9(D3DObject):
             self._lines_key_cache = (key, key.without_points())
         return self._lines_key_cache[1]
 
-    def _stream_vertices(self, first_vertex: int, vertex_count: int) -> tuple[Any, np.ndarray, int, int]:
-        """(buffer, its bytes from ``first_vertex``, stride, byte offset) of stream 0, whose buffer must hold
-        ``vertex_count`` vertices from ``first_vertex``."""
-        buffer, offset, stride = self._stream
+    def _stream_vertices(
+        self, first_vertex: int, vertex_count: int, stream: int = 0, size: int | None = None
+    ) -> tuple[Any, np.ndarray, int, int]:
+        """(buffer, its bytes from ``first_vertex``, stride, byte offset) of ``stream``, whose buffer must
+        hold ``vertex_count`` vertices of ``size`` bytes (the FVF's) from ``first_vertex``."""
+        buffer, offset, stride = self._stream if stream == 0 else self._streams.get(stream, NO_STREAM)
         if buffer is None:
-            raise fail("no vertex buffer is bound to stream 0 (SetStreamSource)")
+            raise fail(f"no vertex buffer is bound to stream {stream} (SetStreamSource)")
         buffer.check_alive()
-        layout = decode_fvf(self._state.fvf)
+        if size is None:
+            size = decode_fvf(self._state.fvf).size
         # D3D9: a stride below the FVF's size, 0 included, reads overlapping vertices and draws
         # (dp_stride_12_renders, dp_stride_0_triangles_render_nothing); only the bytes read must exist.
         start = offset + first_vertex * stride
-        end = start + max(vertex_count - 1, 0) * stride + layout.size
+        end = start + max(vertex_count - 1, 0) * stride + size
         if first_vertex < 0 or end > buffer.data.nbytes:
             raise fail(
-                f"vertices {first_vertex}..{first_vertex + vertex_count - 1} lie beyond the "
-                f"vertex buffer's {buffer.data.nbytes} bytes",
+                f"vertices {first_vertex}..{first_vertex + vertex_count - 1} of stream {stream} lie beyond "
+                f"the vertex buffer's {buffer.data.nbytes} bytes",
             )
         return buffer, buffer.data[start:], stride, start
+
+    def _draw_declared(
+        self,
+        primitive_type: int,
+        count: int,
+        first_vertex: int,
+        vertex_count: int,
+        indices: np.ndarray | None = None,
+        index_source: Any = None,
+        index_start: int = 0,
+        up: tuple[np.ndarray, int] | None = None,
+    ) -> None:
+        """Draws through the vertex declaration: its elements on streams with a buffer (stream 0 ``up``'s
+        bytes and stride for the *UP draws), vertices ``first_vertex`` .. of each, once per instance."""
+        assert self._declaration is not None
+        layout = self._declaration.layout
+        unbound = frozenset(
+            number
+            for number in layout.streams
+            if (up is None and self._stream[0] is None if number == 0 else number not in self._streams)
+        )
+        if unbound:
+            # D3D9: elements on a stream without a buffer read as absent (oracle vertex_input_probe
+            # draw_stream_3_unbound draws the default white); without stream 0's position nothing is drawn
+            # (draw_stream_0_unbound).
+            drawn = self._unbound_layouts.get((layout, unbound))
+            if drawn is None:
+                drawn = self._unbound_layouts[(layout, unbound)] = layout.without_streams(unbound)
+            layout = drawn
+        if layout.position_kind is PositionKind.NONE:
+            return
+        frequency = self._frequencies[0]
+        # D3D9: stream 0's INDEXEDDATA count is the number of instances; a stream of INSTANCEDATA | d reads
+        # vertex instance / d for all vertices of the instance (oracle instanced_draw_centre,
+        # instanced_draw_corner: the fixed-function draw reads stream 1's vertex 0 everywhere).
+        instances = frequency & ~FREQUENCY_FLAGS if frequency & D3DSTREAMSOURCE_INDEXEDDATA else 1
+        for instance in range(instances):
+            buffer, offset = None, 0
+            if up is not None:
+                vertices, stride = up
+            elif 0 in layout.streams:
+                buffer, vertices, stride, offset = self._stream_vertices(
+                    first_vertex, vertex_count, 0, layout.extent(0)
+                )
+            else:
+                vertices, stride = np.zeros(0, np.uint8), 0
+            streams = tuple(
+                self._stream_input(number, layout.extent(number), first_vertex, vertex_count, instance)
+                for number in layout.streams
+                if number != 0
+            )
+            self._submit(
+                primitive_type, count, vertices, stride, vertex_count, indices, buffer, offset,
+                index_source, index_start, layout, streams,
+            )  # fmt: skip
+
+    def _stream_input(
+        self, stream: int, size: int, first_vertex: int, count: int, instance: int
+    ) -> StreamInput:
+        """Stream ``stream``'s vertices of a declared draw, as the backends read them."""
+        frequency = self._frequencies[stream]
+        if frequency & D3DSTREAMSOURCE_INSTANCEDATA:
+            buffer, vertices, stride, offset = self._stream_vertices(
+                instance // (frequency & ~FREQUENCY_FLAGS), 1, stream, size
+            )
+            stride = 0
+        else:
+            buffer, vertices, stride, offset = self._stream_vertices(first_vertex, count, stream, size)
+        if stride < size or stride > MAX_BOUND_STRIDE:
+            # as for stream 0 in _submit: overlapping or too widely spaced vertices go side by side
+            return StreamInput(stream, _packed_vertices(vertices, stride, count, size), size)
+        return StreamInput(stream, vertices, stride, buffer, offset, buffer.version)
 
     @d3d_method
     def DrawPrimitive(self, PrimitiveType: int, StartVertex: int, PrimitiveCount: int) -> HRESULT:
@@ -1510,6 +1722,9 @@ class IDirect3DDevice9(D3DObject):
             # dp_count_0_start_beyond_vb, dp_count_0_no_stream).
             return D3D_OK
         count, needed = self._primitives(primitive_type, given)
+        if self._declaration is not None:
+            self._draw_declared(primitive_type, count, start, needed)
+            return D3D_OK
         buffer, vertices, stride, offset = self._stream_vertices(start, needed)
         self._submit(primitive_type, count, vertices, stride, needed, None, buffer, offset)
         return D3D_OK
@@ -1556,6 +1771,15 @@ class IDirect3DDevice9(D3DObject):
         # dip_base_negative_renders_as_base_0). The vertices named must lie in the buffer.
         if base + lowest < 0:
             raise fail(f"BaseVertexIndex {base} + index {lowest} is negative: before the vertex buffer")
+        if self._declaration is not None:
+            if base >= 0:
+                self._draw_declared(
+                    primitive_type, count, base, highest + 1, indices, self._indices, start_index
+                )
+            else:
+                rebased = indices.astype(np.int64) - lowest
+                self._draw_declared(primitive_type, count, base + lowest, highest - lowest + 1, rebased)
+            return D3D_OK
         if base >= 0:
             buffer, vertices, stride, offset = self._stream_vertices(base, highest + 1)
             self._submit(
@@ -1631,7 +1855,10 @@ class IDirect3DDevice9(D3DObject):
         layout = self._layout()
         count, needed = self._primitives(primitive_type, given)
         vertices = self._up_vertices(pVertexStreamZeroData, stride, needed, needed, layout)
-        self._submit(primitive_type, count, vertices, stride, needed, None)
+        if self._declaration is not None:
+            self._draw_declared(primitive_type, count, 0, needed, up=(vertices, stride))
+        else:
+            self._submit(primitive_type, count, vertices, stride, needed, None)
         self._after_up()
         return D3D_OK
 
@@ -1678,8 +1905,81 @@ class IDirect3DDevice9(D3DObject):
         declared = min_index + num_vertices
         vertex_count = max(declared, int(indices.max()) + 1 if indices.size else 0)
         vertices = self._up_vertices(pVertexStreamZeroData, stride, declared, vertex_count, layout)
-        self._submit(primitive_type, count, vertices, stride, vertex_count, indices)
+        if self._declaration is not None:
+            self._draw_declared(primitive_type, count, 0, vertex_count, indices, up=(vertices, stride))
+        else:
+            self._submit(primitive_type, count, vertices, stride, vertex_count, indices)
         self._after_up()
+        return D3D_OK
+
+    # --- ProcessVertices ------------------------------------------------------------------------------
+    @d3d_method
+    def ProcessVertices(
+        self,
+        SrcStartIndex: int,
+        DestIndex: int,
+        VertexCount: int,
+        pDestBuffer: IDirect3DVertexBuffer9,
+        pVertexDecl: IDirect3DVertexDeclaration9 | None,
+        Flags: int,
+    ) -> HRESULT:
+        """HRESULT ProcessVertices(UINT SrcStartIndex, UINT DestIndex, UINT VertexCount,
+        IDirect3DVertexBuffer9 *pDestBuffer, IDirect3DVertexDeclaration9 *pVertexDecl, DWORD Flags)
+
+        Runs the fixed-function vertex stage (transforms, lighting, vertex fog) on VertexCount vertices of
+        the streams from SrcStartIndex and writes them, in screen space (x, y, z, RHW), with their lit
+        colours (the fog factor in the specular alpha) and texture coordinates, from vertex DestIndex of
+        pDestBuffer, laid out as pVertexDecl says (NULL: as the buffer's FVF). Components the destination
+        lacks are not written; vertices beyond its end are left out.
+        """
+        first = dword("SrcStartIndex", SrcStartIndex)
+        destination_index = dword("DestIndex", DestIndex)
+        count = dword("VertexCount", VertexCount)
+        flags = dword("Flags", Flags)
+        if pDestBuffer is None:
+            # D3D9: the oracle crashes (vertex_input_probe pv_null_dest): Windows rejects it.
+            raise fail("pDestBuffer is NULL")
+        destination = of_type("pDestBuffer", pDestBuffer, IDirect3DVertexBuffer9)
+        destination.check_alive()
+        if pVertexDecl is not None:
+            of_type("pVertexDecl", pVertexDecl, IDirect3DVertexDeclaration9).check_alive()
+            out_layout = pVertexDecl.layout
+        else:
+            out_layout = decode_fvf(destination.fvf)
+        if flags & ~D3DPV_DONOTCOPYDATA:
+            raise fail(f"Flags 0x{flags:X} holds bits beyond D3DPV_DONOTCOPYDATA")
+        layout = self._layout()
+        out_stride = out_layout.extent(0)
+        # D3D9: no vertex, or a destination of FVF 0 without a declaration, writes nothing and returns
+        # D3D_OK (oracle pv_count_0, pv_dest_no_fvf_no_decl); D3DPV_DONOTCOPYDATA writes the same here (the
+        # oracle copies the colours and coordinates all the same: pv_donotcopydata_dword_*).
+        if count == 0 or out_stride == 0 or layout.position_kind is PositionKind.NONE:
+            return D3D_OK
+        # D3D9: vertices beyond the source or the destination are D3D_OK (oracle pv_beyond_source,
+        # pv_beyond_dest): those beyond the destination are left out, those beyond a source read zeros.
+        if self._declaration is None:
+            buffer, _, stride = self._stream
+            if buffer is None:
+                raise fail("no vertex buffer is bound to stream 0 (SetStreamSource)")
+            data, streams = buffer.data[min(buffer.data.nbytes, _ + first * stride) :], {}
+        else:
+            data, stride = np.zeros(0, np.uint8), 0
+            streams = {}
+            for number in layout.streams:
+                bound, offset, step = self._stream if number == 0 else self._streams.get(number, NO_STREAM)
+                if bound is None:
+                    continue
+                start = min(bound.data.nbytes, offset + first * step)
+                if number == 0:
+                    data, stride = bound.data[start:], step
+                else:
+                    streams[number] = (bound.data[start:], step)
+        prepared = self._prepare()
+        values = processed_vertices(
+            prepared.key, prepared.constants, layout, data, stride, count, streams, self._state.viewport
+        )
+        write_vertices(destination.data, out_layout, out_stride, destination_index, values)
+        destination.version += 1
         return D3D_OK
 
     # --- reference counts and the objects the device made -----------------------------------------
@@ -1745,8 +2045,12 @@ class IDirect3DDevice9(D3DObject):
             return copy.deepcopy(state.viewport)
         if kind == "fvf":
             return state.fvf
+        if kind == "vertex_declaration":
+            return self._declaration
+        if kind == "stream_frequency":
+            return self._frequencies[key[1]] if key[1] < MAX_STREAMS else 1
         if kind == "stream":
-            return self._stream if key[1] == 0 else (None, 0, 0)
+            return self._stream if key[1] == 0 else self._streams.get(key[1], NO_STREAM)
         if kind == "indices":
             return self._indices
         if kind == "texture":
@@ -1778,6 +2082,10 @@ class IDirect3DDevice9(D3DObject):
             self.SetViewport(value)
         elif kind == "fvf":
             self.SetFVF(value)
+        elif kind == "vertex_declaration":
+            self.SetVertexDeclaration(value)
+        elif kind == "stream_frequency":
+            self.SetStreamSourceFreq(key[1], value)
         elif kind == "stream":
             self.SetStreamSource(key[1], *value)
         elif kind == "indices":
@@ -2200,6 +2508,10 @@ class IDirect3DDevice9(D3DObject):
         self.emu.has_depth_buffer = self._has_depth
         self._back_buffer = _ImplicitSurface(self, self._seam, pp, self._target)
         self._bind_stream((None, 0, 0))
+        for number in list(self._streams):
+            self._bind_stream(NO_STREAM, number)
+        self._frequencies = [1] * MAX_STREAMS
+        self._declaration = None
         self._bind_indices(None)
         # D3D9: every state back to its default (oracle device_probe after_reset_lighting, after_reset_light2,
         # after_reset_fvf, after_reset_viewport_width); the versions only move on, so no cache is stale.
@@ -2231,6 +2543,8 @@ class IDirect3DDevice9(D3DObject):
                 self._seam.release_target(self._target)
                 # the buffers still bound are no longer kept alive by the device
                 self._stream = (None, 0, 0)
+                self._streams.clear()
+                self._declaration = None
                 self._indices = None
                 self._d3d.device_released()
         return count
@@ -2528,32 +2842,6 @@ OUT_OF_SCOPE: dict[str, tuple[str, str]] = {
 # Not emulated yet: they need rendering work that other parts of issue 13 bring. Each raises
 # D3DError(D3DERR_NOTAVAILABLE) saying so, until that part defines the method on the class.
 NOT_YET: dict[str, tuple[str, str]] = {
-    "CreateVertexDeclaration": (
-        "HRESULT CreateVertexDeclaration(const D3DVERTEXELEMENT9 *pVertexElements, "
-        "IDirect3DVertexDeclaration9 **ppDecl)",
-        "vertex declarations",
-    ),
-    "SetVertexDeclaration": (
-        "HRESULT SetVertexDeclaration(IDirect3DVertexDeclaration9 *pDecl)",
-        "vertex declarations",
-    ),
-    "GetVertexDeclaration": (
-        "HRESULT GetVertexDeclaration(IDirect3DVertexDeclaration9 **ppDecl)",
-        "vertex declarations",
-    ),
-    "SetStreamSourceFreq": (
-        "HRESULT SetStreamSourceFreq(UINT StreamNumber, UINT Setting)",
-        "several vertex streams",
-    ),
-    "GetStreamSourceFreq": (
-        "HRESULT GetStreamSourceFreq(UINT StreamNumber, UINT *pSetting)",
-        "several vertex streams",
-    ),
-    "ProcessVertices": (
-        "HRESULT ProcessVertices(UINT SrcStartIndex, UINT DestIndex, UINT VertexCount, "
-        "IDirect3DVertexBuffer9 *pDestBuffer, IDirect3DVertexDeclaration9 *pVertexDecl, DWORD Flags)",
-        "ProcessVertices",
-    ),
     "CreateRenderTarget": (
         "HRESULT CreateRenderTarget(UINT Width, UINT Height, D3DFORMAT Format, D3DMULTISAMPLE_TYPE "
         "MultiSample, DWORD MultisampleQuality, BOOL Lockable, IDirect3DSurface9 **ppSurface, HANDLE "

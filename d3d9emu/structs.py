@@ -634,7 +634,11 @@ def emulator_caps() -> D3DCAPS9:
         MaxPointSize=255.0,
         MaxPrimitiveCount=0xFFFFF,
         MaxVertexIndex=0xFFFFFF,
-        MaxStreams=1,
+        # D3D9: 16 streams, strides up to 1024 bytes (oracle vertex_input_probe caps_max_streams,
+        # caps_max_stream_stride); every D3DDECLTYPE draws (D3DDTCAPS_UBYTE4 .. FLOAT16_4).
+        MaxStreams=16,
+        MaxStreamStride=1024,
+        DeclTypes=0x3FF,
         VertexShaderVersion=0,
         PixelShaderVersion=0,
     )

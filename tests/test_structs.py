@@ -226,7 +226,7 @@ def test_emulator_caps() -> None:
     assert caps.MaxActiveLights == 8
     assert caps.MaxUserClipPlanes == 6
     assert caps.MaxVertexBlendMatrices == 4 and caps.MaxVertexBlendMatrixIndex == 255
-    assert caps.MaxStreams == 1
+    assert caps.MaxStreams == 16
     assert caps.MaxPrimitiveCount == 0xFFFFF
     assert caps.MaxVertexIndex == 0xFFFFFF
     assert caps.MaxTextureWidth == 16384 and caps.MaxTextureHeight == 16384

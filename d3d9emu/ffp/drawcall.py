@@ -266,12 +266,27 @@ class SamplerState:
         )
 
 
+@dataclass(frozen=True)
+class StreamInput:
+    """A vertex stream other than 0 that a declared layout reads: its bytes from vertex 0 of the draw (as
+    ``DrawCall.vertices`` for stream 0), its stride (at least the bytes of a vertex the elements reach),
+    and the vertex buffer they come from (None: a copy)."""
+
+    stream: int
+    vertices: np.ndarray
+    stride: int
+    source: object | None = None
+    source_offset: int = 0
+    source_version: int = 0
+
+
 @dataclass
 class DrawCall:
     """One Draw* call, fully resolved.
 
-    ``vertices`` holds the vertex stream's bytes from vertex 0 of the draw (the stream offset and the
-    start or base vertex already applied); ``indices`` the indices to draw, relative to it, or None.
+    ``vertices`` holds stream 0's bytes from vertex 0 of the draw (the stream offset and the start or base
+    vertex already applied); ``indices`` the indices to draw, relative to it, or None. ``layout.elements``
+    say where each component lies; those on other streams read ``streams``.
     """
 
     key: ShaderKey
@@ -292,6 +307,7 @@ class DrawCall:
     # per entry of key.stages: the texture it samples and its sampler (None where it samples none)
     textures: tuple[TextureSource | None, ...] = ()
     samplers: tuple[SamplerState | None, ...] = ()
+    streams: tuple[StreamInput, ...] = ()  # the streams besides 0 that the layout reads
 
 
 class RenderTarget(Protocol):

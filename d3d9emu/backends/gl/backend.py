@@ -25,10 +25,11 @@ from ...ffp.glsl import (
 )
 from ...ffp.key import ShaderKey
 from ...ffp.uniforms import Uniform
-from ...fvf import LASTBETA_D3DCOLOR, LASTBETA_UBYTE4, PositionKind
+from ...fvf import PositionKind
 from .context import GLContext, GLFunctions, shared_context
 from .pixel_ops import PixelOps
 from .textures import GLTexture, GLTextures, TextureFunctions
+from .vertex_input import ATTRIBUTE_ELEMENTS, converted, direct_format
 
 GL_FRONT_AND_BACK, GL_POINT, GL_LINE, GL_FILL = 0x0408, 0x1B00, 0x1B01, 0x1B02
 GL_PACK_ALIGNMENT, GL_BGRA, GL_UNSIGNED_BYTE = 0x0D05, 0x80E1, 0x1401
@@ -166,6 +167,11 @@ class GLBackend:
             self.textures = GLTextures(TextureFunctions(self.gl), self._doomed)
             self._stream = self.ctx.buffer(reserve=1 << 16, dynamic=True)
             self._index_stream = self.ctx.buffer(reserve=1 << 16, dynamic=True)
+            # copies of streams 1..15 drawn from memory, and of elements converted on the CPU, by number/name
+            self._streams: dict[int, moderngl.Buffer] = {}
+            self._conversions: dict[str, moderngl.Buffer] = {}
+            # the draw in progress's streams and conversions (None, None for an FVF draw)
+            self._declared: tuple[Any, Any] = (None, None)
             self.ctx.provoking_vertex = moderngl.FIRST_VERTEX_CONVENTION
             # D3D9 depth is z/w in [0, 1]; GL's default maps [-1, 1].
             self.functions.clip_control(GL_LOWER_LEFT, GL_ZERO_TO_ONE)
@@ -511,10 +517,16 @@ class GLBackend:
         buffer: moderngl.Buffer,
         offset: int,
         index_buffer: tuple[moderngl.Buffer, int] | None,
-        sources: tuple[GLBuffer | None, GLBuffer | None],
+        sources: tuple[GLBuffer | None, ...],
+        streams: dict[int, tuple[moderngl.Buffer, int, int]] | None = None,
+        conversions: dict[str, moderngl.Buffer] | None = None,
     ) -> moderngl.VertexArray:
         index = index_buffer[0] if index_buffer is not None else None
-        vao_key = (cached.program, buffer, offset, call.layout.fvf, call.stride, index)
+        if streams is None:
+            vao_key: tuple[Any, ...] = (cached.program, buffer, offset, call.layout.fvf, call.stride, index)
+        else:
+            vao_key = (cached.program, buffer, offset, call.layout, call.stride, index,
+                       tuple(streams.items()), tuple(conversions or ()))
         found = self._vaos.get(vao_key)
         if found is not None:
             return found[0]
@@ -526,7 +538,8 @@ class GLBackend:
             )
         else:
             vao = self.ctx.vertex_array(cached.program, [])
-        bind_vertex_attributes(vao, cached.attributes, call.layout, buffer, offset, call.stride)
+        bind_vertex_attributes(vao, cached.attributes, call.layout, buffer, offset, call.stride, streams,
+                               conversions)
         records = tuple(record for record in sources if record is not None)  # the GL buffers it reads
         self._vaos[vao_key] = (vao, records)
         for record in records:
@@ -563,7 +576,15 @@ class GLBackend:
         if call.key.stages:
             self.textures.bind(call.key.stages, call.textures, call.samplers)
         self._apply_vertex_ops(call.key, call.raster)
-        vao = self._vertex_array(cached, call, buffer, offset, index_buffer, (vertex_record, index_record))
+        if call.layout.declared:
+            streams, conversions, records = self._declared_inputs(cached, call)
+            self._declared = (streams, conversions)
+            vao = self._vertex_array(cached, call, buffer, offset, index_buffer,
+                                     (vertex_record, index_record, *records), streams, conversions)
+        else:
+            self._declared = (None, None)
+            sources = (vertex_record, index_record)
+            vao = self._vertex_array(cached, call, buffer, offset, index_buffer, sources)
         if target.counting:
             with self._query:
                 self._render(vao, call, topology, needed, first, buffer, offset, vertex_record)
@@ -589,7 +610,7 @@ class GLBackend:
             points = self._program(call.key, "points")
             self._upload(points, call.constants)
             point_vao = self._vertex_array(points, call, buffer, offset, (self._index_stream, 4),
-                                           (vertex_record, None))
+                                           (vertex_record, None), *self._declared)
             point_vao.render(moderngl.POINTS, vertices=ends.size)
 
     def count_samples(self, target: GLTarget, on: bool) -> None:
@@ -599,6 +620,50 @@ class GLBackend:
     def samples_passed(self, target: GLTarget) -> int:
         """The samples counted so far (GL_SAMPLES_PASSED of every draw while counting)."""
         return target.samples_passed
+
+    def _declared_inputs(
+        self, cached: CachedProgram, call: DrawCall
+    ) -> tuple[dict[int, tuple[moderngl.Buffer, int, int]], dict[str, moderngl.Buffer], list[GLBuffer]]:
+        """The GL buffer, offset and stride of each stream besides 0 a declared draw reads, the buffers of
+        the elements converted for it (written now), and the GL copies of D3D buffers they read."""
+        streams: dict[int, tuple[moderngl.Buffer, int, int]] = {}
+        records: list[GLBuffer] = []
+        for stream in call.streams:
+            if stream.source is None:
+                data = stream.vertices[: call.vertex_count * stream.stride]
+                scratch = self._streams.get(stream.stream)
+                if scratch is None or scratch.size < max(data.nbytes, 1):
+                    if scratch is not None:
+                        scratch.release()
+                    scratch = self._streams[stream.stream] = self.ctx.buffer(
+                        reserve=max(data.nbytes, 1 << 12), dynamic=True)
+                scratch.write(data)
+                streams[stream.stream] = (scratch, 0, stream.stride)
+            else:
+                record = self._gl_buffer(stream.source, stream.source_version)
+                records.append(record)
+                streams[stream.stream] = (record.buffer, stream.source_offset, stream.stride)
+        conversions: dict[str, moderngl.Buffer] = {}
+        inputs = {s.stream: (s.vertices, s.stride) for s in call.streams}
+        inputs[0] = (call.vertices, call.stride)
+        for name in cached.attributes:
+            element = call.layout.element(ATTRIBUTE_ELEMENTS.get(name, ""))
+            if element is None or direct_format(element) is not None:
+                continue
+            data, stride = inputs.get(element.stream, (np.zeros(0, np.uint8), 0))
+            values = converted(element, data, stride, call.vertex_count)
+            scratch = self._conversions.get(element.name)
+            if scratch is None or scratch.size < max(values.nbytes, 1):
+                if scratch is not None:
+                    scratch.release()
+                scratch = self._conversions[element.name] = self.ctx.buffer(
+                    reserve=max(values.nbytes, 1 << 12), dynamic=True)
+                # a released buffer may be named by cached vertex arrays: drop those
+                for vao_key in [k for k in self._vaos if len(k) > 7 and element.name in k[7]]:
+                    self._drop_vertex_array(vao_key)
+            scratch.write(values)
+            conversions[element.name] = scratch
+        return streams, conversions, records
 
     def free_with(self, owner: object, target: GLTarget) -> None:
         """Frees ``target``'s GL objects when ``owner`` is garbage-collected before release_target."""
@@ -681,28 +746,29 @@ def bind_vertex_attributes(
     buffer: moderngl.Buffer,
     offset: int,
     stride: int,
+    streams: dict[int, tuple[moderngl.Buffer, int, int]] | None = None,
+    conversions: dict[str, moderngl.Buffer] | None = None,
 ) -> None:
-    """Binds a program's vertex inputs (name -> location) to the FVF vertices in ``buffer`` at ``offset``."""
+    """Binds a program's vertex inputs (name -> location) to the vertices' elements: those of stream 0 in
+    ``buffer`` at ``offset`` every ``stride`` bytes, those of other streams where ``streams`` says, those
+    converted on the CPU from ``conversions`` (four floats each). An input whose element the vertex lacks
+    stays unbound: GL reads (0, 0, 0, 1) for it."""
     for name, location in attributes.items():
-        if name == "in_position":
-            floats = 4 if layout.position_kind is PositionKind.XYZRHW else 3
-            vao.bind(location, "f", buffer, f"{floats}f", offset=offset, stride=stride)
-        elif name == "in_normal":
-            vao.bind(location, "f", buffer, "3f", offset=offset + layout.normal, stride=stride)
-        elif name == "in_diffuse":
-            vao.bind(location, "f", buffer, "4f1", offset=offset + layout.diffuse, stride=stride)
-        elif name == "in_specular":
-            vao.bind(location, "f", buffer, "4f1", offset=offset + layout.specular, stride=stride)
-        elif name == "in_psize":
-            vao.bind(location, "f", buffer, "1f", offset=offset + layout.psize, stride=stride)
-        elif name == "in_blend_weights":
-            weights = layout.blend_weights - (1 if layout.fvf & (LASTBETA_UBYTE4 | LASTBETA_D3DCOLOR) else 0)
-            vao.bind(location, "f", buffer, f"{weights}f", offset=offset + 12, stride=stride)
-        elif name == "in_blend_indices":
-            start = offset + 12 + 4 * (layout.blend_weights - 1)
-            vao.bind(location, "f", buffer, "4f1", offset=start, stride=stride)
-        elif name.startswith("in_texcoord"):
-            index = int(name[len("in_texcoord"):])
-            if index < len(layout.texcoords):  # a set the FVF lacks reads GL's (0, 0, 0, 1)
-                set_offset, floats = layout.texcoords[index]
-                vao.bind(location, "f", buffer, f"{floats}f", offset=offset + set_offset, stride=stride)
+        element = layout.element(ATTRIBUTE_ELEMENTS.get(name, ""))
+        if element is None:
+            continue
+        if conversions is not None and element.name in conversions:
+            vao.bind(location, "f", conversions[element.name], "4f", offset=0, stride=16)
+            continue
+        fmt = direct_format(element)
+        if fmt is None:
+            continue  # converted elements come through ``conversions``
+        if element.name == "position" and layout.position_kind is not PositionKind.XYZRHW and fmt == "4f":
+            fmt = "3f"  # D3D9 ignores the input W of XYZW (the vertex stage reads a vec3)
+        if element.stream == 0:
+            source, start, step = buffer, offset, stride
+        elif streams is not None and element.stream in streams:
+            source, start, step = streams[element.stream]
+        else:
+            continue
+        vao.bind(location, "f", source, fmt, offset=start + element.offset, stride=step)

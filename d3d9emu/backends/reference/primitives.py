@@ -131,11 +131,17 @@ class Primitives:
 def _vertex_stage(call: DrawCall, used: np.ndarray | None = None) -> VertexOutput:
     """The vertex stage's output for every vertex of ``call``, or for the vertices ``used`` only."""
     data, stride, count = call.vertices, call.stride, call.vertex_count
+    streams = {s.stream: (s.vertices, s.stride) for s in call.streams} if call.streams else None
     if used is not None:
-        data, stride, count = _gathered(call, used), call.layout.size, used.size
+        data, stride, count = _gathered(call.vertices, call.stride, call.layout.extent(0), call, used)
+        if streams is not None:
+            streams = {
+                number: _gathered(vertices, step, call.layout.extent(number), call, used)[:2]
+                for number, (vertices, step) in streams.items()
+            }
     # D3D9 accepts NaN and Inf inputs; the guards downstream keep them to their own primitives
     with np.errstate(invalid="ignore", over="ignore"):
-        out = process_vertices(call.key, call.constants, call.layout, data, stride, count)
+        out = process_vertices(call.key, call.constants, call.layout, data, stride, count, streams=streams)
         if call.key.stages:
             out.texcoords = stage_coordinates(
                 call.key, call.constants, out.texcoord_sets, out.view_positions, out.object_normals, count
@@ -143,15 +149,17 @@ def _vertex_stage(call: DrawCall, used: np.ndarray | None = None) -> VertexOutpu
     return out
 
 
-def _gathered(call: DrawCall, used: np.ndarray) -> np.ndarray:
-    """The bytes of the vertices ``used`` of ``call``, next to each other (missing bytes read as zero)."""
-    size = call.layout.size
-    raw = np.asarray(call.vertices, dtype=np.uint8).reshape(-1)
-    needed = (call.vertex_count - 1) * call.stride + size
+def _gathered(
+    vertices: np.ndarray, stride: int, size: int, call: DrawCall, used: np.ndarray
+) -> tuple[np.ndarray, int, int]:
+    """(bytes, stride, count) of the vertices ``used`` of one stream of ``call``, next to each other
+    (missing bytes read as zero)."""
+    raw = np.asarray(vertices, dtype=np.uint8).reshape(-1)
+    needed = (call.vertex_count - 1) * stride + size
     if raw.size < needed:
         raw = np.concatenate([raw, np.zeros(needed - raw.size, dtype=np.uint8)])
-    rows = np.lib.stride_tricks.as_strided(raw, (call.vertex_count, size), (call.stride, 1), writeable=False)
-    return np.ascontiguousarray(rows[used]).reshape(-1)
+    rows = np.lib.stride_tricks.as_strided(raw, (call.vertex_count, size), (stride, 1), writeable=False)
+    return np.ascontiguousarray(rows[used]).reshape(-1), size, used.size
 
 
 def _rows(call: DrawCall, out: VertexOutput, indices: np.ndarray) -> np.ndarray:

@@ -6,15 +6,15 @@ multiplied on the right by D3D's matrices (v * World * View * Projection).
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from ...constants import D3DLIGHT_DIRECTIONAL, D3DLIGHT_SPOT
+from ...constants import D3DDECLTYPE, D3DLIGHT_DIRECTIONAL, D3DLIGHT_SPOT
 from ...ffp.constants import FLT_MAX, FFConstants, LightConstants
 from ...ffp.key import LIGHT_GROUPS, BlendIndices, Fog, FogSource, LightingTerm, ShaderKey, Source
-from ...fvf import LASTBETA_D3DCOLOR, LASTBETA_UBYTE4, PositionKind, VertexLayout
+from ...fvf import PositionKind, VertexElement, VertexLayout
 
 
 @dataclass
@@ -107,45 +107,122 @@ class LightingBreakdown:
                 share.specular = colors.specular[:, :3] * share.specular_light
 
 
-def _floats(rows: np.ndarray, offset: int, count: int) -> np.ndarray:
-    return np.ascontiguousarray(rows[:, offset : offset + 4 * count]).view("<f4").astype(np.float64)
+_T = D3DDECLTYPE
+# D3DDECLTYPE -> (numpy type of each stored value, stored values, divisor of a normalised type)
+_PLAIN_TYPES: dict[int, tuple[str, int, float]] = {
+    _T.D3DDECLTYPE_FLOAT1: ("<f4", 1, 1.0),
+    _T.D3DDECLTYPE_FLOAT2: ("<f4", 2, 1.0),
+    _T.D3DDECLTYPE_FLOAT3: ("<f4", 3, 1.0),
+    _T.D3DDECLTYPE_FLOAT4: ("<f4", 4, 1.0),
+    _T.D3DDECLTYPE_UBYTE4: ("u1", 4, 1.0),
+    _T.D3DDECLTYPE_SHORT2: ("<i2", 2, 1.0),
+    _T.D3DDECLTYPE_SHORT4: ("<i2", 4, 1.0),
+    _T.D3DDECLTYPE_UBYTE4N: ("u1", 4, 255.0),
+    _T.D3DDECLTYPE_SHORT2N: ("<i2", 2, 32767.0),
+    _T.D3DDECLTYPE_SHORT4N: ("<i2", 4, 32767.0),
+    _T.D3DDECLTYPE_USHORT2N: ("<u2", 2, 65535.0),
+    _T.D3DDECLTYPE_USHORT4N: ("<u2", 4, 65535.0),
+    _T.D3DDECLTYPE_FLOAT16_2: ("<f2", 2, 1.0),
+    _T.D3DDECLTYPE_FLOAT16_4: ("<f2", 4, 1.0),
+}
 
 
-def _colors(rows: np.ndarray, offset: int) -> np.ndarray:
-    # D3DCOLOR 0xAARRGGBB is stored little-endian: bytes B, G, R, A.
-    return rows[:, offset : offset + 4][:, [2, 1, 0, 3]].astype(np.float64) / 255.0
+def decode_element(rows: np.ndarray, element: VertexElement) -> np.ndarray:
+    """(N, 4) float64 values of ``element`` in the (N, bytes) vertex ``rows`` of its stream, expanded as
+    D3D9 expands each D3DDECLTYPE: missing y and z read 0, a missing w 1."""
+    # D3D9: D3DDECLTYPE reference page (expansions to (x, 0, 0, 1) and the normalisations); D3DCOLOR reads
+    # as (R, G, B, A) from its bytes B, G, R, A in every usage, UBYTE4N as its bytes in order (oracle
+    # vertex_input_probe color_*, texcoord_d3dcolor, texcoord_ubyte4n).
+    count = rows.shape[0]
+    raw = np.ascontiguousarray(rows[:, element.offset : element.offset + element.size])
+    out = np.zeros((count, 4))
+    out[:, 3] = 1.0
+    if element.type == _T.D3DDECLTYPE_D3DCOLOR:
+        out[:] = raw[:, [2, 1, 0, 3]].astype(np.float64) / 255.0
+    elif element.type in (_T.D3DDECLTYPE_UDEC3, _T.D3DDECLTYPE_DEC3N):
+        word = raw.view("<u4").reshape(count).astype(np.int64)
+        fields = np.stack([(word >> shift) & 0x3FF for shift in (0, 10, 20)], axis=1)
+        if element.type == _T.D3DDECLTYPE_DEC3N:
+            signed = np.where(fields >= 512, fields - 1024, fields)
+            out[:, :3] = np.maximum(signed / 511.0, -1.0)
+        else:
+            out[:, :3] = fields
+    else:
+        dtype, n, divisor = _PLAIN_TYPES[element.type]
+        values = raw.view(dtype).reshape(count, n).astype(np.float64)
+        # D3D9: a signed normalised value of -32768 reads -1, as -32767 does (the D3DDECLTYPE page)
+        out[:, :n] = np.maximum(values / divisor, -1.0) if divisor != 1.0 else values
+    return out
+
+
+def stream_rows(data: np.ndarray, stride: int, count: int, width: int) -> np.ndarray:
+    """(count, width) bytes of the ``count`` vertices lying every ``stride`` bytes of ``data`` (bytes beyond
+    its end read as zero)."""
+    raw = np.asarray(data, dtype=np.uint8).reshape(-1)
+    needed = (count - 1) * stride + width if count else 0
+    if raw.size < needed:
+        raw = np.concatenate([raw, np.zeros(needed - raw.size, dtype=np.uint8)])
+    if count == 0 or width == 0:
+        return np.zeros((count, width), dtype=np.uint8)
+    return np.lib.stride_tricks.as_strided(raw, (count, width), (stride, 1), writeable=False)
 
 
 def decode_vertices(
-    layout: VertexLayout, data: np.ndarray, stride: int, count: int, sets: tuple[int, ...] = ()
+    layout: VertexLayout,
+    data: np.ndarray,
+    stride: int,
+    count: int,
+    sets: tuple[int, ...] = (),
+    streams: Mapping[int, tuple[np.ndarray, int]] | None = None,
 ) -> VertexData:
     """Positions, normals and colours of ``count`` vertices of ``layout`` from raw bytes, and the
-    texture coordinate ``sets`` named that the layout has."""
-    raw = np.asarray(data, dtype=np.uint8).reshape(-1)
-    padded = np.zeros(count * stride, dtype=np.uint8)
-    take = min(raw.size, count * stride)
-    padded[:take] = raw[:take]
-    rows = padded.reshape(count, stride)
+    texture coordinate ``sets`` named that the layout has. ``data`` and ``stride`` are stream 0's,
+    ``streams`` the (bytes, stride) of the other streams the layout's elements read."""
+    rows_of: dict[int, np.ndarray] = {}
+    for stream in layout.streams:
+        if stream == 0:
+            source, step = data, stride
+        elif streams is not None and stream in streams:
+            source, step = streams[stream]
+        else:
+            source, step = np.zeros(0, np.uint8), 0
+        rows_of[stream] = stream_rows(source, step, count, layout.extent(stream))
+
+    def value(name: str) -> np.ndarray | None:
+        element = layout.element(name)
+        return None if element is None else decode_element(rows_of[element.stream], element)
+
     positions = np.zeros((count, 4), dtype=np.float64)
     positions[:, 3] = 1.0
-    if layout.position_kind is PositionKind.XYZRHW:
-        positions[:] = _floats(rows, 0, 4)
-    elif layout.position_kind is not PositionKind.NONE:
+    position = value("position")
+    if position is not None and layout.position_kind is PositionKind.XYZRHW:
+        positions[:] = position
+    elif position is not None:
         # D3D9: the W of an XYZW position is ignored, the input is taken as (x, y, z, 1) (Windows drivers,
         # the oracle README's known Wine difference).
-        positions[:, :3] = _floats(rows, 0, 3)
-    betas = layout.blend_weights
-    last_beta = bool(layout.fvf & (LASTBETA_UBYTE4 | LASTBETA_D3DCOLOR)) and betas > 0
-    weights = betas - 1 if last_beta else betas
+        positions[:, :3] = position[:, :3]
+    normals = value("normal")
+    texcoords: dict[int, np.ndarray] = {}
+    for i in sets:
+        coords = value(f"tex{i}")
+        if coords is not None:
+            texcoords[i] = coords[:, : layout.texcoords[i][1]]
+    psize, weights = value("psize"), value("blend")
+    indices = layout.element("blend_indices")
     return VertexData(
         positions=positions,
-        normals=_floats(rows, layout.normal, 3) if layout.has_normal else None,
-        diffuse=_colors(rows, layout.diffuse) if layout.has_diffuse else None,
-        specular=_colors(rows, layout.specular) if layout.has_specular else None,
-        texcoords={i: _floats(rows, *layout.texcoords[i]) for i in sets if i < len(layout.texcoords)},
-        psize=_floats(rows, layout.psize, 1)[:, 0] if layout.psize >= 0 else None,
-        blend_weights=_floats(rows, 12, weights) if weights else None,
-        blend_indices=rows[:, 12 + 4 * weights : 16 + 4 * weights].astype(np.int64) if last_beta else None,
+        normals=None if normals is None else normals[:, :3],
+        diffuse=value("diffuse"),
+        specular=value("specular"),
+        texcoords=texcoords,
+        psize=None if psize is None else psize[:, 0],
+        blend_weights=None if weights is None else weights[:, : layout.element("blend").components],
+        # the bytes of the last beta in memory order (the key says how they map to indices)
+        blend_indices=None
+        if indices is None
+        else np.ascontiguousarray(rows_of[indices.stream][:, indices.offset : indices.offset + 4]).astype(
+            np.int64
+        ),
     )
 
 
@@ -530,13 +607,15 @@ def process_vertices(
     stride: int,
     count: int,
     saturate_outputs: bool = True,
+    streams: Mapping[int, tuple[np.ndarray, int]] | None = None,
 ) -> VertexOutput:
-    """Runs the whole vertex stage on the first ``count`` vertices of ``data``.
+    """Runs the whole vertex stage on the first ``count`` vertices of ``data`` (stream 0's bytes, with
+    ``streams`` the (bytes, stride) of the other streams a declared layout reads).
 
     ``saturate_outputs=False`` (for tools, never for drawing) leaves colours and fog factors unclamped.
     """
     sets = tuple(sorted({s.texcoord.index for s in key.stages if s.texcoord is not None}))
-    decoded = decode_vertices(layout, data, stride, count, sets)
+    decoded = decode_vertices(layout, data, stride, count, sets, streams)
     vertex_diffuse = decoded.diffuse if decoded.diffuse is not None else np.ones((count, 4))
     vertex_specular = decoded.specular if decoded.specular is not None else np.zeros((count, 4))
     if not key.has_specular:
