@@ -201,11 +201,14 @@ def write_vertices(
         target = rows[:, element.offset : element.offset + element.size]
         if element.type == D3DDECLTYPE.D3DDECLTYPE_D3DCOLOR:
             target[:] = source.astype("<u4").reshape(fits, 1).view(np.uint8)
-        elif element.type in (D3DDECLTYPE.D3DDECLTYPE_FLOAT1, D3DDECLTYPE.D3DDECLTYPE_FLOAT2,
-                              D3DDECLTYPE.D3DDECLTYPE_FLOAT3, D3DDECLTYPE.D3DDECLTYPE_FLOAT4):
+        elif element.type in (
+            D3DDECLTYPE.D3DDECLTYPE_FLOAT1,
+            D3DDECLTYPE.D3DDECLTYPE_FLOAT2,
+            D3DDECLTYPE.D3DDECLTYPE_FLOAT3,
+            D3DDECLTYPE.D3DDECLTYPE_FLOAT4,
+        ):
             n = element.components
             floats = np.zeros((fits, n))
             floats[:, : min(n, source.shape[1])] = source[:, :n]
             target[:] = floats.astype("<f4").view(np.uint8).reshape(fits, element.size)
     return fits
-

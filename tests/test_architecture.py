@@ -54,6 +54,7 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
             "d3d9emu.animation",
             "d3d9emu.scene",
             "d3d9emu.vertex_memory",
+            "d3d9emu.vertex_input",
             "d3d9emu.win32",
         ),
     ),

@@ -252,8 +252,10 @@ def test_get_stream_source_of_stream_0_after_an_up_draw_of_a_declaration() -> No
     device.SetStreamSource(0, vb, 0, 12)
     device.SetStreamSource(1, vb, 0, 12)
     declaration = device.CreateVertexDeclaration(
-        [element(0, 0, D3DDECLTYPE_FLOAT3, D3DDECLUSAGE_POSITION), element(1, 0, D3DDECLTYPE_FLOAT2,
-                                                                           D3DDECLUSAGE_TEXCOORD)]
+        [
+            element(0, 0, D3DDECLTYPE_FLOAT3, D3DDECLUSAGE_POSITION),
+            element(1, 0, D3DDECLTYPE_FLOAT2, D3DDECLUSAGE_TEXCOORD),
+        ]
         + [__import__("d3d9emu").D3DDECL_END()]
     )
     device.SetVertexDeclaration(declaration)

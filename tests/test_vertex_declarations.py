@@ -43,6 +43,7 @@ from d3d9emu import (
     D3DDECLUSAGE_TANGENT,
     D3DDECLUSAGE_TEXCOORD,
     D3DERR_INVALIDCALL,
+    D3DFMT_A8R8G8B8,
     D3DFVF_DIFFUSE,
     D3DFVF_LASTBETA_UBYTE4,
     D3DFVF_NORMAL,
@@ -55,7 +56,6 @@ from d3d9emu import (
     D3DFVF_XYZB3,
     D3DFVF_XYZRHW,
     D3DFVF_XYZW,
-    D3DFMT_A8R8G8B8,
     D3DLIGHT9,
     D3DLIGHT_DIRECTIONAL,
     D3DMATERIAL9,
@@ -223,8 +223,8 @@ def test_set_vertex_declaration_gives_get_fvf_of_windows() -> None:
         [element(0, 0, D3DDECLTYPE_FLOAT3, D3DDECLUSAGE_POSITION), element(0, 12, 4, D3DDECLUSAGE_COLOR), END]
     )
     positiont = device.CreateVertexDeclaration([POSITIONT, END])
-    # D3D9: Windows reports D3DFVF_XYZ / XYZRHW for position-only declarations (Wine's test_fvf_decl_conversion,
-    # todo_wine: the oracle reads 0, fvf_after_decl_position); any other declaration gives 0.
+    # D3D9: Windows reports D3DFVF_XYZ / XYZRHW for position-only declarations (Wine's
+    # test_fvf_decl_conversion, todo_wine: the oracle reads 0, fvf_after_decl_position); others give 0.
     device.SetVertexDeclaration(position)
     assert device.GetFVF() == D3DFVF_XYZ and oracle("fvf_after_decl_position") == 0
     device.SetVertexDeclaration(positiont)
@@ -235,7 +235,9 @@ def test_set_vertex_declaration_gives_get_fvf_of_windows() -> None:
 
 def test_set_vertex_declaration_holds_no_reference_the_program_sees() -> None:
     device = make_device(8, 8, backend="reference")
-    declaration = device.CreateVertexDeclaration([element(0, 0, D3DDECLTYPE_FLOAT3, D3DDECLUSAGE_POSITION), END])
+    declaration = device.CreateVertexDeclaration(
+        [element(0, 0, D3DDECLTYPE_FLOAT3, D3DDECLUSAGE_POSITION), END]
+    )
     assert declaration.reference_count == oracle("refs_a_created") == 1
     assert device.SetVertexDeclaration(declaration) == oracle("set_decl_position") == D3D_OK
     assert declaration.reference_count == oracle("refs_a_set") == 1
@@ -268,15 +270,23 @@ def test_set_fvf_makes_the_declaration_d3d9_makes_of_it() -> None:
     ("fvf", "check", "count"),
     [
         (
-            D3DFVF_XYZRHW | D3DFVF_NORMAL | D3DFVF_PSIZE | D3DFVF_DIFFUSE | D3DFVF_SPECULAR | D3DFVF_TEX2
-            | D3DFVF_TEXCOORDSIZE1(0) | D3DFVF_TEXCOORDSIZE4(1),
+            D3DFVF_XYZRHW
+            | D3DFVF_NORMAL
+            | D3DFVF_PSIZE
+            | D3DFVF_DIFFUSE
+            | D3DFVF_SPECULAR
+            | D3DFVF_TEX2
+            | D3DFVF_TEXCOORDSIZE1(0)
+            | D3DFVF_TEXCOORDSIZE4(1),
             "decl_after_fvf_all",
             8,
         ),
         (D3DFVF_XYZB3 | D3DFVF_LASTBETA_UBYTE4 | D3DFVF_NORMAL, "decl_after_fvf_xyzb3_ubyte4", 5),
     ],
 )
-def test_declaration_of_an_fvf_matches_the_oracle_element_by_element(fvf: int, check: str, count: int) -> None:
+def test_declaration_of_an_fvf_matches_the_oracle_element_by_element(
+    fvf: int, check: str, count: int
+) -> None:
     device = make_device(8, 8, backend="reference")
     device.SetFVF(fvf)
     made = device.GetVertexDeclaration()
@@ -294,7 +304,9 @@ def test_declaration_of_xyzw_is_a_float4_position_and_get_fvf_keeps_the_fvf() ->
 
 def test_set_fvf_0_keeps_the_declaration_and_null_clears_both() -> None:
     device = make_device(8, 8, backend="reference")
-    declaration = device.CreateVertexDeclaration([element(0, 0, D3DDECLTYPE_FLOAT3, D3DDECLUSAGE_POSITION), END])
+    declaration = device.CreateVertexDeclaration(
+        [element(0, 0, D3DDECLTYPE_FLOAT3, D3DDECLUSAGE_POSITION), END]
+    )
     device.SetVertexDeclaration(declaration)
     assert device.SetFVF(0) == oracle("set_fvf_0_after_decl") == D3D_OK
     assert (device.GetVertexDeclaration() is declaration) == bool(oracle("decl_after_fvf_0"))
@@ -350,7 +362,11 @@ COLOR_DATA = {
     "float1": (D3DDECLTYPE_FLOAT1, np.full(4, 0.5, np.float32), 4),
     "short4n": (D3DDECLTYPE_SHORT4N, np.tile(np.array([8192, 16384, 24576, 32767], np.int16), 4), 8),
     "ushort4n": (D3DDECLTYPE_USHORT4N, np.tile(np.array([16384, 32768, 49152, 65535], np.uint16), 4), 8),
-    "float16_4": (D3DDECLTYPE_FLOAT16_4, np.tile(np.array([0x3400, 0x3800, 0x3A00, 0x3C00], np.uint16), 4), 8),
+    "float16_4": (
+        D3DDECLTYPE_FLOAT16_4,
+        np.tile(np.array([0x3400, 0x3800, 0x3A00, 0x3C00], np.uint16), 4),
+        8,
+    ),
     "ubyte4": (D3DDECLTYPE_UBYTE4, np.tile(np.array([0, 1, 0, 1], np.uint8), 4), 4),
     "short4": (D3DDECLTYPE_SHORT4, np.tile(np.array([0, 1, 0, 1], np.int16), 4), 8),
 }
@@ -449,18 +465,30 @@ def test_absent_texcoord_reads_0_0(backend: str) -> None:
 
 
 POSITION_DATA = {
-    "short4": (D3DDECLTYPE_SHORT4, np.array([[-1, -1, 0, 1], [1, -1, 0, 1], [-1, 1, 0, 1], [1, 1, 0, 1]], np.int16)),
+    "short4": (
+        D3DDECLTYPE_SHORT4,
+        np.array([[-1, -1, 0, 1], [1, -1, 0, 1], [-1, 1, 0, 1], [1, 1, 0, 1]], np.int16),
+    ),
     "short2": (D3DDECLTYPE_SHORT2, np.array([[-1, -1], [1, -1], [-1, 1], [1, 1]], np.int16)),
     "float16_4": (
         D3DDECLTYPE_FLOAT16_4,
-        np.array([[0xBC00, 0xBC00, 0, 0x3C00], [0x3C00, 0xBC00, 0, 0x3C00], [0xBC00, 0x3C00, 0, 0x3C00],
-                  [0x3C00, 0x3C00, 0, 0x3C00]], np.uint16),
+        np.array(
+            [
+                [0xBC00, 0xBC00, 0, 0x3C00],
+                [0x3C00, 0xBC00, 0, 0x3C00],
+                [0xBC00, 0x3C00, 0, 0x3C00],
+                [0x3C00, 0x3C00, 0, 0x3C00],
+            ],
+            np.uint16,
+        ),
     ),
     "float4_w2_centre": (
-        D3DDECLTYPE_FLOAT4, np.array([[-1, -1, 0, 2], [1, -1, 0, 2], [-1, 1, 0, 2], [1, 1, 0, 2]], np.float32)
+        D3DDECLTYPE_FLOAT4,
+        np.array([[-1, -1, 0, 2], [1, -1, 0, 2], [-1, 1, 0, 2], [1, 1, 0, 2]], np.float32),
     ),
     "float2_centre": (
-        D3DDECLTYPE_FLOAT2, np.array([[-0.5, -0.5], [0.5, -0.5], [-0.5, 0.5], [0.5, 0.5]], np.float32)
+        D3DDECLTYPE_FLOAT2,
+        np.array([[-0.5, -0.5], [0.5, -0.5], [-0.5, 0.5], [0.5, 0.5]], np.float32),
     ),
 }
 
@@ -509,7 +537,9 @@ def test_lit_normals_of_each_type(backend: str, name: str) -> None:
     device.SetRenderState(D3DRS_LIGHTING, 1)
     device.SetRenderState(D3DRS_AMBIENT, 0)
     positions = np.array([[-1, -1, 0.5], [1, -1, 0.5], [-1, 1, 0.5], [1, 1, 0.5]], np.float32)
-    probe.declare(element(0, 0, D3DDECLTYPE_FLOAT3, D3DDECLUSAGE_POSITION), element(1, 0, decltype, D3DDECLUSAGE_NORMAL))
+    probe.declare(
+        element(0, 0, D3DDECLTYPE_FLOAT3, D3DDECLUSAGE_POSITION), element(1, 0, decltype, D3DDECLUSAGE_NORMAL)
+    )
     probe.bind(0, positions, 12)
     probe.bind(1, data, stride)
     # N.L = 0.8 (0xCC); FLOAT16 and SHORT4N store 0.6 and -0.8 to within 1e-4

@@ -10,6 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+from helpers import make_device
 
 from d3d9emu import (
     D3DCLEAR_TARGET,
@@ -27,7 +28,6 @@ from d3d9emu import (
     D3DZB_FALSE,
     IDirect3DDevice9,
 )
-from helpers import make_device
 
 ORACLE: dict[str, str] = dict(
     line.split()
@@ -37,7 +37,12 @@ BACKGROUND = 0x336699
 SIZE = 64
 # The probe's pretransformed quad over the whole target (x, y, z, rhw), 16 bytes a vertex.
 QUAD_T = np.array(
-    [[-0.5, -0.5, 0.5, 1], [SIZE - 0.5, -0.5, 0.5, 1], [-0.5, SIZE - 0.5, 0.5, 1], [SIZE - 0.5, SIZE - 0.5, 0.5, 1]],
+    [
+        [-0.5, -0.5, 0.5, 1],
+        [SIZE - 0.5, -0.5, 0.5, 1],
+        [-0.5, SIZE - 0.5, 0.5, 1],
+        [SIZE - 0.5, SIZE - 0.5, 0.5, 1],
+    ],
     np.float32,
 )
 
