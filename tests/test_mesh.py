@@ -170,8 +170,10 @@ def test_create_mesh_with_a_declaration_that_an_fvf_stands_for(device: Any) -> N
     assert mesh.GetDeclaration() == declaration
     swapped = [declaration[1], declaration[0], *declaration[2:]]
     swapped[0] = D3DVERTEXELEMENT9(0, 0, D3DDECLTYPE_FLOAT3, 0, D3DDECLUSAGE_NORMAL, 0)
-    with pytest.raises(D3DError, match="not laid out as an FVF"):
-        D3DXCreateMesh(2, 4, D3DXMESH_MANAGED, swapped, device)
+    # any declaration makes a mesh now: one no FVF stands for has GetFVF 0 (D3DXFVFFromDeclarator fails)
+    declared = D3DXCreateMesh(2, 4, D3DXMESH_MANAGED, swapped, device)
+    assert declared.GetFVF() == 0 and declared.GetNumBytesPerVertex() == 36
+    assert declared.GetDeclaration() == swapped
 
 
 @pytest.mark.parametrize(

@@ -584,3 +584,31 @@ def test_psize_blend_and_unknown_usages_do_not_change_an_unlit_draw(backend: str
     assert probe.device.GetFVF() == 0
     assert probe.device.GetVertexDeclaration().GetDeclaration(None) == 7
     assert D3DDECLUSAGE_POSITIONT == 9
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_d3dx_create_mesh_of_any_declaration_draws_its_subset(backend: str) -> None:
+    from d3d9emu.d3dx import D3DXCreateMesh
+
+    probe = Probe(backend)
+    device = probe.device
+    declaration = [
+        element(0, 0, D3DDECLTYPE_FLOAT4, D3DDECLUSAGE_POSITIONT),
+        element(0, 16, D3DDECLTYPE_UBYTE4N, D3DDECLUSAGE_COLOR),
+        END,
+    ]
+    mesh = D3DXCreateMesh(2, 4, 0x110, declaration, device)  # D3DXMESH_MANAGED
+    assert mesh.GetFVF() == 0 and mesh.GetNumBytesPerVertex() == 20
+    vertices = np.zeros((4, 5), np.float32)
+    vertices[:, :4] = QUAD_T
+    vertices.view(np.uint8).reshape(4, 20)[:, 16:] = [0xFF, 0x80, 0x00, 0xFF]
+    mesh.LockVertexBuffer(0).view(np.uint8)[:] = vertices.view(np.uint8).reshape(-1)
+    mesh.UnlockVertexBuffer()
+    mesh.LockIndexBuffer(0).view(np.uint16)[:] = [0, 1, 2, 2, 1, 3]
+    mesh.UnlockIndexBuffer()
+    device.Clear(0, None, 1, 0xFF336699, 1.0, 0)
+    device.BeginScene()
+    assert mesh.DrawSubset(0) == D3D_OK
+    device.EndScene()
+    assert probe.pixel(32, 32) == probe.pixel(5, 58) == 0xFF8000
+    assert device.GetVertexDeclaration().GetDeclaration()[1].Type == D3DDECLTYPE_UBYTE4N

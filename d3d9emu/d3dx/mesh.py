@@ -59,7 +59,7 @@ from ..constants import (
     E_OUTOFMEMORY,
     HRESULT,
 )
-from ..fvf import PositionKind, decode_fvf, fvf_is_valid
+from ..fvf import DECLTYPE_SIZES, PositionKind, decode_fvf, fvf_is_valid
 from ..interface import D3DObject, d3d_method, d3dx_function, fail
 from ..resources import IDirect3DIndexBuffer9, IDirect3DSurface9, IDirect3DVertexBuffer9
 from ..structs import (
@@ -181,12 +181,23 @@ class ID3DXMesh(D3DObject):
 
     _released_message = "the mesh was released"
 
-    def __init__(self, device: Any, num_faces: int, num_vertices: int, options: int, fvf: int) -> None:
+    def __init__(
+        self,
+        device: Any,
+        num_faces: int,
+        num_vertices: int,
+        options: int,
+        fvf: int,
+        declaration: list[D3DVERTEXELEMENT9] | None = None,
+    ) -> None:
         super().__init__(owner=device)
         self._device = device
         self._fvf = fvf
         self._options = options
-        self._stride = decode_fvf(fvf).size
+        self._stride = decode_fvf(fvf).size if declaration is None else declaration_vertex_size(declaration)
+        # a declaration no FVF stands for (GetFVF 0), with D3DDECL_END() last, and the device's object of it
+        self._declaration = declaration
+        self._device_declaration: Any = None
         self._num_vertices = num_vertices
         self._num_faces = num_faces
         index_format = D3DFMT_INDEX32 if options & D3DXMESH_32BIT else D3DFMT_INDEX16
@@ -274,7 +285,14 @@ class ID3DXMesh(D3DObject):
         # drawsubset_absent_*, drawsubset_huge_id). With no vertex declarations here the mesh's FVF stands
         # for it, so GetFVF then reads the mesh's FVF where Wine reads 0 (Wine never turns a declaration
         # into an FVF; Windows does for position-only ones: Wine's d3d9 test_fvf_decl_conversion).
-        hr = device.SetFVF(self._fvf)
+        if self._declaration is None:
+            hr = device.SetFVF(self._fvf)
+        else:
+            if self._device_declaration is None:
+                self._device_declaration = _made(
+                    device.CreateVertexDeclaration(self._declaration), "CreateVertexDeclaration"
+                )
+            hr = device.SetVertexDeclaration(self._device_declaration)
         if hr == D3D_OK:
             hr = device.SetStreamSource(0, self._vb, 0, self._stride)
         if hr == D3D_OK:
@@ -329,6 +347,8 @@ class ID3DXMesh(D3DObject):
     def GetDeclaration(self) -> list[D3DVERTEXELEMENT9]:
         """HRESULT GetDeclaration(D3DVERTEXELEMENT9 Declaration[MAX_FVF_DECL_SIZE]): the elements, with
         D3DDECL_END() last."""
+        if self._declaration is not None:
+            return [copy.copy(element) for element in self._declaration]
         return declaration_of_fvf(self._fvf)
 
     def GetDevice(self) -> Any:
@@ -690,7 +710,20 @@ def D3DXSaveSurfaceToFile(
 # --- creating, loading and saving meshes -----------------------------------------------------------------
 
 
-def _new_mesh(num_faces: Any, num_vertices: Any, options: Any, fvf: int, pDevice: Any) -> ID3DXMesh:
+def declaration_vertex_size(declaration: list[D3DVERTEXELEMENT9]) -> int:
+    """D3DXGetDeclVertexSize's value: the bytes of stream 0 the elements reach."""
+    sizes = [DECLTYPE_SIZES[e.Type][1] + e.Offset for e in declaration if e.Stream == 0 and e.Type in DECLTYPE_SIZES]
+    return max(sizes, default=0)
+
+
+def _new_mesh(
+    num_faces: Any,
+    num_vertices: Any,
+    options: Any,
+    fvf: int,
+    pDevice: Any,
+    declaration: list[D3DVERTEXELEMENT9] | None = None,
+) -> ID3DXMesh:
     faces, vertices, flags = (
         dword("NumFaces", num_faces),
         dword("NumVertices", num_vertices),
@@ -701,10 +734,10 @@ def _new_mesh(num_faces: Any, num_vertices: Any, options: Any, fvf: int, pDevice
     if faces == 0 or vertices == 0:
         raise fail(f"NumFaces {faces} and NumVertices {vertices} must both be above 0")
     device = _device(pDevice)
-    if not fvf_is_valid(fvf) or not decode_fvf(fvf).size:
+    if declaration is None and (not fvf_is_valid(fvf) or not decode_fvf(fvf).size):
         raise fail(f"FVF {fvf:#x} is not a vertex format")
     try:
-        return ID3DXMesh(device, faces, vertices, flags, fvf)
+        return ID3DXMesh(device, faces, vertices, flags, fvf, declaration)
     except MemoryError:
         raise fail(f"no memory for a mesh of {faces} faces and {vertices} vertices", E_OUTOFMEMORY) from None
 
@@ -726,16 +759,31 @@ def D3DXCreateMesh(
     """HRESULT D3DXCreateMesh(DWORD NumFaces, DWORD NumVertices, DWORD Options,
     const D3DVERTEXELEMENT9 *pDeclaration, LPDIRECT3DDEVICE9 pD3DDevice, LPD3DXMESH *ppMesh)
 
-    The device here has no vertex declarations: the declaration must be one an FVF stands for (position,
-    normal, point size, diffuse, specular, texture coordinates, laid out as the FVF lays them out; what
-    D3DX's GetFVF then reports, oracle: mesh_probe special create_mesh_decl), else D3DERR_INVALIDCALL.
+    A declaration an FVF stands for (position, normal, point size, diffuse, specular, texture coordinates,
+    laid out as the FVF lays them out) makes a mesh of that FVF (what GetFVF reports, oracle: mesh_probe
+    special create_mesh_decl); any other makes a mesh of the declaration, on stream 0 (GetFVF 0, DrawSubset
+    sets the declaration; the FVF-based helpers, CloneMeshFVF, D3DXComputeNormals and D3DXSaveMeshToX,
+    read such a mesh as FVF 0).
     """
     if pDeclaration is None:
         raise fail("pDeclaration is NULL")
+    elements: list[D3DVERTEXELEMENT9] = []
+    for element in pDeclaration:
+        of_type("pDeclaration element", element, D3DVERTEXELEMENT9)
+        elements.append(copy.copy(element))
+        if element.Stream == 0xFF:
+            break
+    else:
+        raise fail("pDeclaration does not end with D3DDECL_END()")
     try:
-        fvf = fvf_of_declaration(pDeclaration)
-    except ValueError as error:
-        raise fail(f"pDeclaration: {error}") from None
+        fvf = fvf_of_declaration(elements)
+    except ValueError:
+        streams = {e.Stream for e in elements[:-1]}
+        if streams - {0}:
+            raise fail(f"pDeclaration reads streams {sorted(streams)}: a mesh has stream 0 only") from None
+        if not declaration_vertex_size(elements):
+            raise fail("pDeclaration has no element") from None
+        return _new_mesh(NumFaces, NumVertices, Options, 0, pD3DDevice, elements)
     return _new_mesh(NumFaces, NumVertices, Options, fvf, pD3DDevice)
 
 
