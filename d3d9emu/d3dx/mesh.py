@@ -712,7 +712,8 @@ def D3DXSaveSurfaceToFile(
 
 def declaration_vertex_size(declaration: list[D3DVERTEXELEMENT9]) -> int:
     """D3DXGetDeclVertexSize's value: the bytes of stream 0 the elements reach."""
-    sizes = [DECLTYPE_SIZES[e.Type][1] + e.Offset for e in declaration if e.Stream == 0 and e.Type != 17]
+    known = [e for e in declaration if e.Stream == 0 and e.Type in DECLTYPE_SIZES]
+    sizes = [DECLTYPE_SIZES[e.Type][1] + e.Offset for e in known]
     return max(sizes, default=0)
 
 
