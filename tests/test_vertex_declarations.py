@@ -612,3 +612,26 @@ def test_d3dx_create_mesh_of_any_declaration_draws_its_subset(backend: str) -> N
     device.EndScene()
     assert probe.pixel(32, 32) == probe.pixel(5, 58) == 0xFF8000
     assert device.GetVertexDeclaration().GetDeclaration()[1].Type == D3DDECLTYPE_UBYTE4N
+
+
+def test_d3dx_declarator_from_fvf_and_back() -> None:
+    from d3d9emu.d3dx import D3DXDeclaratorFromFVF, D3DXFVFFromDeclarator
+
+    fvf = D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_DIFFUSE | D3DFVF_TEX2 | D3DFVF_TEXCOORDSIZE4(1)
+    elements = D3DXDeclaratorFromFVF(fvf)
+    assert [(e.Offset, e.Type, e.Usage, e.UsageIndex) for e in elements[:-1]] == [
+        (0, D3DDECLTYPE_FLOAT3, D3DDECLUSAGE_POSITION, 0),
+        (12, D3DDECLTYPE_FLOAT3, D3DDECLUSAGE_NORMAL, 0),
+        (24, D3DDECLTYPE_D3DCOLOR, D3DDECLUSAGE_COLOR, 0),
+        (28, D3DDECLTYPE_FLOAT2, D3DDECLUSAGE_TEXCOORD, 0),
+        (36, D3DDECLTYPE_FLOAT4, D3DDECLUSAGE_TEXCOORD, 1),
+    ]
+    assert elements[-1].Stream == 0xFF
+    assert D3DXFVFFromDeclarator(elements) == fvf
+    swapped = [
+        element(0, 12, D3DDECLTYPE_FLOAT3, D3DDECLUSAGE_POSITION),
+        element(0, 0, D3DDECLTYPE_FLOAT3, D3DDECLUSAGE_NORMAL),
+        END,
+    ]
+    with pytest.raises(D3DError, match="not laid out as an FVF"):
+        D3DXFVFFromDeclarator(swapped)

@@ -60,6 +60,7 @@ from ..constants import (
     HRESULT,
 )
 from ..fvf import DECLTYPE_SIZES, PositionKind, decode_fvf, fvf_is_valid
+from ..fvf import declaration_of_fvf as runtime_declaration_of_fvf
 from ..interface import D3DObject, d3d_method, d3dx_function, fail
 from ..resources import IDirect3DIndexBuffer9, IDirect3DSurface9, IDirect3DVertexBuffer9
 from ..structs import (
@@ -786,6 +787,34 @@ def D3DXCreateMesh(
             raise fail("pDeclaration has no element") from None
         return _new_mesh(NumFaces, NumVertices, Options, 0, pD3DDevice, elements)
     return _new_mesh(NumFaces, NumVertices, Options, fvf, pD3DDevice)
+
+
+@d3dx_function
+def D3DXDeclaratorFromFVF(FVF: int) -> list[D3DVERTEXELEMENT9]:
+    """HRESULT D3DXDeclaratorFromFVF(DWORD FVF, D3DVERTEXELEMENT9 pDeclarator[MAX_FVF_DECL_SIZE])
+
+    The elements, D3DDECL_END() last: those the runtime makes of the FVF for GetVertexDeclaration (blend
+    weights and indices included; oracle vertex_input_probe decl_after_fvf_*).
+    """
+    fvf = dword("FVF", FVF)
+    if not fvf_is_valid(fvf):
+        raise fail(f"FVF {fvf:#x} is not a vertex format")
+    return [D3DVERTEXELEMENT9(*element) for element in runtime_declaration_of_fvf(fvf)] + [D3DDECL_END()]
+
+
+@d3dx_function
+def D3DXFVFFromDeclarator(pDeclarator: Any) -> int:
+    """HRESULT D3DXFVFFromDeclarator(const D3DVERTEXELEMENT9 *pDeclarator, DWORD *pFVF)
+
+    The FVF laid out as the declaration (position, normal, point size, diffuse, specular, texture
+    coordinates in that order on stream 0), else D3DERR_INVALIDCALL.
+    """
+    if pDeclarator is None:
+        raise fail("pDeclarator is NULL")
+    try:
+        return fvf_of_declaration(pDeclarator)
+    except ValueError as error:
+        raise fail(f"pDeclarator: {error}") from None
 
 
 def _mesh_argument(pMesh: Any) -> ID3DXMesh:
