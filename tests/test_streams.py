@@ -266,3 +266,18 @@ def test_get_stream_source_of_stream_0_after_an_up_draw_of_a_declaration() -> No
     # D3D9: the *UP draws unset stream 0 only (DrawPrimitiveUP page)
     assert device.GetStreamSource(0) == (None, 0, 0)
     assert device.GetStreamSource(1)[0] is vb
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_explain_pixel_replays_a_draw_of_two_streams(backend: str) -> None:
+    probe = Probe(backend)
+    probe.device.emu.record_explanations = True
+    probe.declare(POSITIONT, element(1, 0, D3DDECLTYPE_D3DCOLOR, D3DDECLUSAGE_COLOR))
+    probe.bind(0, QUAD_T, 16)
+    probe.bind(1, np.full(4, 0xFF4080C0, np.uint32), 4)
+    assert probe.draw_quad() == 0x4080C0
+    # the buffer changes after the draw: the explanation reads the bytes drawn
+    probe.buffers[1].Lock(0, 0, 0).view(np.uint32)[:] = 0xFF000000
+    probe.buffers[1].Unlock()
+    explained = probe.device.emu.explain_pixel(32, 32)
+    assert explained.computed8[:3] == (0x40, 0x80, 0xC0)

@@ -491,12 +491,19 @@ class Explainer:
         hints = {
             f.name: f.default
             for f in dataclasses.fields(call)
-            if f.default is not dataclasses.MISSING and f.name not in ("textures", "samplers")
+            if f.default is not dataclasses.MISSING and f.name not in ("textures", "samplers", "streams")
         }
         kept = dataclasses.replace(
             call,
             constants=_copied(call.constants),
             vertices=np.array(call.vertices[: call.vertex_count * call.stride], dtype=np.uint8),
+            streams=tuple(
+                dataclasses.replace(
+                    s, vertices=np.array(s.vertices[: call.vertex_count * s.stride], dtype=np.uint8),
+                    source=None, source_offset=0, source_version=0,
+                )
+                for s in call.streams
+            ),
             indices=None if call.indices is None else np.array(call.indices),
             textures=tuple(None if t is None else self._texture_copy(t) for t in call.textures),
             **hints,
