@@ -281,3 +281,33 @@ def test_explain_pixel_replays_a_draw_of_two_streams(backend: str) -> None:
     probe.buffers[1].Unlock()
     explained = probe.device.emu.explain_pixel(32, 32)
     assert explained.computed8[:3] == (0x40, 0x80, 0xC0)
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_vertex_blending_reads_blend_weights_from_another_stream(backend: str) -> None:
+    # hand-computed: 1WEIGHTS blends world 0 by the weight and world 1 by 1 - weight; a weight of 0 on
+    # stream 1 draws the quad through world 1 (identity) while world 0 moves it off the target
+    from d3d9emu import (
+        D3DDECLTYPE_FLOAT1,
+        D3DDECLUSAGE_BLENDWEIGHT,
+        D3DRS_VERTEXBLEND,
+        D3DTS_WORLDMATRIX,
+        D3DVBF_1WEIGHTS,
+        D3DXMatrixIdentity,
+        D3DXMatrixTranslation,
+    )
+
+    probe = Probe(backend)
+    device = probe.device
+    device.SetRenderState(D3DRS_VERTEXBLEND, D3DVBF_1WEIGHTS)
+    device.SetTransform(D3DTS_WORLDMATRIX(0), D3DXMatrixTranslation(10, 0, 0))
+    device.SetTransform(D3DTS_WORLDMATRIX(1), D3DXMatrixIdentity())
+    probe.declare(
+        element(0, 0, D3DDECLTYPE_FLOAT3, D3DDECLUSAGE_POSITION),
+        element(1, 0, D3DDECLTYPE_FLOAT1, D3DDECLUSAGE_BLENDWEIGHT),
+    )
+    probe.bind(0, np.array([[-1, -1, 0.5], [1, -1, 0.5], [-1, 1, 0.5], [1, 1, 0.5]], np.float32), 12)
+    probe.bind(1, np.zeros(4, np.float32), 4)
+    assert probe.draw_quad() == 0xFFFFFF
+    probe.bind(1, np.ones(4, np.float32), 4)
+    assert probe.draw_quad() == 0x336699
