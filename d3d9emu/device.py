@@ -1958,10 +1958,10 @@ class IDirect3DDevice9(D3DObject):
         # D3D9: vertices beyond the source or the destination are D3D_OK (oracle pv_beyond_source,
         # pv_beyond_dest): those beyond the destination are left out, those beyond a source read zeros.
         if self._declaration is None:
-            buffer, _, stride = self._stream
+            buffer, offset, stride = self._stream
             if buffer is None:
                 raise fail("no vertex buffer is bound to stream 0 (SetStreamSource)")
-            data, streams = buffer.data[min(buffer.data.nbytes, _ + first * stride) :], {}
+            data, streams = buffer.data[min(buffer.data.nbytes, offset + first * stride) :], {}
         else:
             data, stride = np.zeros(0, np.uint8), 0
             streams = {}
