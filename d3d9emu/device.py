@@ -2083,7 +2083,8 @@ class IDirect3DDevice9(D3DObject):
         elif kind == "fvf":
             self.SetFVF(value)
         elif kind == "vertex_declaration":
-            self.SetVertexDeclaration(value)
+            if value is not None:  # None: the FVF was in effect, and the block's FVF restores it
+                self.SetVertexDeclaration(value)
         elif kind == "stream_frequency":
             self.SetStreamSourceFreq(key[1], value)
         elif kind == "stream":

@@ -130,6 +130,8 @@ def keys_of_type(block_type: int, lights: Iterable[int]) -> list[Key]:
             ("indices",),
             *(("texture", s) for s in SAMPLER_SLOTS),
             *(("clip_plane", i) for i in range(CLIP_PLANES)),
+            ("vertex_declaration",),
+            *(("stream_frequency", n) for n in range(STREAMS)),
         ]
     if block_type == D3DSBT_PIXELSTATE:
         return [
@@ -144,13 +146,15 @@ def keys_of_type(block_type: int, lights: Iterable[int]) -> list[Key]:
             *_sampler_keys(VERTEX_SAMPLER_STATES),
             *_light_keys(lights),
             ("fvf",),
+            ("vertex_declaration",),
         ]
     raise fail(f"Type {block_type} is not D3DSBT_ALL (1), D3DSBT_PIXELSTATE (2) or D3DSBT_VERTEXSTATE (3)")
 
 
 # Apply sets lights before their enables (LightEnable of a light the block also sets must enable that
-# light, not the default one) and the FVF before streams; everything else is independent.
-_APPLY_ORDER = {"light": 0, "light_enable": 1}
+# light, not the default one), and the vertex declaration after the FVF (a captured declaration replaces
+# the FVF it was captured with; a captured "none" leaves the FVF in effect); the rest is independent.
+_APPLY_ORDER = {"light": 0, "light_enable": 1, "vertex_declaration": 3}
 
 
 class IDirect3DStateBlock9(D3DObject):

@@ -216,3 +216,35 @@ def test_d3d9_an_all_state_block_captures_the_clip_planes() -> None:
     block.Apply()
     assert device.GetClipPlane(2) == (1.0, 2.0, 3.0, 4.0)
     device.Release()
+
+
+def test_d3d9_a_state_block_restores_a_vertex_declaration_or_the_fvf() -> None:
+    """D3DSBT_ALL and VERTEXSTATE hold the vertex input: a declaration captured comes back over a later
+    FVF, and an FVF captured comes back over a later declaration."""
+    from d3d9emu.constants import (
+        D3DDECLTYPE_FLOAT3,
+        D3DDECLUSAGE_POSITION,
+        D3DFVF_DIFFUSE,
+        D3DFVF_XYZ,
+        D3DSBT_ALL,
+        D3DSBT_VERTEXSTATE,
+    )
+    from d3d9emu.headless import headless_device
+    from d3d9emu.structs import D3DDECL_END, D3DVERTEXELEMENT9
+
+    device = headless_device(16, 16, "reference")
+    declaration = device.CreateVertexDeclaration(
+        [D3DVERTEXELEMENT9(0, 0, D3DDECLTYPE_FLOAT3, 0, D3DDECLUSAGE_POSITION, 0), D3DDECL_END()]
+    )
+    for block_type in (D3DSBT_ALL, D3DSBT_VERTEXSTATE):
+        device.SetVertexDeclaration(declaration)
+        block = device.CreateStateBlock(block_type)
+        device.SetFVF(D3DFVF_XYZ | D3DFVF_DIFFUSE)
+        block.Apply()
+        assert device.GetVertexDeclaration() is declaration
+        device.SetFVF(D3DFVF_XYZ | D3DFVF_DIFFUSE)
+        block = device.CreateStateBlock(block_type)
+        device.SetVertexDeclaration(declaration)
+        block.Apply()
+        assert device.GetFVF() == D3DFVF_XYZ | D3DFVF_DIFFUSE
+    device.Release()
