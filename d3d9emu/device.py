@@ -50,7 +50,11 @@ from .constants import (
     D3DERR_NOTAVAILABLE,
     D3DERR_NOTFOUND,
     D3DERR_OUTOFVIDEOMEMORY,
+    D3DFMT_A2R10G10B10,
+    D3DFMT_A8,
     D3DFMT_A8R8G8B8,
+    D3DFMT_A16B16G16R16F,
+    D3DFMT_A32B32G32R32F,
     D3DFMT_D15S1,
     D3DFMT_D16,
     D3DFMT_D16_LOCKABLE,
@@ -62,12 +66,19 @@ from .constants import (
     D3DFMT_D32F_LOCKABLE,
     D3DFMT_INDEX16,
     D3DFMT_INDEX32,
+    D3DFMT_L8,
+    D3DFMT_R5G6B5,
+    D3DFMT_R8G8B8,
+    D3DFMT_R32F,
     D3DFMT_UNKNOWN,
+    D3DFMT_X1R5G5B5,
     D3DFMT_X8R8G8B8,
     D3DISSUE_BEGIN,
     D3DISSUE_END,
     D3DLIGHT_POINT,
     D3DLIGHT_SPOT,
+    D3DMULTISAMPLE_NONE,
+    D3DMULTISAMPLE_NONMASKABLE,
     D3DPOOL_DEFAULT,
     D3DPOOL_MANAGED,
     D3DPOOL_SCRATCH,
@@ -83,12 +94,16 @@ from .constants import (
     D3DRS_ZENABLE,
     D3DSTREAMSOURCE_INDEXEDDATA,
     D3DSTREAMSOURCE_INSTANCEDATA,
+    D3DTEXF_LINEAR,
+    D3DTEXF_NONE,
+    D3DTEXF_POINT,
     D3DTS_PROJECTION,
     D3DTS_TEXTURE0,
     D3DTS_TEXTURE7,
     D3DTS_VIEW,
     D3DTS_WORLD,
     D3DTS_WORLDMATRIX,
+    D3DUSAGE_DEPTHSTENCIL,
     D3DUSAGE_RENDERTARGET,
     D3DZB_FALSE,
     D3DZB_TRUE,
@@ -153,9 +168,11 @@ from .structs import (
     emulator_caps,
 )
 from .textures import (
+    RENDER_TARGET_FORMATS,
     IDirect3DBaseTexture9,
     IDirect3DCubeTexture9,
     IDirect3DTexture9,
+    TextureLevelSurface,
     create_cube_texture,
     create_texture,
 )
@@ -184,6 +201,16 @@ VIEW_AND_PROJECTION = (int(D3DTS_VIEW), int(D3DTS_PROJECTION))
 TEXTURE_TRANSFORMS = (int(D3DTS_TEXTURE0), int(D3DTS_TEXTURE7))
 WORLD_MATRICES = (int(D3DTS_WORLD), int(D3DTS_WORLDMATRIX(255)))
 BACK_BUFFER_FORMATS = (D3DFMT_X8R8G8B8, D3DFMT_A8R8G8B8)
+SIMULTANEOUS_RENDER_TARGETS = emulator_caps().NumSimultaneousRTs
+# Render-target formats D3D9 offers (oracle target_probe crt_*) that the backends do not draw into
+OTHER_RENDER_TARGET_FORMATS = (
+    D3DFMT_R5G6B5, D3DFMT_X1R5G5B5, D3DFMT_A2R10G10B10, D3DFMT_A16B16G16R16F, D3DFMT_A32B32G32R32F,
+    D3DFMT_R32F, D3DFMT_A8, D3DFMT_L8, D3DFMT_R8G8B8,
+)  # fmt: skip
+# D3D9: CreateDepthStencilSurface's formats (oracle target_probe cds_*; D32, D15S1 and D24X4S4 are refused)
+DEPTH_STENCIL_FORMATS = (
+    D3DFMT_D24S8, D3DFMT_D16, D3DFMT_D24X8, D3DFMT_D16_LOCKABLE, D3DFMT_D32F_LOCKABLE, D3DFMT_D24FS8,
+)  # fmt: skip
 BUFFER_POOLS = (D3DPOOL_DEFAULT, D3DPOOL_MANAGED, D3DPOOL_SYSTEMMEM)
 # Types 4 and 5 are DirectDraw's parallel point light and an internal GL spot: Wine's d3d9 accepts them
 D3DLIGHT_PARALLELPOINT, D3DLIGHT_GLSPOT = 4, 5
@@ -255,6 +282,58 @@ def _clear_rects(pRects: Any, count: int) -> list[tuple[int, int, int, int]]:
     else:
         raise fail(f"pRects must be a D3DRECT, 4 integers or a list of them, got {type(pRects).__name__}")
     return [_clear_rect(f"pRects[{i}]", item) for i, item in enumerate(items)]
+
+
+def _surface_rect(name: str, pRect: Any, surface: Any) -> tuple[int, int, int, int]:
+    """(left, top, right, bottom) of a RECT inside ``surface``, the whole surface for None."""
+    if pRect is None:
+        return 0, 0, surface.width, surface.height
+    rect = of_type(name, pRect, RECT)
+    left, top, right, bottom = rect.left, rect.top, rect.right, rect.bottom
+    if not (0 <= left < right <= surface.width and 0 <= top < bottom <= surface.height):
+        # D3D9: empty, inverted, mirrored and outside rectangles fail (oracle target_probe
+        # sr_src_rect_empty, sr_src_rect_inverted, sr_src_rect_mirrored, us_rect_outside; for ColorFill the
+        # oracle returns DDERR_INVALIDRECT, a DirectDraw code no D3D9 page lists: cf_rect_outside)
+        raise fail(f"{name} ({left}, {top}, {right}, {bottom}) is not inside the {surface.width}x"
+                   f"{surface.height} surface")
+    return left, top, right, bottom
+
+
+def _point(name: str, point: Any) -> tuple[int, int]:
+    if point is None:
+        return 0, 0
+    if isinstance(point, (tuple, list)) and len(point) == 2:
+        x, y = point
+    elif hasattr(point, "x") and hasattr(point, "y"):
+        x, y = point.x, point.y
+    else:
+        raise fail(f"{name} must be a POINT or (x, y), got {point!r:.60}")
+    return int32(f"{name}.x", x), int32(f"{name}.y", y)
+
+
+def _stretched(pixels: np.ndarray, width: int, height: int, linear: bool) -> np.ndarray:
+    """(height, width, 4) uint8 pixels scaled from (h, w, 4) ``pixels``: the texel under each destination
+    pixel centre, or the bilinear mean of the four nearest (edges clamped, rounded to nearest)."""
+    src_h, src_w = pixels.shape[:2]
+    if (src_w, src_h) == (width, height):
+        return np.array(pixels)
+    # D3D9: destination pixel centres map onto the source rectangle's (oracle target_probe sr_up_point_image,
+    # sr_down_point_image, sr_up_linear_image, sr_down_linear_image)
+    u = (np.arange(width) + 0.5) * src_w / width
+    v = (np.arange(height) + 0.5) * src_h / height
+    if not linear:
+        xs = np.minimum(np.floor(u).astype(np.int64), src_w - 1)
+        ys = np.minimum(np.floor(v).astype(np.int64), src_h - 1)
+        return np.ascontiguousarray(pixels[ys][:, xs])
+    u, v = u - 0.5, v - 0.5
+    x0, y0 = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
+    fx, fy = (u - x0)[None, :, None], (v - y0)[:, None, None]
+    x1, y1 = np.clip(x0 + 1, 0, src_w - 1), np.clip(y0 + 1, 0, src_h - 1)
+    x0, y0 = np.clip(x0, 0, src_w - 1), np.clip(y0, 0, src_h - 1)
+    p = pixels.astype(np.float64)
+    top = p[y0][:, x0] * (1 - fx) + p[y0][:, x1] * fx
+    bottom = p[y1][:, x0] * (1 - fx) + p[y1][:, x1] * fx
+    return np.floor(top * (1 - fy) + bottom * fy + 0.5).astype(np.uint8)
 
 
 def _packed_vertices(vertices: np.ndarray, stride: int, count: int, size: int) -> np.ndarray:
@@ -340,17 +419,45 @@ class _BackendSeam:
         if forget is not None:
             forget(texture)
 
-    def create_target(self, owner: Any, width: int, height: int) -> Any:
-        """The back buffer's render target; where the backend holds GL objects for it, they are freed
-        when ``owner`` (the device) is garbage-collected without Release."""
-        target = self._backend.create_target(width, height)
+    def _freed_with(self, owner: Any, made: Any) -> Any:
+        if owner is not None:
+            self.free_with(owner, made)
+        return made
+
+    def free_with(self, owner: Any, made: Any) -> None:
+        """Where the backend holds GL objects for ``made``, they are freed when ``owner`` is
+        garbage-collected unreleased."""
         free_with = getattr(self._backend, "free_with", None)
         if free_with is not None:
-            free_with(owner, target)
-        return target
+            free_with(owner, made)
 
-    def release_target(self, target: Any) -> None:
-        self._backend.release_target(target)
+    def create_color_buffer(self, owner: Any, width: int, height: int) -> Any:
+        """A colour buffer of the backend's (a render target's pixels), freed with ``owner``."""
+        return self._freed_with(owner, self._backend.create_color_buffer(width, height))
+
+    def create_depth_stencil(self, owner: Any, width: int, height: int) -> Any:
+        """A depth-stencil buffer of the backend's, freed with ``owner``."""
+        return self._freed_with(owner, self._backend.create_depth_stencil(width, height))
+
+    def texture_color_buffer(self, texture: Any, face: int, level: int, width: int, height: int) -> Any:
+        """The colour buffer of a render-target texture level (freed with the texture)."""
+        buffer = self._backend.texture_color_buffer(texture, face, level, width, height)
+        return self._freed_with(texture, buffer)
+
+    def texture_rendered(self, texture: Any, face: int, level: int) -> None:
+        note = getattr(self._backend, "texture_rendered", None)
+        if note is not None:
+            note(texture, face, level)
+
+    def write_target_bgra(self, target: Any, x: int, y: int, bgra: np.ndarray) -> None:
+        height, width = bgra.shape[0], bgra.shape[1] // 4
+        self._backend.write_color(target, x, y, bgra.reshape(height, width, 4)[:, :, [2, 1, 0, 3]])
+
+    def release_buffer(self, buffer: Any) -> None:
+        self._backend.release_buffer(buffer)
+
+    def target(self, color: Any, depth_stencil: Any) -> Any:
+        return self._backend.target(color, depth_stencil)
 
 
 PROGRAMMABLE = (
@@ -362,20 +469,28 @@ AVAILABLE_TEXTURE_MEMORY = 512 * 1024 * 1024
 
 
 class _ImplicitSurface(IDirect3DSurface9):
-    """The back buffer: made with the device, counted from 0, never destroyed by Release."""
+    """The back buffer (or, with ``depth``, the automatic depth stencil): made with the device, counted
+    from 0, never destroyed by Release."""
 
-    def __init__(self, device: Any, seam: Any, pp: D3DPRESENT_PARAMETERS, target: Any) -> None:
-        super().__init__(
-            device,
-            seam,
-            pp.BackBufferWidth,
-            pp.BackBufferHeight,
-            pp.BackBufferFormat,
-            D3DPOOL_DEFAULT,
-            usage=D3DUSAGE_RENDERTARGET,
-            render_target=target,
-            lockable=bool(pp.Flags & D3DPRESENTFLAG_LOCKABLE_BACKBUFFER),
-        )
+    def __init__(
+        self, device: Any, seam: Any, pp: D3DPRESENT_PARAMETERS, buffer: Any, depth: bool = False
+    ) -> None:
+        if depth:
+            width, height, fmt = pp.BackBufferWidth, pp.BackBufferHeight, pp.AutoDepthStencilFormat
+            super().__init__(device, seam, width, height, fmt, D3DPOOL_DEFAULT, usage=D3DUSAGE_DEPTHSTENCIL,
+                             lockable=False, depth_stencil=buffer)
+        else:
+            super().__init__(
+                device,
+                seam,
+                pp.BackBufferWidth,
+                pp.BackBufferHeight,
+                pp.BackBufferFormat,
+                D3DPOOL_DEFAULT,
+                usage=D3DUSAGE_RENDERTARGET,
+                render_target=buffer,
+                lockable=bool(pp.Flags & D3DPRESENTFLAG_LOCKABLE_BACKBUFFER),
+            )
         self._implicit_refs = 0
 
     @property
@@ -593,9 +708,8 @@ class IDirect3DDevice9(D3DObject):
         # D3D9: D3DRS_ZENABLE defaults to D3DZB_TRUE only with an automatic depth stencil
         # (D3DRENDERSTATETYPE reference page).
         self._state.render_states[D3DRS_ZENABLE] = D3DZB_TRUE if self._has_depth else D3DZB_FALSE
-        self._target = self._seam.create_target(self, width, height)
         self._pp = copy.copy(pp)
-        self._back_buffer = _ImplicitSurface(self, self._seam, pp, self._target)
+        self._make_implicit_surfaces(pp)
         self._swap_chain = IDirect3DSwapChain9(self)
         # D3D9: a device starts with one reference; every object it creates holds one more until it is
         # released, as do its back buffer and swap chain while the program holds them (Wine's device.c
@@ -634,6 +748,53 @@ class IDirect3DDevice9(D3DObject):
             self, self._state, backend, self._target, self._has_depth, self._prepare, self._snapshot
         )
         backend.clear(self._target, [(0, 0, width, height)], 0xFF000000, 1.0)
+
+    def _make_implicit_surfaces(self, pp: D3DPRESENT_PARAMETERS) -> None:
+        """The back buffer and the automatic depth stencil of ``pp``, bound (the target drawn into)."""
+        width, height = pp.BackBufferWidth, pp.BackBufferHeight
+        color = self._seam.create_color_buffer(self, width, height)
+        self._back_buffer = _ImplicitSurface(self, self._seam, pp, color)
+        self._auto_depth: _ImplicitSurface | None = None
+        if pp.EnableAutoDepthStencil:
+            depth = self._seam.create_depth_stencil(self, width, height)
+            self._auto_depth = _ImplicitSurface(self, self._seam, pp, depth, depth=True)
+        self._render_target: IDirect3DSurface9 = self._back_buffer
+        self._depth_surface: IDirect3DSurface9 | None = self._auto_depth
+        self._back_buffer.bindings = 1
+        if self._auto_depth is not None:
+            self._auto_depth.bindings = 1
+        self._rebind()
+
+    def _rebind(self) -> None:
+        """The backend's target of the bound render target and depth stencil."""
+        rt, ds = self._render_target, self._depth_surface
+        # D3D9: a depth stencil smaller than the render target is accepted and drawing and clearing reach
+        # every pixel (oracle target_probe sds_smaller, smallds_clear, smallds_pixel_outside): here it
+        # draws as without a depth buffer (the SetDepthStencilSurface page requires one at least as large)
+        usable = ds is not None and ds.width >= rt.width and ds.height >= rt.height
+        self._target = self._seam.target(rt.render_target, ds.depth_stencil if usable else None)
+        self._has_depth = usable
+        self._depth_bound = ds is not None
+        self._has_stencil = ds is not None and ds.format in STENCIL_FORMATS
+        self._drawn_texture = rt if isinstance(rt, TextureLevelSurface) else None
+        self._state.changed(Feeds.RASTER)
+
+    def _release_buffers(self) -> None:
+        """Frees the back buffer's and automatic depth stencil's buffers and unbinds every surface."""
+        self._bind_surface(self._render_target, None)
+        self._bind_surface(self._depth_surface, None)
+        self._back_buffer.free_buffers()
+        if self._auto_depth is not None:
+            self._auto_depth.free_buffers()
+
+    def _bind_surface(self, old: IDirect3DSurface9 | None, new: IDirect3DSurface9 | None) -> None:
+        """Counts a surface bound in place of another; frees one released while bound once unbound."""
+        if new is not None:
+            new.bindings += 1
+        if old is not None:
+            old.bindings -= 1
+            if old.is_released and not old.bindings:
+                old.free_buffers()
 
     # --- helpers --------------------------------------------------------------------------------
     def _warn_once(self, what: object, message: str, stacklevel: int = 4) -> None:
@@ -1139,7 +1300,8 @@ class IDirect3DDevice9(D3DObject):
         if not flags:
             # D3D9: Flags 0 clears nothing and returns D3D_OK (oracle validation probe clear_flags_0).
             return D3D_OK
-        if flags & (D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL) and not self._has_depth:
+        if flags & (D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL) and not self._depth_bound:
+            # D3D9: oracle target_probe nods_clear_zbuffer, nods_clear_stencil
             raise fail("D3DCLEAR_ZBUFFER or STENCIL without a depth stencil surface")
         if flags & D3DCLEAR_STENCIL and not self._has_stencil:
             # D3D9: "if you specify the D3DCLEAR_STENCIL flag when the depth-buffer format does not contain
@@ -1163,8 +1325,11 @@ class IDirect3DDevice9(D3DObject):
                 for x1, y1, x2, y2 in rect_list
             ]
         clear_color = color if flags & D3DCLEAR_TARGET else None
-        clear_z = z if flags & D3DCLEAR_ZBUFFER else None
-        clear_stencil = int(Stencil) & 0xFF if flags & D3DCLEAR_STENCIL else None
+        # a depth stencil smaller than the render target is not drawn into (_rebind): nothing to clear there
+        clear_z = z if flags & D3DCLEAR_ZBUFFER and self._has_depth else None
+        clear_stencil = int(Stencil) & 0xFF if flags & D3DCLEAR_STENCIL and self._has_depth else None
+        if clear_color is None and clear_z is None and clear_stencil is None:
+            return D3D_OK
         if self._state.render_states[D3DRS_SCISSORTESTENABLE]:
             # D3D9: with SCISSORTESTENABLE a clear stays inside the scissor rectangle too (oracle scene
             # scissor_srgb, dump scissor)
@@ -1176,9 +1341,12 @@ class IDirect3DDevice9(D3DObject):
         # dump srgb; Wine's visual.c clear_test: 0x7f clears to 0xbb)
         srgb = bool(self._state.render_states[D3DRS_SRGBWRITEENABLE])
         self._backend.clear(self._target, rects, clear_color, clear_z, clear_stencil, srgb)
-        self._drawn_since_present = True
-        for observer in self.emu.observers:
-            observer.on_clear(rects, clear_color, clear_z)
+        if self._drawn_texture is not None:
+            self._drawn_texture.written()
+        if self._render_target is self._back_buffer:
+            self._drawn_since_present = True
+            for observer in self.emu.observers:
+                observer.on_clear(rects, clear_color, clear_z)
         return D3D_OK
 
     @d3d_method
@@ -1232,11 +1400,159 @@ class IDirect3DDevice9(D3DObject):
         """HRESULT GetRenderTarget(DWORD RenderTargetIndex, IDirect3DSurface9 **ppRenderTarget)"""
         index = dword("RenderTargetIndex", RenderTargetIndex)
         if index >= 4:
+            # D3D9: oracle target_probe grt_4
             raise fail(f"RenderTargetIndex {index} is not below 4")
         if index != 0:
+            # D3D9: oracle target_probe grt_1 (D3DERR_NOTFOUND, NULL)
             raise fail(f"no render target is set at index {index}", D3DERR_NOTFOUND)
-        self._back_buffer.AddRef()
-        return self._back_buffer
+        # D3D9: the surface gains a reference (oracle target_probe refs_rt_after_get)
+        self._render_target.AddRef()
+        return self._render_target
+
+    @d3d_method
+    def SetRenderTarget(self, RenderTargetIndex: int, pRenderTarget: IDirect3DSurface9 | None) -> HRESULT:
+        """HRESULT SetRenderTarget(DWORD RenderTargetIndex, IDirect3DSurface9 *pRenderTarget)
+
+        Draws and clears go to ``pRenderTarget`` (a surface of CreateRenderTarget, the back buffer, or a
+        level of a D3DUSAGE_RENDERTARGET texture); the viewport becomes the whole target.
+        """
+        index = dword("RenderTargetIndex", RenderTargetIndex)
+        if index >= SIMULTANEOUS_RENDER_TARGETS:
+            # D3D9: an index at or beyond D3DCAPS9.NumSimultaneousRTs (1 here) is D3DERR_INVALIDCALL, NULL
+            # included (the SetRenderTarget page; the oracle, with 4, takes 1..3: srt_1_rt, srt_3_null,
+            # and rejects 4: srt_4_null)
+            raise fail(f"RenderTargetIndex {index} is not below NumSimultaneousRTs (1)")
+        if pRenderTarget is None:
+            # D3D9: oracle target_probe srt_0_null
+            raise fail("pRenderTarget is NULL: render target 0 cannot be unset")
+        surface = of_type("pRenderTarget", pRenderTarget, IDirect3DSurface9)
+        surface.check_alive()
+        if surface.render_target is None:
+            # D3D9: depth stencils, plain surfaces and levels of textures without D3DUSAGE_RENDERTARGET are
+            # refused (oracle target_probe srt_0_depth_surface, srt_0_plain_default, srt_0_plain_sysmem,
+            # srt_0_managed_texture_level, srt_0_default_texture_level)
+            raise fail("pRenderTarget is not a render target (D3DUSAGE_RENDERTARGET)")
+        self._bind_surface(self._render_target, surface)
+        self._render_target = surface
+        self._rebind()
+        # D3D9: the viewport becomes the whole target, MinZ 0 and MaxZ 1, even for the target already set
+        # (oracle target_probe srt_viewport_*, srt_same_again_viewport_width)
+        self._state.viewport = D3DVIEWPORT9(X=0, Y=0, Width=surface.width, Height=surface.height, MinZ=0.0,
+                                            MaxZ=1.0)
+        self._state.changed(VIEWPORT_FEEDS)
+        return D3D_OK
+
+    @d3d_method
+    def GetDepthStencilSurface(self) -> IDirect3DSurface9:
+        """HRESULT GetDepthStencilSurface(IDirect3DSurface9 **ppZStencilSurface)"""
+        if self._depth_surface is None:
+            # D3D9: oracle target_probe gds_null (D3DERR_NOTFOUND, NULL)
+            raise fail("no depth stencil surface is set", D3DERR_NOTFOUND)
+        self._depth_surface.AddRef()
+        return self._depth_surface
+
+    @d3d_method
+    def SetDepthStencilSurface(self, pNewZStencil: IDirect3DSurface9 | None) -> HRESULT:
+        """HRESULT SetDepthStencilSurface(IDirect3DSurface9 *pNewZStencil)
+
+        None draws without a depth buffer (no depth test or write; Clear of the z-buffer fails).
+        """
+        surface = None
+        if pNewZStencil is not None:
+            surface = of_type("pNewZStencil", pNewZStencil, IDirect3DSurface9)
+            surface.check_alive()
+            if surface.depth_stencil is None:
+                # D3D9: oracle target_probe sds_rt_surface, sds_plain
+                raise fail("pNewZStencil is not a depth stencil surface (D3DUSAGE_DEPTHSTENCIL)")
+        self._bind_surface(self._depth_surface, surface)
+        self._depth_surface = surface
+        self._rebind()
+        return D3D_OK
+
+    def _size_and_multisample(self, Width: Any, Height: Any, MultiSample: Any,
+                              MultisampleQuality: Any) -> tuple[int, int, int, int]:
+        width, height = dword("Width", Width), dword("Height", Height)
+        multisample = dword("MultiSample", MultiSample)
+        quality = dword("MultisampleQuality", MultisampleQuality)
+        if width == 0 or height == 0:
+            # D3D9: oracle target_probe crt_width_0, crt_height_0, cds_width_0
+            raise fail(f"the size {width}x{height} is empty")
+        if width > MAX_TARGET_SIZE or height > MAX_TARGET_SIZE:
+            # D3D9: the oracle makes 16385 wide ones (crt_16385, cds_16385); nothing could draw into them
+            raise fail(f"the size {width}x{height} exceeds {MAX_TARGET_SIZE} (the GL render-target limit)")
+        # D3D9: NONE with any quality and NONMASKABLE with quality 0 are taken (oracle target_probe
+        # crt_quality_1, crt_nonmaskable_q0); sample counts are refused where the device has none
+        # (crt_multisample_2, crt_multisample_17): they draw single-sampled here
+        if multisample not in (D3DMULTISAMPLE_NONE, D3DMULTISAMPLE_NONMASKABLE) or (
+            multisample == D3DMULTISAMPLE_NONMASKABLE and quality
+        ):
+            raise fail(f"MultiSample {multisample} with quality {quality}: only D3DMULTISAMPLE_NONE (0) and "
+                       "NONMASKABLE (1) quality 0 exist here")
+        return width, height, multisample, quality
+
+    @d3d_method
+    def CreateRenderTarget(
+        self,
+        Width: int,
+        Height: int,
+        Format: int,
+        MultiSample: int,
+        MultisampleQuality: int,
+        Lockable: int,
+        pSharedHandle: Any = None,
+    ) -> IDirect3DSurface9:
+        """HRESULT CreateRenderTarget(UINT Width, UINT Height, D3DFORMAT Format, D3DMULTISAMPLE_TYPE
+        MultiSample, DWORD MultisampleQuality, BOOL Lockable, IDirect3DSurface9 **ppSurface, HANDLE
+        *pSharedHandle)"""
+        fmt = dword("Format", Format)
+        lockable = bool(dword("Lockable", Lockable))
+        width, height, multisample, quality = self._size_and_multisample(Width, Height, MultiSample,
+                                                                         MultisampleQuality)
+        if fmt not in RENDER_TARGET_FORMATS:
+            if fmt in OTHER_RENDER_TARGET_FORMATS:
+                # D3D9: the oracle makes them (target_probe crt_r5g6b5, crt_a16b16g16r16f, ...)
+                raise fail(f"Format {fmt}: render targets are emulated in D3DFMT_A8R8G8B8 (21) and "
+                           "X8R8G8B8 (22) only", D3DERR_NOTAVAILABLE)
+            # D3D9: oracle target_probe crt_a1r5g5b5, crt_dxt1, crt_d24s8, crt_unknown
+            raise fail(f"Format {fmt} is not a render-target format")
+        surface = IDirect3DSurface9(self, self._seam, width, height, fmt, D3DPOOL_DEFAULT,
+                                    usage=D3DUSAGE_RENDERTARGET, lockable=lockable,
+                                    render_target=self._seam.create_color_buffer(None, width, height),
+                                    multisample=(multisample, quality))
+        self._seam.free_with(surface, surface.render_target)
+        return self._adopt(surface)
+
+    @d3d_method
+    def CreateDepthStencilSurface(
+        self,
+        Width: int,
+        Height: int,
+        Format: int,
+        MultiSample: int,
+        MultisampleQuality: int,
+        Discard: int,
+        pSharedHandle: Any = None,
+    ) -> IDirect3DSurface9:
+        """HRESULT CreateDepthStencilSurface(UINT Width, UINT Height, D3DFORMAT Format, D3DMULTISAMPLE_TYPE
+        MultiSample, DWORD MultisampleQuality, BOOL Discard, IDirect3DSurface9 **ppSurface, HANDLE
+        *pSharedHandle)
+
+        Every format holds depth on the 24-bit grid of D3DFMT_D24S8 (D16's coarser steps are not
+        emulated); Discard is accepted and changes nothing.
+        """
+        fmt = dword("Format", Format)
+        dword("Discard", Discard)
+        width, height, multisample, quality = self._size_and_multisample(Width, Height, MultiSample,
+                                                                         MultisampleQuality)
+        if fmt not in DEPTH_STENCIL_FORMATS:
+            # D3D9: oracle target_probe cds_d32, cds_d15s1, cds_d24x4s4, cds_x8r8g8b8, cds_unknown
+            raise fail(f"Format {fmt} is not a depth-stencil format the device offers")
+        surface = IDirect3DSurface9(self, self._seam, width, height, fmt, D3DPOOL_DEFAULT,
+                                    usage=D3DUSAGE_DEPTHSTENCIL, lockable=False,
+                                    depth_stencil=self._seam.create_depth_stencil(None, width, height),
+                                    multisample=(multisample, quality))
+        self._seam.free_with(surface, surface.depth_stencil)
+        return self._adopt(surface)
 
     @d3d_method
     def CreateOffscreenPlainSurface(
@@ -1271,8 +1587,13 @@ class IDirect3DDevice9(D3DObject):
         """HRESULT GetRenderTargetData(IDirect3DSurface9 *pRenderTarget, IDirect3DSurface9 *pDestSurface)"""
         src, dst = pRenderTarget, pDestSurface
         if not isinstance(src, IDirect3DSurface9) or src.render_target is None:
+            # D3D9: oracle target_probe grtd_depth_src; the oracle also reads system-memory and plain
+            # surfaces (grtd_src_sysmem, grtd_src_plain_default), which the GetRenderTargetData page excludes
             raise fail("pRenderTarget must be a render target surface")
         if not isinstance(dst, IDirect3DSurface9) or dst.pool != D3DPOOL_SYSTEMMEM or dst.memory is None:
+            # D3D9: the GetRenderTargetData page (the oracle also writes DEFAULT and SCRATCH surfaces:
+            # grtd_dest_default, grtd_dest_scratch); a level of a SYSTEMMEM texture is one
+            # (grtd_rtt_to_sysmem_texture_level)
             raise fail("pDestSurface must be a D3DPOOL_SYSTEMMEM surface")
         src.check_alive()
         dst.check_alive()
@@ -1282,7 +1603,170 @@ class IDirect3DDevice9(D3DObject):
             )
         if dst.format != src.format and {dst.format, src.format} != {D3DFMT_X8R8G8B8, D3DFMT_A8R8G8B8}:
             raise fail("pDestSurface's format differs from the render target's")
-        src.bgrx_pixels(out=dst.memory)
+        dst.write_bgra(0, 0, src.bgrx_pixels())
+        return D3D_OK
+
+    # --- surface copies -----------------------------------------------------------------------------
+    def _default_pool_color(self, name: str, surface: Any, render_target: bool) -> IDirect3DSurface9:
+        """A live D3DPOOL_DEFAULT colour surface: a render target (surface, back buffer or render-target
+        texture level), or where not ``render_target`` also a plain offscreen surface."""
+        surface = of_type(name, surface, IDirect3DSurface9)
+        surface.check_alive()
+        if surface.pool != D3DPOOL_DEFAULT:
+            raise fail(f"{name} must be in D3DPOOL_DEFAULT (its pool is {surface.pool})")
+        if surface.render_target is None and (render_target or isinstance(surface, TextureLevelSurface)):
+            raise fail(f"{name} must be a render target (a surface or level of D3DUSAGE_RENDERTARGET)")
+        return surface
+
+    @d3d_method
+    def ColorFill(self, pSurface: IDirect3DSurface9, pRect: RECT | None, color: int) -> HRESULT:
+        """HRESULT ColorFill(IDirect3DSurface9 *pSurface, const RECT *pRect, D3DCOLOR color)"""
+        value = dword("color", color)
+        if isinstance(pSurface, IDirect3DSurface9) and pSurface.depth_stencil is not None:
+            raise fail("pSurface is a depth stencil surface")  # D3D9: oracle target_probe cf_depth
+        # D3D9: render targets, render-target texture levels and DEFAULT-pool plain surfaces (oracle
+        # target_probe cf_rt, cf_rtt_level, cf_plain_default); system memory and levels of other textures
+        # are refused (cf_plain_sysmem, cf_managed_texture_level, cf_default_texture_level)
+        surface = self._default_pool_color("pSurface", pSurface, render_target=False)
+        left, top, right, bottom = _surface_rect("pRect", pRect, surface)
+        b, g, r, a = value & 255, (value >> 8) & 255, (value >> 16) & 255, value >> 24
+        if surface.format == D3DFMT_X8R8G8B8:
+            a = 255  # D3D9: the X byte reads back 0xff (oracle target_probe cf_x8r8g8b8_pixel)
+        block = np.empty((bottom - top, right - left, 4), dtype=np.uint8)
+        block[:] = (b, g, r, a)
+        surface.write_bgra(left, top, block.reshape(bottom - top, -1))
+        return D3D_OK
+
+    @d3d_method
+    def StretchRect(
+        self,
+        pSourceSurface: IDirect3DSurface9,
+        pSourceRect: RECT | None,
+        pDestSurface: IDirect3DSurface9,
+        pDestRect: RECT | None,
+        Filter: int,
+    ) -> HRESULT:
+        """HRESULT StretchRect(IDirect3DSurface9 *pSourceSurface, const RECT *pSourceRect,
+        IDirect3DSurface9 *pDestSurface, const RECT *pDestRect, D3DTEXTUREFILTERTYPE Filter)
+
+        Copies (and scales) a rectangle between D3DPOOL_DEFAULT surfaces into a render target: POINT (and
+        NONE) take the texel under each destination pixel's centre, LINEAR filters between the four nearest.
+        """
+        filter_type = dword("Filter", Filter)
+        src = of_type("pSourceSurface", pSourceSurface, IDirect3DSurface9)
+        dst = of_type("pDestSurface", pDestSurface, IDirect3DSurface9)
+        if src.depth_stencil is not None or dst.depth_stencil is not None:
+            # D3D9: depth stencils only to depth stencils (oracle target_probe sr_ds_to_rt, sr_rt_to_ds)
+            if src.depth_stencil is None or dst.depth_stencil is None:
+                raise fail("a depth stencil surface copies only to another depth stencil surface")
+            raise fail("StretchRect between depth stencil surfaces is not emulated", D3DERR_NOTAVAILABLE)
+        if filter_type not in (D3DTEXF_NONE, D3DTEXF_POINT, D3DTEXF_LINEAR):
+            # D3D9: oracle target_probe sr_filter_anisotropic, sr_filter_gaussian, sr_filter_0x55
+            raise fail(f"Filter {filter_type} is not D3DTEXF_NONE, POINT or LINEAR")
+        # D3D9: the sources are D3DPOOL_DEFAULT surfaces, texture levels included (oracle target_probe
+        # sr_default_texture_level_to_rt; sr_sysmem_to_rt, sr_managed_texture_level_to_rt refused)
+        src = self._default_pool_color("pSourceSurface", src, render_target=False)
+        src.check_alive()
+        dst = of_type("pDestSurface", dst, IDirect3DSurface9)
+        dst.check_alive()
+        if dst.pool != D3DPOOL_DEFAULT:
+            raise fail(f"pDestSurface must be in D3DPOOL_DEFAULT (its pool is {dst.pool})")  # sr_rt_to_sysmem
+        if dst.render_target is None:
+            # D3D9: a plain surface receives only from a plain surface (the StretchRect page's table, and the
+            # oracle: sr_plain_default_to_plain_default); texture levels without D3DUSAGE_RENDERTARGET never
+            # (sr_rt_to_default_texture_level). The oracle also copies render targets into plain surfaces
+            # (sr_rt_to_plain_default), which the StretchRect page forbids.
+            if isinstance(dst, TextureLevelSurface) or src.render_target is not None:
+                raise fail("pDestSurface must be a render target (a plain surface only from a plain surface)")
+        sx0, sy0, sx1, sy1 = _surface_rect("pSourceRect", pSourceRect, src)
+        dx0, dy0, dx1, dy1 = _surface_rect("pDestRect", pDestRect, dst)
+        pixels = src.bgrx_pixels().reshape(src.height, src.width, 4)[sy0:sy1, sx0:sx1]
+        block = _stretched(pixels, dx1 - dx0, dy1 - dy0, filter_type == D3DTEXF_LINEAR)
+        if src.format == D3DFMT_X8R8G8B8 and dst.format != D3DFMT_X8R8G8B8:
+            block[:, :, 3] = 255
+        dst.write_bgra(dx0, dy0, block.reshape(dy1 - dy0, -1))
+        return D3D_OK
+
+    @d3d_method
+    def UpdateSurface(
+        self,
+        pSourceSurface: IDirect3DSurface9,
+        pSourceRect: RECT | None,
+        pDestinationSurface: IDirect3DSurface9,
+        pDestPoint: Any = None,
+    ) -> HRESULT:
+        """HRESULT UpdateSurface(IDirect3DSurface9 *pSourceSurface, const RECT *pSourceRect,
+        IDirect3DSurface9 *pDestinationSurface, const POINT *pDestPoint)
+
+        Copies a rectangle of a D3DPOOL_SYSTEMMEM surface into a D3DPOOL_DEFAULT one of the same format,
+        unscaled, at ``pDestPoint`` (an object with x and y, or (x, y); None: (0, 0)).
+        """
+        src = of_type("pSourceSurface", pSourceSurface, IDirect3DSurface9)
+        dst = of_type("pDestinationSurface", pDestinationSurface, IDirect3DSurface9)
+        src.check_alive()
+        dst.check_alive()
+        if src.depth_stencil is not None or dst.depth_stencil is not None:
+            raise fail("depth stencil surfaces cannot be updated")  # D3D9: oracle us_sysmem_to_depth
+        # D3D9: the UpdateSurface page: the source in D3DPOOL_SYSTEMMEM, the destination in D3DPOOL_DEFAULT
+        # (the oracle also copies DEFAULT to DEFAULT, SYSTEMMEM to SYSTEMMEM and SCRATCH to DEFAULT:
+        # target_probe us_default_to_default, us_sysmem_to_sysmem, us_scratch_to_default)
+        if src.pool != D3DPOOL_SYSTEMMEM:
+            raise fail(f"pSourceSurface must be in D3DPOOL_SYSTEMMEM (its pool is {src.pool})")
+        if dst.pool != D3DPOOL_DEFAULT:
+            raise fail(f"pDestinationSurface must be in D3DPOOL_DEFAULT (its pool is {dst.pool})")
+        if src.format != dst.format:
+            raise fail(f"the formats differ ({src.format} and {dst.format})")  # D3D9: us_format_mismatch
+        left, top, right, bottom = _surface_rect("pSourceRect", pSourceRect, src)
+        x, y = _point("pDestPoint", pDestPoint)
+        width, height = right - left, bottom - top
+        if x < 0 or y < 0 or x + width > dst.width or y + height > dst.height:
+            # D3D9: oracle target_probe us_rect_point_beyond, us_point_only, us_larger_into_smaller
+            raise fail(f"a {width}x{height} rectangle at ({x}, {y}) does not fit the "
+                       f"{dst.width}x{dst.height} destination")
+        if src.format not in RENDER_TARGET_FORMATS:
+            raise fail(f"UpdateSurface of Format {src.format} is not emulated (A8R8G8B8, X8R8G8B8)",
+                       D3DERR_NOTAVAILABLE)
+        rows = src.bgrx_pixels()[top:bottom, 4 * left : 4 * right]
+        dst.write_bgra(x, y, np.array(rows))
+        return D3D_OK
+
+    @d3d_method
+    def UpdateTexture(
+        self, pSourceTexture: IDirect3DBaseTexture9, pDestinationTexture: IDirect3DBaseTexture9
+    ) -> HRESULT:
+        """HRESULT UpdateTexture(IDirect3DBaseTexture9 *pSourceTexture, IDirect3DBaseTexture9
+        *pDestinationTexture)
+
+        Copies every level of a D3DPOOL_SYSTEMMEM texture into a D3DPOOL_DEFAULT texture of the same type
+        and format; with fewer destination levels, the source's smallest levels are matched (the
+        UpdateTexture page).
+        """
+        src = of_type("pSourceTexture", pSourceTexture, IDirect3DBaseTexture9)
+        dst = of_type("pDestinationTexture", pDestinationTexture, IDirect3DBaseTexture9)
+        src.check_alive()
+        dst.check_alive()
+        if src.GetType() != dst.GetType():
+            raise fail("the textures are of different types")  # D3D9: oracle target_probe ut_cube_to_2d
+        if src.pool != D3DPOOL_SYSTEMMEM or dst.pool != D3DPOOL_DEFAULT:
+            # D3D9: oracle target_probe ut_default_to_default, ut_sysmem_to_sysmem, ut_sysmem_to_managed
+            raise fail("pSourceTexture must be in D3DPOOL_SYSTEMMEM, pDestinationTexture in D3DPOOL_DEFAULT")
+        if src.format != dst.format:
+            raise fail(f"the formats differ ({src.format} and {dst.format})")  # ut_format_mismatch
+        src_levels, dst_levels = src.GetLevelCount(), dst.GetLevelCount()
+        skip = src_levels - dst_levels
+        # D3D9: the UpdateTexture page: the destination's levels match the source's smallest ones, their
+        # sizes equal; a source with fewer levels fails. The oracle accepts a source with fewer levels and
+        # levels of other sizes, copying nothing there (ut_dest_more_levels, ut_dest_fewer_levels).
+        if skip < 0:
+            raise fail(f"the source has {src_levels} levels, fewer than the destination's {dst_levels}")
+        for level in range(dst_levels):
+            src_desc, dst_desc = src.GetLevelDesc(level + skip), dst.GetLevelDesc(level)
+            if (src_desc.Width, src_desc.Height) != (dst_desc.Width, dst_desc.Height):
+                raise fail(f"level {level + skip} of the source is {src_desc.Width}x{src_desc.Height}, level "
+                           f"{level} of the destination {dst_desc.Width}x{dst_desc.Height}")
+        for face in range(dst.face_count):
+            for level in range(dst_levels):
+                dst.write_level(face, level, 0, 0, np.array(src.level_memory(face, level + skip)))
         return D3D_OK
 
     @d3d_method
@@ -1536,7 +2020,8 @@ class IDirect3DDevice9(D3DObject):
             raster = RasterState.from_state(self._state)
             if not self._has_depth:
                 raster = dataclasses.replace(raster, z_enable=False)
-            if raster.stencil is not None and raster.stencil.enabled and not self._has_stencil:
+            stencil_buffer = self._has_stencil and self._has_depth
+            if raster.stencil is not None and raster.stencil.enabled and not stencil_buffer:
                 # D3D9: without a stencil buffer the stencil test passes and nothing is written
                 no_test = dataclasses.replace(raster.stencil, enabled=False)
                 raster = dataclasses.replace(raster, stencil=no_test)
@@ -1606,9 +2091,13 @@ class IDirect3DDevice9(D3DObject):
             streams,
         )
         self._backend.draw(self._target, call)
-        self._drawn_since_present = True
-        for observer in self.emu.observers:
-            observer.on_draw(call)
+        if self._drawn_texture is not None:
+            self._drawn_texture.written()
+        elif self._render_target is self._back_buffer:
+            # observers (the explainer replays into a back buffer of its own) see the back buffer's draws
+            self._drawn_since_present = True
+            for observer in self.emu.observers:
+                observer.on_draw(call)
 
     def _lines_key(self, key: ShaderKey) -> ShaderKey:
         """``key`` for a draw of lines or triangles (the same object while ``key`` is)."""
@@ -2487,27 +2976,25 @@ class IDirect3DDevice9(D3DObject):
             # reset_with_event_query).
             names = ", ".join(sorted({c.interface_name for c in blocking}))
             raise fail(f"{len(blocking)} D3DPOOL_DEFAULT resource(s) are alive ({names}); release them first")
-        if self._back_buffer.reference_count or self._swap_chain.reference_count:
-            raise fail("the program still holds the back buffer or the swap chain; release them first")
+        held = [self._back_buffer, self._swap_chain] + ([self._auto_depth] if self._auto_depth else [])
+        if any(each.reference_count for each in held):
+            # D3D9: the automatic depth stencil too (oracle target_probe reset_holding_auto_depth_stencil)
+            raise fail("the program still holds the back buffer, the automatic depth stencil or the swap "
+                       "chain; release them first")
         pp = self._d3d.checked_parameters(
             creation.AdapterOrdinal, creation.DeviceType, creation.hFocusWindow, creation.BehaviorFlags, pp_in
         )
         width, height = pp.BackBufferWidth, pp.BackBufferHeight
-        if (width, height) != (self._pp.BackBufferWidth, self._pp.BackBufferHeight):
-            self._seam.release_target(self._target)
-            self._target = self._seam.create_target(self, width, height)
-            old = self.emu
-            self.emu = EmuExtras(
-                self, self._state, self._backend, self._target, bool(pp.EnableAutoDepthStencil),
-                self._prepare, self._snapshot,
-            )  # fmt: skip
-            self.emu.terms, self.emu.per_pixel_lighting = old.terms, old.per_pixel_lighting
-            self.emu.observers[:] = old.observers
+        self._release_buffers()
+        self._make_implicit_surfaces(pp)
+        old = self.emu
+        self.emu = EmuExtras(
+            self, self._state, self._backend, self._target, bool(pp.EnableAutoDepthStencil),
+            self._prepare, self._snapshot,
+        )  # fmt: skip
+        self.emu.terms, self.emu.per_pixel_lighting = old.terms, old.per_pixel_lighting
+        self.emu.observers[:] = old.observers
         self._pp = copy.copy(pp)
-        self._has_depth = bool(pp.EnableAutoDepthStencil)
-        self._has_stencil = self._has_depth and pp.AutoDepthStencilFormat in STENCIL_FORMATS
-        self.emu.has_depth_buffer = self._has_depth
-        self._back_buffer = _ImplicitSurface(self, self._seam, pp, self._target)
         self._bind_stream((None, 0, 0))
         for number in list(self._streams):
             self._bind_stream(NO_STREAM, number)
@@ -2541,7 +3028,7 @@ class IDirect3DDevice9(D3DObject):
             count = self.reference_count
             if self._refs == 0:
                 self._released = True
-                self._seam.release_target(self._target)
+                self._release_buffers()
                 # the buffers still bound are no longer kept alive by the device
                 self._stream = (None, 0, 0)
                 self._streams.clear()
@@ -2843,49 +3330,6 @@ OUT_OF_SCOPE: dict[str, tuple[str, str]] = {
 # Not emulated yet: they need rendering work that other parts of issue 13 bring. Each raises
 # D3DError(D3DERR_NOTAVAILABLE) saying so, until that part defines the method on the class.
 NOT_YET: dict[str, tuple[str, str]] = {
-    "CreateRenderTarget": (
-        "HRESULT CreateRenderTarget(UINT Width, UINT Height, D3DFORMAT Format, D3DMULTISAMPLE_TYPE "
-        "MultiSample, DWORD MultisampleQuality, BOOL Lockable, IDirect3DSurface9 **ppSurface, HANDLE "
-        "*pSharedHandle)",
-        "render targets",
-    ),
-    "SetRenderTarget": (
-        "HRESULT SetRenderTarget(DWORD RenderTargetIndex, IDirect3DSurface9 *pRenderTarget)",
-        "render targets",
-    ),
-    "CreateDepthStencilSurface": (
-        "HRESULT CreateDepthStencilSurface(UINT Width, UINT Height, D3DFORMAT Format, D3DMULTISAMPLE_TYPE"
-        " MultiSample, DWORD MultisampleQuality, BOOL Discard, IDirect3DSurface9 **ppSurface, HANDLE "
-        "*pSharedHandle)",
-        "depth-stencil surfaces",
-    ),
-    "SetDepthStencilSurface": (
-        "HRESULT SetDepthStencilSurface(IDirect3DSurface9 *pNewZStencil)",
-        "depth-stencil surfaces",
-    ),
-    "GetDepthStencilSurface": (
-        "HRESULT GetDepthStencilSurface(IDirect3DSurface9 **ppZStencilSurface)",
-        "depth-stencil surfaces",
-    ),
-    "StretchRect": (
-        "HRESULT StretchRect(IDirect3DSurface9 *pSourceSurface, const RECT *pSourceRect, "
-        "IDirect3DSurface9 *pDestSurface, const RECT *pDestRect, D3DTEXTUREFILTERTYPE Filter)",
-        "surface copies",
-    ),
-    "ColorFill": (
-        "HRESULT ColorFill(IDirect3DSurface9 *pSurface, const RECT *pRect, D3DCOLOR color)",
-        "surface copies",
-    ),
-    "UpdateSurface": (
-        "HRESULT UpdateSurface(IDirect3DSurface9 *pSourceSurface, const RECT *pSourceRect, "
-        "IDirect3DSurface9 *pDestinationSurface, const POINT *pDestPoint)",
-        "surface copies",
-    ),
-    "UpdateTexture": (
-        "HRESULT UpdateTexture(IDirect3DBaseTexture9 *pSourceTexture, IDirect3DBaseTexture9 "
-        "*pDestinationTexture)",
-        "surface copies",
-    ),
     "CreateAdditionalSwapChain": (
         "HRESULT CreateAdditionalSwapChain(D3DPRESENT_PARAMETERS *pPresentationParameters, "
         "IDirect3DSwapChain9 **pSwapChain)",

@@ -13,6 +13,7 @@ from .constants import (
     D3DFMT_INDEX16,
     D3DFMT_VERTEXDATA,
     D3DFMT_X8R8G8B8,
+    D3DLOCK_READONLY,
     D3DRTYPE_INDEXBUFFER,
     D3DRTYPE_SURFACE,
     D3DRTYPE_VERTEXBUFFER,
@@ -36,6 +37,12 @@ class BackendSeam(Protocol):
 
     def forget_buffer(self, buffer: Any) -> None:
         """Frees what the backend keeps for a released buffer."""
+
+    def write_target_bgra(self, target: Any, x: int, y: int, bgra: np.ndarray) -> None:
+        """Writes (h, 4 w) uint8 pixels in D3DFMT_A8R8G8B8's byte order at (x, y) of a colour buffer."""
+
+    def release_buffer(self, buffer: Any) -> None:
+        """Frees a colour or depth-stencil buffer of the backend's."""
 
 
 class Resource(D3DObject):
@@ -217,6 +224,8 @@ class IDirect3DSurface9(Resource):
         usage: int = 0,
         render_target: Any = None,
         lockable: bool = True,
+        depth_stencil: Any = None,
+        multisample: tuple[int, int] = (0, 0),
     ) -> None:
         super().__init__(device, seam)
         self.width = width
@@ -224,11 +233,16 @@ class IDirect3DSurface9(Resource):
         self.format = fmt
         self.pool = pool
         self.usage = usage
-        self.render_target = render_target
+        self.render_target = render_target  # the backend's colour buffer of a render target
+        self.depth_stencil = depth_stencil  # the backend's depth-stencil buffer of a depth-stencil surface
         self.lockable = lockable
+        self.multisample = multisample  # (D3DMULTISAMPLE_TYPE, quality) as created
         self.pitch = 4 * width
-        self.memory = None if render_target is not None else np.zeros((height, self.pitch), dtype=np.uint8)
+        backed = render_target is not None or depth_stencil is not None
+        self.memory = None if backed else np.zeros((height, self.pitch), dtype=np.uint8)
         self._locked: np.ndarray | None = None
+        self._lock_flags = 0
+        self.bindings = 0  # beyond D3D9: how often the device has it bound as render target or depth stencil
 
     @d3d_method
     def GetDesc(self) -> D3DSURFACE_DESC:
@@ -238,11 +252,36 @@ class IDirect3DSurface9(Resource):
             Type=D3DRTYPE_SURFACE,
             Usage=self.usage,
             Pool=self.pool,
-            MultiSampleType=0,
-            MultiSampleQuality=0,
+            MultiSampleType=self.multisample[0],
+            MultiSampleQuality=self.multisample[1],
             Width=self.width,
             Height=self.height,
         )
+
+    def write_bgra(self, x: int, y: int, bgra: np.ndarray) -> None:
+        """Beyond D3D9: writes (h, 4 w) uint8 pixels in memory order at (x, y): into the backend's colour
+        buffer of a render target, else into the surface memory."""
+        height, width = bgra.shape[0], bgra.shape[1] // 4
+        if self.render_target is not None:
+            self._seam.write_target_bgra(self.render_target, x, y, bgra)
+        else:
+            assert self.memory is not None
+            self.memory[y : y + height, 4 * x : 4 * (x + width)] = bgra
+        self.written()
+
+    def written(self) -> None:
+        """Beyond D3D9: called after the surface's pixels changed (a texture level moves its version)."""
+
+    def _destroy(self) -> None:
+        if not self.bindings:
+            self.free_buffers()
+
+    def free_buffers(self) -> None:
+        """Beyond D3D9: frees the backend's buffers of a released surface (the device calls it when it
+        unbinds a surface released while bound)."""
+        for buffer in (self.render_target, self.depth_stencil):
+            if buffer is not None:
+                self._seam.release_buffer(buffer)
 
     def bgrx_pixels(self, out: np.ndarray | None = None) -> np.ndarray:
         """Beyond D3D9: the pixels in memory order (rows of B, G, R, X), read back for a render target,
@@ -274,7 +313,10 @@ class IDirect3DSurface9(Resource):
         if self._locked is not None:
             raise fail("the surface is already locked")
         memory = self.bgrx_pixels()
+        if self.render_target is not None:
+            memory = memory.copy()  # a render target's pixels are read back: written back at UnlockRect
         self._locked = memory
+        self._lock_flags = dword("Flags", Flags)
         if pRect is None:
             return D3DLOCKED_RECT(Pitch=self.pitch, pBits=memory)
         left, top, right, bottom = pRect.left, pRect.top, pRect.right, pRect.bottom
@@ -290,7 +332,11 @@ class IDirect3DSurface9(Resource):
         """HRESULT UnlockRect()"""
         if self._locked is None:
             raise fail("the surface is not locked")
-        self._locked = None
+        locked, self._locked = self._locked, None
+        if self.render_target is not None and not self._lock_flags & D3DLOCK_READONLY:
+            self.write_bgra(0, 0, locked)
+        elif self.render_target is None:
+            self.written()
         return D3D_OK
 
     # --- beyond D3D9 ----------------------------------------------------------------------------

@@ -24,6 +24,7 @@ from typing import Any, ClassVar, TypeVar
 import numpy as np
 
 from .constants import (
+    D3DDEVCAPS2_CAN_STRETCHRECT_FROM_TEXTURES,
     D3DDEVCAPS_DRAWPRIMTLVERTEX,
     D3DDEVCAPS_HWRASTERIZATION,
     D3DDEVCAPS_HWTRANSFORMANDLIGHT,
@@ -639,6 +640,14 @@ def emulator_caps() -> D3DCAPS9:
         MaxStreams=16,
         MaxStreamStride=1024,
         DeclTypes=0x3FF,
+        # one render target at a time; StretchRect filters POINT and LINEAR (the oracle's too:
+        # target_probe caps_stretch_rect_filter_caps), and from DEFAULT-pool textures
+        NumSimultaneousRTs=1,
+        StretchRectFilterCaps=D3DPTFILTERCAPS_MINFPOINT
+        | D3DPTFILTERCAPS_MAGFPOINT
+        | D3DPTFILTERCAPS_MINFLINEAR
+        | D3DPTFILTERCAPS_MAGFLINEAR,
+        DevCaps2=D3DDEVCAPS2_CAN_STRETCHRECT_FROM_TEXTURES,
         VertexShaderVersion=0,
         PixelShaderVersion=0,
     )

@@ -22,6 +22,8 @@ from .constants import (
     D3D_OK,
     D3DERR_NOTAVAILABLE,
     D3DERR_OUTOFVIDEOMEMORY,
+    D3DFMT_A8R8G8B8,
+    D3DFMT_X8R8G8B8,
     D3DLOCK_NO_DIRTY_UPDATE,
     D3DLOCK_READONLY,
     D3DPOOL_DEFAULT,
@@ -48,6 +50,8 @@ from .resources import BackendSeam, IDirect3DSurface9, Resource, d3d_method
 from .structs import D3DLOCKED_RECT, D3DSURFACE_DESC, RECT, emulator_caps
 
 POOLS = (D3DPOOL_DEFAULT, D3DPOOL_MANAGED, D3DPOOL_SYSTEMMEM, D3DPOOL_SCRATCH)
+RENDER_TARGET_FORMATS = (D3DFMT_A8R8G8B8, D3DFMT_X8R8G8B8)
+"""The formats of render targets and render-target textures the backends draw into (8-bit BGRA)."""
 CUBE_FACES = 6
 MAX_TEXTURE_BYTES = 1 << 30
 """The most memory one texture may take (all faces and levels): beyond it, D3DERR_OUTOFVIDEOMEMORY."""
@@ -66,7 +70,8 @@ class TextureSeam(Protocol):
 class _Level:
     """One level of one face: its memory, its version and lock, its decoded texels."""
 
-    __slots__ = ("width", "height", "memory", "version", "locked", "lock_flags", "decoded", "decoded_at")
+    __slots__ = ("width", "height", "memory", "version", "locked", "lock_flags", "decoded", "decoded_at",
+                 "stale")
 
     def __init__(self, fmt: int, width: int, height: int, stored: bool) -> None:
         self.width = width
@@ -78,6 +83,7 @@ class _Level:
         self.lock_flags = 0
         self.decoded: np.ndarray | None = None
         self.decoded_at = -1
+        self.stale = False  # a render-target level drawn into: its memory is read back before use
 
 
 def _rect(pRect: Any, width: int, height: int) -> tuple[int, int, int, int]:
@@ -184,6 +190,7 @@ class IDirect3DBaseTexture9(Resource):
         record = self._levels[face][level]
         version = self.level_version(face, level)
         if record.decoded_at != version or record.decoded is None:
+            self._read_back(face, level)
             if record.memory is not None:
                 record.decoded = texformats.decode(self.format, record.memory, record.width, record.height)
             else:
@@ -191,6 +198,44 @@ class IDirect3DBaseTexture9(Resource):
             record.decoded.flags.writeable = False
             record.decoded_at = version
         return record.decoded
+
+    # --- render targets ----------------------------------------------------------------------------
+    def _read_back(self, face: int, level: int) -> None:
+        """Brings a render-target level's memory up to what was drawn into its colour buffer."""
+        record = self._levels[face][level]
+        if record.stale:
+            surface = self._surfaces[(face, level)]
+            assert record.memory is not None
+            self._seam.read_target_bgra(surface.render_target, record.memory)
+            record.stale = False
+
+    def level_memory(self, face: int, level: int) -> np.ndarray:
+        """Beyond D3D9: the memory of a level as LockRect lays it out, current (read only)."""
+        self._read_back(face, level)
+        memory = self._levels[face][level].memory
+        assert memory is not None
+        return memory
+
+    def write_level(self, face: int, level: int, x: int, y: int, rows: np.ndarray) -> None:
+        """Beyond D3D9: writes ``rows`` (bytes in the level's layout) at texel (x, y) of a level: through
+        the backend's colour buffer of a render-target level that has one, else into its memory."""
+        surface = self._surfaces.get((face, level))
+        if surface is not None and surface.render_target is not None:
+            surface.write_bgra(x, y, rows)
+            return
+        memory = self._levels[face][level].memory
+        assert memory is not None
+        size = texformats.texel_format(self.format).size
+        memory[y : y + rows.shape[0], x * size : x * size + rows.shape[1]] = rows
+        self._bump(face, level)
+
+    def rendered(self, face: int, level: int) -> None:
+        """Beyond D3D9: the colour buffer of a render-target level was drawn or written into."""
+        self._bump(face, level)
+        self._levels[face][level].stale = True
+        note = getattr(self._seam, "texture_rendered", None)
+        if note is not None:
+            note(self, face, level)
 
     # --- shared checks ----------------------------------------------------------------------------
     def _level_index(self, Level: Any) -> int:
@@ -305,6 +350,8 @@ class IDirect3DBaseTexture9(Resource):
     def _destroy(self) -> None:
         for surface in self._surfaces.values():
             surface._released = True
+            if not surface.bindings:
+                surface.free_buffers()
         forget = getattr(self._seam, "forget_texture", None)
         if forget is not None:
             forget(self)
@@ -514,6 +561,29 @@ class TextureLevelSurface(IDirect3DSurface9):
         self.container = container
         self.face = face
         self.level = level
+        if container.usage & D3DUSAGE_RENDERTARGET:
+            # render-to-texture: the backend draws into the texture this level's texels are sampled from
+            make = container.backend_seam.texture_color_buffer  # type: ignore[attr-defined]
+            self.render_target = make(container, face, level, record.width, record.height)
+
+    def bgrx_pixels(self, out: np.ndarray | None = None) -> np.ndarray:
+        """Beyond D3D9: the level's memory, current (read back after a draw into it)."""
+        memory = self.container.level_memory(self.face, self.level)
+        if out is not None:
+            out[:] = memory
+            return out
+        return memory
+
+    def write_bgra(self, x: int, y: int, bgra: np.ndarray) -> None:
+        if self.render_target is None:
+            self.container.write_level(self.face, self.level, x, y, bgra)
+            return
+        self._seam.write_target_bgra(self.render_target, x, y, bgra)
+        self.written()
+
+    def written(self) -> None:
+        if self.render_target is not None:
+            self.container.rendered(self.face, self.level)
 
     def AddRef(self) -> int:
         """ULONG AddRef()"""
@@ -563,10 +633,17 @@ def _check_pool_and_usage(usage: int, fmt: int, pool: int) -> None:
                 f"Usage {usage:#x}: D3DUSAGE_RENDERTARGET needs D3DPOOL_DEFAULT, an uncompressed format "
                 "and no DYNAMIC"
             )
-        raise fail(
-            "render-target textures are not emulated (SetRenderTarget draws only to the back buffer)",
-            D3DERR_NOTAVAILABLE,
-        )
+        if fmt not in RENDER_TARGET_FORMATS:
+            # D3D9: the oracle makes R5G6B5 and A16B16G16R16F render-target textures too (target_probe
+            # ctex_rt_r5g6b5, ctex_rt_a16b16g16r16f); the backends render 8-bit BGRA only
+            raise fail(
+                f"Format {fmt}: render-target textures are emulated in D3DFMT_A8R8G8B8 and X8R8G8B8 only",
+                D3DERR_NOTAVAILABLE,
+            )
+        if usage & D3DUSAGE_AUTOGENMIPMAP:
+            # D3D9: the oracle takes the pair (target_probe ctex_rt_autogen); the sublevels would have to be
+            # generated from the GPU's level 0 after every draw
+            raise fail("D3DUSAGE_RENDERTARGET with AUTOGENMIPMAP is not emulated", D3DERR_NOTAVAILABLE)
     if usage & D3DUSAGE_DEPTHSTENCIL:
         # D3D9: texture_probe usage_depthstencil_a8r8g8b8: D3DERR_INVALIDCALL
         raise fail("D3DUSAGE_DEPTHSTENCIL needs a depth format, which d3d9emu textures do not have")

@@ -197,18 +197,19 @@ def test_a_huge_stride_draw_takes_no_memory() -> None:
 def test_a_reference_target_larger_than_the_memory_available_is_e_outofmemory(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
-    """A 16384x16384 reference target needs 5 GiB (RGBA8, float64 depth, int64 primitive ids): with 1 GiB
-    available CreateDevice fails at once with E_OUTOFMEMORY naming the size (it died of a bare MemoryError
-    after a minute), and returns it on an errors="return" device; 256x256 (1.3 MB) still fits."""
+    """A 16384x16384 reference back buffer needs 3 GiB for its colour (RGBA8, int64 primitive ids) and
+    2.25 GiB for its depth and stencil: with 1 GiB available CreateDevice fails at once with E_OUTOFMEMORY naming the size (it
+    died of a bare MemoryError after a minute), and returns it on an errors="return" device; with 512 KiB
+    a 256x256 colour buffer (768 KiB) does not fit."""
     monkeypatch.setenv(reference_memory.LIMIT_VARIABLE, str(1 << 30))
     with pytest.raises(
-        D3DError, match="16384x16384 reference render target .* needs 5637144576 bytes"
+        D3DError, match="16384x16384 reference colour buffer .* needs 3221225472 bytes"
     ) as error:
         make_device(16384, 16384, backend="reference")
     assert error.value.hr == E_OUTOFMEMORY
     assert make_device(16384, 16384, backend="reference", errors="return") == E_OUTOFMEMORY
-    monkeypatch.setenv(reference_memory.LIMIT_VARIABLE, str(1 << 20))
-    with pytest.raises(D3DError, match=f"needs {256 * 256 * 21} bytes; 1048576 bytes are available"):
+    monkeypatch.setenv(reference_memory.LIMIT_VARIABLE, str(1 << 19))
+    with pytest.raises(D3DError, match=f"needs {256 * 256 * 12} bytes; 524288 bytes are available"):
         make_device(256, 256, backend="reference")
     monkeypatch.setenv(reference_memory.LIMIT_VARIABLE, str(2 << 20))
     make_device(256, 256, backend="reference").Release()

@@ -99,8 +99,9 @@ def test_released_device_frees_framebuffer_and_renderbuffers_at_once() -> None:
     device = make_device(32, 32)
     grown = gl_objects(probe)
     added = {kind: grown[kind] - before[kind] for kind in before}
-    assert added == {"buffers": 0, "renderbuffers": 2, "framebuffers": 1, "vertex_arrays": 0, "programs": 0,
-                     "textures": 0, "samplers": 0}
+    # the back buffer: a colour texture and a depth renderbuffer in one framebuffer
+    assert added == {"buffers": 0, "renderbuffers": 1, "framebuffers": 1, "vertex_arrays": 0, "programs": 0,
+                     "textures": 1, "samplers": 0}
     device.Release()
     assert probe.emu.renderer.gl_objects() == before  # no collection needed
 

@@ -23,7 +23,6 @@ from d3d9emu import (
     D3DCUBEMAP_FACE_POSITIVE_X,
     D3DCUBEMAP_FACE_POSITIVE_Y,
     D3DERR_INVALIDCALL,
-    D3DERR_NOTAVAILABLE,
     D3DFMT_A8,
     D3DFMT_A8L8,
     D3DFMT_A8R8G8B8,
@@ -334,8 +333,6 @@ DIFFERENT: dict[str, tuple[int, str]] = {
     "fmt_d24s8_default_depthstencil": (INVALID, "depth textures are not emulated"),
     "fmt_a8r8g8b8_scratch_any": (INVALID, "depth textures are not emulated"),
     "pool_7": (INVALID, "no D3DPOOL has the value 7"),
-    "usage_rendertarget_default": (D3DERR_NOTAVAILABLE, "render-target textures are not emulated"),
-    "cube_rendertarget_default": (D3DERR_NOTAVAILABLE, "render-target textures are not emulated"),
     "lock_rect_outside": (INVALID, "Windows 7 (Wine's surface.c test_lockrect_invalid)"),
     "lock_rect_empty": (INVALID, "Windows 7 (Wine's surface.c test_lockrect_invalid)"),
     "lock_rect_inverted": (INVALID, "Windows 7 (Wine's surface.c test_lockrect_invalid)"),
@@ -400,10 +397,11 @@ def test_d3d9_invalid_lock_rectangles_fail(device: Any) -> None:
         assert not t.locked
 
 
-def test_d3d9_depth_index_and_render_target_textures_are_not_created(device: Any) -> None:
+def test_d3d9_depth_and_index_textures_are_not_created(device: Any) -> None:
+    """Render-target textures are (tests/test_render_targets.py)."""
     assert tex(device, 8, 8, 1, 0, D3DFMT_INDEX16, MANAGED) == INVALID
     assert tex(device, 8, 8, 1, D3DUSAGE_DEPTHSTENCIL, D3DFMT_D24S8, DEFAULT) == INVALID
-    assert tex(device, 8, 8, 1, D3DUSAGE_RENDERTARGET, ARGB, DEFAULT) == D3DERR_NOTAVAILABLE
+    assert tex(device, 8, 8, 1, D3DUSAGE_RENDERTARGET, ARGB, DEFAULT) == D3D_OK
 
 
 def test_d3d9_cube_lock_of_a_missing_level_fails(device: Any) -> None:

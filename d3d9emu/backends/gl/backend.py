@@ -90,14 +90,54 @@ MAX_VERTEX_ARRAYS = 512
 MAX_TEXCOORD_SETS = 8
 
 
-@dataclass
+GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_DEPTH_ATTACHMENT = 0x8D40, 0x8CE0, 0x8D00
+GL_DEPTH_STENCIL_ATTACHMENT, GL_SRGB8_ALPHA8 = 0x821A, 0x8C43
+GL_RENDERBUFFER, GL_FRAMEBUFFER_COMPLETE, GL_TEXTURE_2D, GL_RGBA = 0x8D41, 0x8CD5, 0x0DE1, 0x1908
+GL_TEXTURE0, GL_TEXTURE_CUBE_MAP_POSITIVE_X = 0x84C0, 0x8515
+
+
+@dataclass(eq=False)
+class GLColorBuffer:
+    """A colour buffer: a GL texture level a framebuffer draws into. ``texture`` is the backend's own
+    texture (the back buffer, a render-target surface); a render-target texture level attaches the GL
+    texture the samplers read (``source``, ``face``, ``level``), so rendering into it needs no copy."""
+
+    width: int
+    height: int
+    name: int  # the GL texture
+    target: int  # GL_TEXTURE_2D or a cube face
+    level: int = 0
+    texture: moderngl.Texture | None = None
+    source: weakref.ref[Any] | None = None
+    face: int = 0
+    finalizer: weakref.finalize | None = None
+    freed: bool = False
+
+
+@dataclass(eq=False)
+class GLDepthStencil:
+    """A depth-stencil buffer: one renderbuffer, attached to every framebuffer that tests against it."""
+
+    width: int
+    height: int
+    renderbuffer: moderngl.Renderbuffer
+    attachment: int = GL_DEPTH_ATTACHMENT
+    finalizer: weakref.finalize | None = None
+    freed: bool = False
+
+
+@dataclass(eq=False)
 class GLTarget:
+    """A framebuffer: a colour buffer and a depth-stencil buffer (or none) drawn into together."""
+
     width: int
     height: int
     fbo: moderngl.Framebuffer
-    color: moderngl.Renderbuffer
-    depth: moderngl.Renderbuffer  # D24S8
+    color: GLColorBuffer
+    depth: GLDepthStencil | None  # D24S8
     finalizer: weakref.finalize | None = None  # frees the objects when the owner is collected
+    framebuffer_name: int = 0  # a framebuffer made here (not by moderngl): deleted here
+    owns_buffers: bool = False  # the back buffer's target: its buffers go with it
     samples_passed: int = 0  # samples that passed depth and stencil while counting (occlusion queries)
     counting: bool = False
 
@@ -155,6 +195,8 @@ class GLBackend:
         self._vaos: dict[tuple[Any, ...], tuple[moderngl.VertexArray, tuple[GLBuffer, ...]]] = {}
         self._raster: RasterState | None = None
         self._target: GLTarget | None = None
+        # the framebuffer of each (colour buffer, depth-stencil buffer) pair drawn into, by their ids
+        self._targets: dict[tuple[int, int], GLTarget] = {}
         self._scratch: moderngl.Framebuffer | None = None
         self._last_key: ShaderKey | None = None
         self._clip_distances = 0  # the GL_CLIP_DISTANCEi enabled
@@ -272,14 +314,121 @@ class GLBackend:
 
     # --- targets --------------------------------------------------------------------------------
     def create_target(self, width: int, height: int) -> GLTarget:
+        """A colour buffer and a depth-stencil buffer of their own, in one framebuffer (the back buffer)."""
         with self.gl:
             self._free_doomed()
-            color = self.ctx.renderbuffer((width, height), components=4)
-            depth = self.ctx.depth_renderbuffer((width, height))
-            self.pixel_ops.make_storage(color.glo, depth.glo, width, height)
-            fbo = self.ctx.framebuffer([color], depth)
-            self.pixel_ops.attach_stencil(fbo.glo, depth.glo, self.ctx.fbo.glo)
-            return GLTarget(width, height, fbo, color, depth)
+            target = self._new_target(self._color_buffer(width, height), self._depth_stencil(width, height))
+            target.owns_buffers = True
+            return target
+
+    def create_color_buffer(self, width: int, height: int) -> GLColorBuffer:
+        with self.gl:
+            self._free_doomed()
+            return self._color_buffer(width, height)
+
+    def _color_buffer(self, width: int, height: int) -> GLColorBuffer:
+        # sRGB-capable storage, read and written as RGBA8 while GL_FRAMEBUFFER_SRGB is off (pixel_ops)
+        texture = self.ctx.texture((width, height), 4, internal_format=GL_SRGB8_ALPHA8)
+        return GLColorBuffer(width, height, texture.glo, GL_TEXTURE_2D, texture=texture)
+
+    def texture_color_buffer(
+        self, texture: Any, face: int, level: int, width: int, height: int
+    ) -> GLColorBuffer:
+        """Level ``level`` of face ``face`` of the GL texture of ``texture`` (a TextureSource) as a colour
+        buffer: draws into it are what the samplers read."""
+        with self.gl:
+            self._free_doomed()
+            record = self.textures.texture(texture)
+            self.textures.units.pop(0, None)  # texture() left it bound to unit 0
+            target = GL_TEXTURE_CUBE_MAP_POSITIVE_X + face if texture.face_count > 1 else GL_TEXTURE_2D
+            source = weakref.ref(texture)
+            return GLColorBuffer(width, height, record.name, target, level, source=source, face=face)
+
+    def create_depth_stencil(self, width: int, height: int) -> GLDepthStencil:
+        with self.gl:
+            self._free_doomed()
+            return self._depth_stencil(width, height)
+
+    def _depth_stencil(self, width: int, height: int) -> GLDepthStencil:
+        renderbuffer = self.ctx.depth_renderbuffer((width, height))
+        self.pixel_ops.depth_stencil_storage(renderbuffer.glo, width, height)  # D3DFMT_D24S8
+        return GLDepthStencil(width, height, renderbuffer, GL_DEPTH_STENCIL_ATTACHMENT)
+
+    def target(self, color: GLColorBuffer, depth: GLDepthStencil | None) -> GLTarget:
+        """The framebuffer drawing into ``color`` with ``depth`` (None: no depth buffer), made once."""
+        found = self._targets.get((id(color), id(depth)))
+        if found is not None:
+            return found
+        with self.gl:
+            self._free_doomed()
+            return self._new_target(color, depth)
+
+    def _new_target(self, color: GLColorBuffer, depth: GLDepthStencil | None) -> GLTarget:
+        fns = self.functions
+        name = fns.new_framebuffer()
+        fns.bind_framebuffer(GL_FRAMEBUFFER, name)
+        fns.framebuffer_texture_2d(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, color.target, color.name,
+                                   color.level)
+        if depth is not None:
+            fns.framebuffer_renderbuffer(GL_FRAMEBUFFER, depth.attachment, GL_RENDERBUFFER,
+                                         depth.renderbuffer.glo)
+        status = fns.check_framebuffer_status(GL_FRAMEBUFFER)
+        if status != GL_FRAMEBUFFER_COMPLETE:
+            fns.delete_framebuffer(name)
+            raise RuntimeError(f"the GL framebuffer of a {color.width}x{color.height} target is incomplete "
+                               f"({status:#x})")
+        fbo = self.ctx.detect_framebuffer(name)
+        fbo.viewport = (0, 0, color.width, color.height)
+        self._target = None  # moderngl still believes its framebuffer bound: bind through it next time
+        target = GLTarget(color.width, color.height, fbo, color, depth, framebuffer_name=name)
+        self._targets[(id(color), id(depth))] = target
+        return target
+
+    def write_color(self, buffer: GLColorBuffer, x: int, y: int, rgba: np.ndarray) -> None:
+        """Writes (h, w, 4) uint8 RGBA pixels at (x, y) of ``buffer`` (row 0 the top row, as D3D9's)."""
+        data = np.ascontiguousarray(rgba, dtype=np.uint8)
+        height, width = data.shape[:2]
+        with self.gl:
+            if buffer.texture is not None:
+                buffer.texture.write(data, viewport=(x, y, width, height), alignment=1)
+                return
+            tex = self.textures.functions
+            tex.active_texture(GL_TEXTURE0)
+            bind_target = GL_TEXTURE_2D if buffer.target == GL_TEXTURE_2D else 0x8513  # GL_TEXTURE_CUBE_MAP
+            tex.bind_texture(bind_target, buffer.name)
+            tex.pixel_store(0x0CF5, 1)  # GL_UNPACK_ALIGNMENT
+            tex.tex_sub_image_2d(buffer.target, buffer.level, x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE,
+                                 data.ctypes.data)
+            self.textures.units.pop(0, None)
+
+    def texture_rendered(self, texture: Any, face: int, level: int) -> None:
+        """Says that level ``level`` of face ``face`` of ``texture`` was drawn or written into on the GPU
+        (through its texture_color_buffer) at its current level version: nothing to upload."""
+        record = self.textures.textures.get(identity(texture))
+        if record is not None and record.source() is texture:
+            record.uploaded[face][level] = texture.level_version(face, level)
+
+    def release_buffer(self, buffer: GLColorBuffer | GLDepthStencil) -> None:
+        """Frees a colour or depth-stencil buffer and the framebuffers that use it."""
+        if buffer.finalizer is not None:
+            buffer.finalizer.detach()
+        if self.gl.abandoned is not None:
+            return
+        with self.gl:
+            self._release_buffer(buffer)
+            self._free_doomed()
+
+    def _release_buffer(self, buffer: GLColorBuffer | GLDepthStencil) -> None:
+        if buffer.freed:
+            return
+        buffer.freed = True
+        for target in list(self._targets.values()):
+            if target.color is buffer or target.depth is buffer:
+                self._release_target(target)
+        if isinstance(buffer, GLDepthStencil):
+            buffer.renderbuffer.release()
+        elif buffer.texture is not None:
+            buffer.texture.release()
 
     def _use(self, target: GLTarget) -> None:
         # the context is shared: other code (a transform-feedback test, a second device) may have bound
@@ -345,16 +494,20 @@ class GLBackend:
         fbo.depth_mask = True
         fbo.use()
 
-    def read_color(self, target: GLTarget) -> np.ndarray:
+    def read_color(self, target: GLTarget | GLColorBuffer) -> np.ndarray:
+        if isinstance(target, GLColorBuffer):
+            target = self.target(target, None)
         out = np.empty((target.height, target.width, 4), dtype=np.uint8)
         with self.gl:
             self.pixel_ops.set_srgb(False)  # read the bytes as stored
-            target.fbo.read_into(out, components=4, alignment=1)
+            target.fbo.read_into(out, viewport=(0, 0, target.width, target.height), components=4, alignment=1)
         # GL's row 0 is D3D's top row: the projection flips y, so no flip here.
         return out
 
-    def read_bgra_into(self, target: GLTarget, out: np.ndarray) -> None:
+    def read_bgra_into(self, target: GLTarget | GLColorBuffer, out: np.ndarray) -> None:
         """Reads the target straight into ``out`` ((H, 4 W) uint8) in D3DFMT_X8R8G8B8's byte order."""
+        if isinstance(target, GLColorBuffer):
+            target = self.target(target, None)
         if out.shape != (target.height, 4 * target.width) or not out.flags.c_contiguous:
             raise ValueError(f"read_bgra_into needs a contiguous ({target.height}, {4 * target.width}) array")
         with self.gl:
@@ -499,6 +652,8 @@ class GLBackend:
             doomed = self._doomed.popleft()
             if isinstance(doomed, GLTarget):
                 self._release_target(doomed)
+            elif isinstance(doomed, (GLColorBuffer, GLDepthStencil)):
+                self._release_buffer(doomed)
             elif isinstance(doomed, GLTexture):
                 self.textures.free(doomed)
             else:
@@ -665,13 +820,14 @@ class GLBackend:
             conversions[element.name] = scratch
         return streams, conversions, records
 
-    def free_with(self, owner: object, target: GLTarget) -> None:
-        """Frees ``target``'s GL objects when ``owner`` is garbage-collected before release_target."""
+    def free_with(self, owner: object, target: GLTarget | GLColorBuffer | GLDepthStencil) -> None:
+        """Frees ``target``'s GL objects when ``owner`` is garbage-collected before release_target (or
+        release_buffer)."""
         target.finalizer = weakref.finalize(owner, self._doomed.append, target)
         target.finalizer.atexit = False
 
     def release_target(self, target: GLTarget) -> None:
-        """Frees a released device's framebuffer and its two renderbuffers."""
+        """Frees a released device's framebuffer and its colour and depth buffers."""
         if target.finalizer is not None:
             target.finalizer.detach()
         if self.gl.abandoned is not None:
@@ -681,6 +837,9 @@ class GLBackend:
             self._free_doomed()
 
     def _release_target(self, target: GLTarget) -> None:
+        key = (id(target.color), id(target.depth))
+        if self._targets.get(key) is target:
+            del self._targets[key]
         if self._target is target:
             self._target = None
             self._raster = None
@@ -688,8 +847,15 @@ class GLBackend:
             # Leave the context bound to a live framebuffer, so code that restores the current one does
             # not meet a released object.
             self.scratch_framebuffer().use()
-        for obj in (target.fbo, target.color, target.depth):
-            obj.release()
+        if target.framebuffer_name:
+            self.functions.delete_framebuffer(target.framebuffer_name)
+            target.framebuffer_name = 0
+        else:
+            target.fbo.release()
+        if target.owns_buffers:
+            self._release_buffer(target.color)
+            if target.depth is not None:
+                self._release_buffer(target.depth)
 
     def scratch_framebuffer(self) -> moderngl.Framebuffer:
         """A 1x1 framebuffer of the backend's own, for work that draws no pixels (made once)."""

@@ -437,6 +437,21 @@ class GLFunctions:
         self.delete = {kind: fn(f"glDelete{name}s", ctypes.c_int, names) for kind, name in generated}
         self.create_program = fn("glCreateProgram", restype=ctypes.c_uint)
         self.delete_program = fn("glDeleteProgram", ctypes.c_uint)
+        u, i = ctypes.c_uint, ctypes.c_int
+        self.bind_framebuffer = fn("glBindFramebuffer", u, u)
+        self.framebuffer_texture_2d = fn("glFramebufferTexture2D", u, u, u, u, i)
+        self.framebuffer_renderbuffer = fn("glFramebufferRenderbuffer", u, u, u, u)
+        self.check_framebuffer_status = fn("glCheckFramebufferStatus", u, restype=u)
+
+    def new_framebuffer(self) -> int:
+        """A framebuffer name of GL's (attachments set by the caller)."""
+        made = ctypes.c_uint(0)
+        self.gen["framebuffers"](1, ctypes.byref(made))
+        return made.value
+
+    def delete_framebuffer(self, name: int) -> None:
+        doomed = ctypes.c_uint(name)
+        self.delete["framebuffers"](1, ctypes.byref(doomed))
 
     def next_name(self, kind: str) -> int:
         """The name GL hands out next for ``kind`` (made and deleted again)."""

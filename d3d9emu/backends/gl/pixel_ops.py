@@ -85,6 +85,12 @@ class PixelOps:
         self._storage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height)
         self._bind_renderbuffer(GL_RENDERBUFFER, 0)
 
+    def depth_stencil_storage(self, depth: int, width: int, height: int) -> None:
+        """Gives a moderngl depth renderbuffer (GL name) D3DFMT_D24S8's storage, GL_DEPTH24_STENCIL8."""
+        self._bind_renderbuffer(GL_RENDERBUFFER, depth)
+        self._storage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height)
+        self._bind_renderbuffer(GL_RENDERBUFFER, 0)
+
     def attach_stencil(self, framebuffer: int, depth: int, restore: int) -> None:
         """Attaches the depth renderbuffer's stencil too (moderngl attaches depth only), then binds
         framebuffer ``restore`` again (the one moderngl believes bound)."""

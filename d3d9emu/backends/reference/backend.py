@@ -31,7 +31,15 @@ from ...constants import D3DPRIMITIVETYPE, D3DPT_POINTLIST
 from ...ffp.drawcall import DrawCall, RasterState
 from .cascade import StageInputs
 from .memory import allocating, reserve
-from .output import ReferenceTarget, linear_to_srgb, merge, quantize_depth, to_unorm8
+from .output import (
+    ReferenceColorBuffer,
+    ReferenceDepthStencil,
+    ReferenceTarget,
+    linear_to_srgb,
+    merge,
+    quantize_depth,
+    to_unorm8,
+)
 from .pixel import alpha_passes, quad_columns, shade, used_columns, viewport_depth
 from .primitives import (
     ATTRIBUTES,
@@ -86,6 +94,8 @@ class ReferenceBackend:
 
     def __init__(self) -> None:
         self._next_primitive = 0
+        # the target of each (colour buffer, depth-stencil buffer) pair, by their ids (the target holds both)
+        self._targets: dict[tuple[int, int], ReferenceTarget] = {}
 
     @property
     def next_primitive_id(self) -> int:
@@ -99,6 +109,48 @@ class ReferenceBackend:
         reserve(nbytes, what)
         with allocating(what, nbytes):
             return ReferenceTarget.create(width, height)
+
+    def create_color_buffer(self, width: int, height: int) -> ReferenceColorBuffer:
+        what = f"a {width}x{height} reference colour buffer (RGBA8, int64 primitive ids)"
+        nbytes = width * height * ReferenceColorBuffer.BYTES_PER_PIXEL
+        reserve(nbytes, what)
+        with allocating(what, nbytes):
+            return ReferenceColorBuffer.create(width, height)
+
+    def texture_color_buffer(self, texture: object, face: int, level: int, width: int,
+                             height: int) -> ReferenceColorBuffer:
+        """The colour buffer of a render-target texture level: a buffer of its own, which the texture
+        reads its texels back from after a draw (``read_color``)."""
+        return self.create_color_buffer(width, height)
+
+    def create_depth_stencil(self, width: int, height: int) -> ReferenceDepthStencil:
+        what = f"a {width}x{height} reference depth-stencil buffer (float64 depth, 8-bit stencil)"
+        nbytes = width * height * ReferenceDepthStencil.BYTES_PER_PIXEL
+        reserve(nbytes, what)
+        with allocating(what, nbytes):
+            return ReferenceDepthStencil.create(width, height)
+
+    def target(
+        self, color: ReferenceColorBuffer, depth_stencil: ReferenceDepthStencil | None
+    ) -> ReferenceTarget:
+        """The target drawing into ``color`` with ``depth_stencil`` (None: none), made once per pair (its
+        occlusion count lives on while the pair is bound again)."""
+        key = (id(color), id(depth_stencil))
+        target = self._targets.get(key)
+        if target is None:
+            target = self._targets[key] = ReferenceTarget.of(color, depth_stencil)
+        return target
+
+    def write_color(self, buffer: ReferenceColorBuffer, x: int, y: int, rgba: np.ndarray) -> None:
+        """Writes (h, w, 4) uint8 RGBA pixels at (x, y) of ``buffer``."""
+        height, width = rgba.shape[:2]
+        buffer.color[y : y + height, x : x + width] = rgba
+        buffer.primitive[y : y + height, x : x + width] = -1
+
+    def release_buffer(self, buffer: object) -> None:
+        for key, target in list(self._targets.items()):
+            if buffer is target.color_buffer or buffer is target.depth_stencil:
+                del self._targets[key]
 
     def clear(
         self,
@@ -136,10 +188,10 @@ class ReferenceBackend:
     def samples_passed(self, target: ReferenceTarget) -> int:
         return target.samples_passed
 
-    def read_color(self, target: ReferenceTarget) -> np.ndarray:
+    def read_color(self, target: ReferenceTarget | ReferenceColorBuffer) -> np.ndarray:
         return target.color.copy()
 
-    def read_bgra_into(self, target: ReferenceTarget, out: np.ndarray) -> None:
+    def read_bgra_into(self, target: ReferenceTarget | ReferenceColorBuffer, out: np.ndarray) -> None:
         """The target's pixels as B, G, R, A bytes into ``out`` (no copy of the whole target on the way)."""
         bgra = out.reshape(target.height, target.width, 4)
         for channel, source in enumerate((2, 1, 0, 3)):

@@ -45,10 +45,54 @@ from ...ffp.drawcall import STENCIL_BITS, RasterState, StencilState
 from .raster import compare
 
 
-@dataclass
+@dataclass(eq=False)
+class ReferenceColorBuffer:
+    """A colour buffer: 8-bit RGBA and the primitive that wrote each pixel (the back buffer's, a render
+    target surface's or a render-target texture level's)."""
+
+    width: int
+    height: int
+    color: np.ndarray  # (H, W, 4) uint8 RGBA, row 0 the top row
+    primitive: np.ndarray  # (H, W) int64: id of the primitive last written (-1 after a colour clear)
+
+    BYTES_PER_PIXEL = 4 + 8
+
+    @staticmethod
+    def create(width: int, height: int) -> ReferenceColorBuffer:
+        return ReferenceColorBuffer(
+            width,
+            height,
+            np.zeros((height, width, 4), dtype=np.uint8),
+            np.full((height, width), -1, dtype=np.int64),
+        )
+
+
+@dataclass(eq=False)
+class ReferenceDepthStencil:
+    """A depth-stencil buffer: float64 depth on the 24-bit grid and 8-bit stencil (D3DFMT_D24S8's)."""
+
+    width: int
+    height: int
+    depth: np.ndarray  # (H, W) float64
+    stencil: np.ndarray  # (H, W) uint8
+
+    BYTES_PER_PIXEL = 8 + 1
+
+    @staticmethod
+    def create(width: int, height: int) -> ReferenceDepthStencil:
+        depth = np.ones((height, width), dtype=np.float64)
+        return ReferenceDepthStencil(width, height, depth, np.zeros((height, width), dtype=np.uint8))
+
+
+@dataclass(eq=False)
 class ReferenceTarget:
     """A render target: 8-bit RGBA colour, float64 depth, 8-bit stencil, and the primitive that wrote
-    each pixel."""
+    each pixel.
+
+    ``color`` and ``primitive`` are the colour buffer's arrays, ``depth`` and ``stencil`` the
+    depth-stencil buffer's (its top-left corner where it is larger than the colour buffer; buffers of
+    their own, never tested, where there is none).
+    """
 
     width: int
     height: int
@@ -57,19 +101,31 @@ class ReferenceTarget:
     primitive: np.ndarray  # (H, W) int64: id of the primitive last written (-1 after a colour clear)
     stencil: np.ndarray  # (H, W) uint8 (D3DFMT_D24S8's stencil)
     samples_passed: int = 0  # fragments that passed depth and stencil (occlusion queries)
+    color_buffer: ReferenceColorBuffer | None = None
+    depth_stencil: ReferenceDepthStencil | None = None
 
     BYTES_PER_PIXEL = 4 + 8 + 8 + 1  # RGBA8 colour, float64 depth, int64 primitive id, stencil
 
     @staticmethod
     def create(width: int, height: int) -> ReferenceTarget:
-        return ReferenceTarget(
-            width,
-            height,
-            np.zeros((height, width, 4), dtype=np.uint8),
-            np.ones((height, width), dtype=np.float64),
-            np.full((height, width), -1, dtype=np.int64),
-            np.zeros((height, width), dtype=np.uint8),
-        )
+        color = ReferenceColorBuffer.create(width, height)
+        return ReferenceTarget.of(color, ReferenceDepthStencil.create(width, height))
+
+    @staticmethod
+    def of(color: ReferenceColorBuffer, depth_stencil: ReferenceDepthStencil | None) -> ReferenceTarget:
+        """The target drawing into ``color`` with ``depth_stencil`` (None: no depth-stencil buffer)."""
+        width, height = color.width, color.height
+        if depth_stencil is None:
+            depth = np.ones((height, width), dtype=np.float64)
+            stencil = np.zeros((height, width), dtype=np.uint8)
+        else:
+            # D3D9: a depth buffer larger than the render target is used from its top-left corner
+            # (oracle target_probe bigds_pixel_left, bigds_pixel_right); the device never pairs a
+            # smaller one
+            depth = depth_stencil.depth[:height, :width]
+            stencil = depth_stencil.stencil[:height, :width]
+        return ReferenceTarget(width, height, color.color, depth, color.primitive, stencil,
+                               color_buffer=color, depth_stencil=depth_stencil)
 
 
 Batch = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
@@ -230,7 +286,8 @@ def _stencil_tested(
 ) -> np.ndarray:
     """Runs the stencil test of fragments at distinct ``pixel``s, writes the ops' results, and gives which
     fragments passed it and the depth test."""
-    buffer = target.stencil.reshape(-1)
+    # a buffer larger than the colour buffer is a strided view: index it through .flat
+    buffer = target.stencil.reshape(-1) if target.stencil.flags.c_contiguous else target.stencil.flat
     current = buffer[pixel].astype(np.int64)
     sides = (stencil.front, stencil.back)
 
@@ -253,7 +310,8 @@ def _stencil_tested(
 def _merge_layer(target: ReferenceTarget, raster: RasterState, fragments: Batch, back: np.ndarray) -> None:
     """Writes fragments of which no two share a pixel."""
     pixel, depth, color, primitive = fragments
-    z_buffer = target.depth.reshape(-1)
+    # a depth buffer larger than the colour buffer is a strided view: index it through .flat
+    z_buffer = target.depth.reshape(-1) if target.depth.flags.c_contiguous else target.depth.flat
     # D3D9: the depth test runs after the alpha test and before blending; with ZENABLE FALSE there
     # is neither test nor write, whatever ZWRITEENABLE says (D3DRS_ZENABLE, D3DRS_ZWRITEENABLE).
     if raster.z_enable:
