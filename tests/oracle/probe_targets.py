@@ -5,7 +5,8 @@ tests/test_surface_copies.py check on the oracle (Wine's d3d9 under a virtual X 
 of d3d9emu.scene.oracle_env) and prints one ``check value`` line per call (an HRESULT or a value read
 back, in hex; an image as its D3DCOLORs, comma-separated, row after row). The probe prints a check's
 name before making the call, so a call that crashes the runtime leaves its name alone on the last line:
-the probe is run again with that check skipped (and recorded as ``check crash``) until it runs to its end. The tests read the .txt file; they never need Wine.
+the probe is run again with that check skipped (and recorded as ``check crash``) until it runs to its end.
+The tests read the .txt file; they never need Wine.
 
     python tests/oracle/probe_targets.py
 """
