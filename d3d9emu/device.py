@@ -311,29 +311,34 @@ def _point(name: str, point: Any) -> tuple[int, int]:
     return int32(f"{name}.x", x), int32(f"{name}.y", y)
 
 
-def _stretched(pixels: np.ndarray, width: int, height: int, linear: bool) -> np.ndarray:
-    """(height, width, 4) uint8 pixels scaled from (h, w, 4) ``pixels``: the texel under each destination
-    pixel centre, or the bilinear mean of the four nearest (edges clamped, rounded to nearest)."""
-    src_h, src_w = pixels.shape[:2]
+def _stretched(pixels: np.ndarray, rect: tuple[int, int, int, int], width: int, height: int,
+               linear: bool) -> np.ndarray:
+    """(height, width, 4) uint8 pixels scaled from ``rect`` (left, top, right, bottom) of (h, w, 4)
+    ``pixels``: the texel under each destination pixel centre, or the bilinear mean of the four nearest,
+    which may lie outside ``rect`` (clamped at the surface's edges), rounded to nearest."""
+    left, top, right, bottom = rect
+    src_w, src_h = right - left, bottom - top
     if (src_w, src_h) == (width, height):
-        return np.array(pixels)
+        return np.array(pixels[top:bottom, left:right])
     # D3D9: destination pixel centres map onto the source rectangle's (oracle target_probe sr_up_point_image,
-    # sr_down_point_image, sr_up_linear_image, sr_down_linear_image)
-    u = (np.arange(width) + 0.5) * src_w / width
-    v = (np.arange(height) + 0.5) * src_h / height
+    # sr_down_point_image, sr_up_linear_image, sr_down_linear_image); LINEAR reads the texels next to the
+    # rectangle (sr_rects_linear_image)
+    u = left + (np.arange(width) + 0.5) * src_w / width
+    v = top + (np.arange(height) + 0.5) * src_h / height
     if not linear:
-        xs = np.minimum(np.floor(u).astype(np.int64), src_w - 1)
-        ys = np.minimum(np.floor(v).astype(np.int64), src_h - 1)
+        xs = np.minimum(np.floor(u).astype(np.int64), right - 1)
+        ys = np.minimum(np.floor(v).astype(np.int64), bottom - 1)
         return np.ascontiguousarray(pixels[ys][:, xs])
+    last_x, last_y = pixels.shape[1] - 1, pixels.shape[0] - 1
     u, v = u - 0.5, v - 0.5
     x0, y0 = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
     fx, fy = (u - x0)[None, :, None], (v - y0)[:, None, None]
-    x1, y1 = np.clip(x0 + 1, 0, src_w - 1), np.clip(y0 + 1, 0, src_h - 1)
-    x0, y0 = np.clip(x0, 0, src_w - 1), np.clip(y0, 0, src_h - 1)
+    x1, y1 = np.clip(x0 + 1, 0, last_x), np.clip(y0 + 1, 0, last_y)
+    x0, y0 = np.clip(x0, 0, last_x), np.clip(y0, 0, last_y)
     p = pixels.astype(np.float64)
-    top = p[y0][:, x0] * (1 - fx) + p[y0][:, x1] * fx
-    bottom = p[y1][:, x0] * (1 - fx) + p[y1][:, x1] * fx
-    return np.floor(top * (1 - fy) + bottom * fy + 0.5).astype(np.uint8)
+    upper = p[y0][:, x0] * (1 - fx) + p[y0][:, x1] * fx
+    lower = p[y1][:, x0] * (1 - fx) + p[y1][:, x1] * fx
+    return np.floor(upper * (1 - fy) + lower * fy + 0.5).astype(np.uint8)
 
 
 def _packed_vertices(vertices: np.ndarray, stride: int, count: int, size: int) -> np.ndarray:
@@ -1607,14 +1612,17 @@ class IDirect3DDevice9(D3DObject):
         return D3D_OK
 
     # --- surface copies -----------------------------------------------------------------------------
-    def _default_pool_color(self, name: str, surface: Any, render_target: bool) -> IDirect3DSurface9:
+    def _default_pool_color(self, name: str, surface: Any, render_target: bool,
+                            texture_levels: bool = False) -> IDirect3DSurface9:
         """A live D3DPOOL_DEFAULT colour surface: a render target (surface, back buffer or render-target
-        texture level), or where not ``render_target`` also a plain offscreen surface."""
+        texture level), or where not ``render_target`` also a plain offscreen surface (and with
+        ``texture_levels`` any texture's level)."""
         surface = of_type(name, surface, IDirect3DSurface9)
         surface.check_alive()
         if surface.pool != D3DPOOL_DEFAULT:
             raise fail(f"{name} must be in D3DPOOL_DEFAULT (its pool is {surface.pool})")
-        if surface.render_target is None and (render_target or isinstance(surface, TextureLevelSurface)):
+        level = isinstance(surface, TextureLevelSurface) and not texture_levels
+        if surface.render_target is None and (render_target or level):
             raise fail(f"{name} must be a render target (a surface or level of D3DUSAGE_RENDERTARGET)")
         return surface
 
@@ -1665,7 +1673,7 @@ class IDirect3DDevice9(D3DObject):
             raise fail(f"Filter {filter_type} is not D3DTEXF_NONE, POINT or LINEAR")
         # D3D9: the sources are D3DPOOL_DEFAULT surfaces, texture levels included (oracle target_probe
         # sr_default_texture_level_to_rt; sr_sysmem_to_rt, sr_managed_texture_level_to_rt refused)
-        src = self._default_pool_color("pSourceSurface", src, render_target=False)
+        src = self._default_pool_color("pSourceSurface", src, render_target=False, texture_levels=True)
         src.check_alive()
         dst = of_type("pDestSurface", dst, IDirect3DSurface9)
         dst.check_alive()
@@ -1680,8 +1688,8 @@ class IDirect3DDevice9(D3DObject):
                 raise fail("pDestSurface must be a render target (a plain surface only from a plain surface)")
         sx0, sy0, sx1, sy1 = _surface_rect("pSourceRect", pSourceRect, src)
         dx0, dy0, dx1, dy1 = _surface_rect("pDestRect", pDestRect, dst)
-        pixels = src.bgrx_pixels().reshape(src.height, src.width, 4)[sy0:sy1, sx0:sx1]
-        block = _stretched(pixels, dx1 - dx0, dy1 - dy0, filter_type == D3DTEXF_LINEAR)
+        pixels = src.bgrx_pixels().reshape(src.height, src.width, 4)
+        block = _stretched(pixels, (sx0, sy0, sx1, sy1), dx1 - dx0, dy1 - dy0, filter_type == D3DTEXF_LINEAR)
         if src.format == D3DFMT_X8R8G8B8 and dst.format != D3DFMT_X8R8G8B8:
             block[:, :, 3] = 255
         dst.write_bgra(dx0, dy0, block.reshape(dy1 - dy0, -1))
