@@ -198,9 +198,9 @@ def test_a_reference_target_larger_than_the_memory_available_is_e_outofmemory(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
     """A 16384x16384 reference back buffer needs 3 GiB for its colour (RGBA8, int64 primitive ids) and
-    2.25 GiB for its depth and stencil: with 1 GiB available CreateDevice fails at once with E_OUTOFMEMORY naming the size (it
-    died of a bare MemoryError after a minute), and returns it on an errors="return" device; with 512 KiB
-    a 256x256 colour buffer (768 KiB) does not fit."""
+    2.25 GiB for its depth and stencil: with 1 GiB available CreateDevice fails at once with E_OUTOFMEMORY
+    naming the size (it died of a bare MemoryError after a minute), and returns it on an errors="return"
+    device; with 512 KiB a 256x256 colour buffer (768 KiB) does not fit."""
     monkeypatch.setenv(reference_memory.LIMIT_VARIABLE, str(1 << 30))
     with pytest.raises(
         D3DError, match="16384x16384 reference colour buffer .* needs 3221225472 bytes"

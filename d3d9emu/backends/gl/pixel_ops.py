@@ -1,8 +1,9 @@
 """GL state moderngl does not wrap: the depth-stencil buffer, the stencil test, polygon offset, sRGB writes.
 
-The GL backend's targets hold a GL_DEPTH24_STENCIL8 renderbuffer (D3DFMT_D24S8) and a GL_SRGB8_ALPHA8
-colour renderbuffer: with GL_FRAMEBUFFER_SRGB disabled GL reads, writes and blends its bytes as they
-are (as an RGBA8 one), and enabled it encodes writes and clears to sRGB and blends in linear space.
+The GL backend's depth-stencil buffers are GL_DEPTH24_STENCIL8 renderbuffers (D3DFMT_D24S8) and its own
+colour buffers GL_SRGB8_ALPHA8 textures: with GL_FRAMEBUFFER_SRGB disabled GL reads, writes and blends
+their bytes as they are (as RGBA8 ones), and enabled it encodes writes and clears to sRGB and blends in
+linear space. Render-target texture levels are the RGBA8 textures the samplers read: no sRGB encoding.
 """
 
 from __future__ import annotations
