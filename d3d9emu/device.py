@@ -1445,6 +1445,9 @@ class IDirect3DDevice9(D3DObject):
         self._state.viewport = D3DVIEWPORT9(X=0, Y=0, Width=surface.width, Height=surface.height, MinZ=0.0,
                                             MaxZ=1.0)
         self._state.changed(VIEWPORT_FEEDS)
+        # D3D9: the scissor rectangle becomes the whole target too (IDirect3DDevice9::SetRenderTarget page)
+        self._state.scissor_rect = (0, 0, surface.width, surface.height)  # type: ignore[assignment]
+        self._state.changed(SCISSOR_FEEDS)
         return D3D_OK
 
     @d3d_method

@@ -461,3 +461,18 @@ def test_a_render_target_released_while_set_still_draws(backend: str) -> None:
     device.SetRenderTarget(0, device.GetBackBuffer(0, 0, 0))
     device.Clear(0, None, D3DCLEAR_TARGET, 0xFF0000FF, 1.0, 0)
     assert colors(device.GetBackBuffer(0, 0, 0))[4, 4] == 0xFF0000FF
+
+
+def test_d3d9_set_render_target_resets_the_scissor_rect() -> None:
+    """IDirect3DDevice9::SetRenderTarget page: the viewport and the scissor rectangle become the whole new
+    target."""
+    from d3d9emu.constants import D3DFMT_X8R8G8B8, D3DMULTISAMPLE_NONE
+    from d3d9emu.headless import headless_device
+
+    device = headless_device(64, 32, "reference")
+    device.SetScissorRect((1, 2, 3, 4))
+    target = device.CreateRenderTarget(16, 8, D3DFMT_X8R8G8B8, D3DMULTISAMPLE_NONE, 0, False, None)
+    device.SetRenderTarget(0, target)
+    rect = device.GetScissorRect()
+    assert (rect.left, rect.top, rect.right, rect.bottom) == (0, 0, 16, 8)
+    device.Release()
