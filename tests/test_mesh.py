@@ -224,3 +224,29 @@ def test_draw_subset_draws_only_the_faces_of_its_attribute(backend: str, sorted_
     image = np.asarray(device.GetBackBuffer(0, 0, 0).to_image().convert("RGB"))
     assert tuple(image[8, 8]) == (0, 0, 0)
     assert tuple(image[8, 24]) == (0, 255, 0)
+
+
+def test_draw_subset_sees_attributes_written_through_a_lock() -> None:
+    """DrawSubset's cached face runs follow LockAttributeBuffer writes: after moving every face to
+    attribute 1, subset 0 draws nothing and subset 1 draws the whole box."""
+    from d3d9emu.constants import D3DCLEAR_TARGET, D3DCULL_NONE, D3DRS_CULLMODE, D3DRS_LIGHTING
+    from d3d9emu.d3dx import D3DXCreateBox
+    from d3d9emu.headless import headless_device
+
+    device = headless_device(32, 32, "reference")
+    device.SetRenderState(D3DRS_LIGHTING, 0)
+    device.SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE)
+    box = D3DXCreateBox(device, 1.0, 1.0, 1.0)
+
+    def drawn(subset: int) -> int:
+        device.Clear(0, None, D3DCLEAR_TARGET, 0xFF000000, 1.0, 0)
+        device.BeginScene()
+        box.DrawSubset(subset)
+        device.EndScene()
+        return int((device.GetRenderTarget(0).to_array()[:, :, :3] != 0).any(axis=2).sum())
+
+    assert drawn(0) > 0 and drawn(1) == 0
+    box.LockAttributeBuffer(0)[:] = 1
+    box.UnlockAttributeBuffer()
+    assert drawn(0) == 0 and drawn(1) > 0
+    device.Release()

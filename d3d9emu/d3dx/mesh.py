@@ -216,6 +216,10 @@ class ID3DXMesh(D3DObject):
             self._vb.Release()
             raise
         self._attributes = np.zeros(num_faces, dtype=np.uint32)
+        # DrawSubset's runs of faces per attribute id, for the attribute buffer object they were found in;
+        # a writable LockAttributeBuffer and its Unlock forget them
+        self._runs: dict[int, list[tuple[int, int]]] = {}
+        self._runs_of: np.ndarray | None = None
         self._attribute_table: list[D3DXATTRIBUTERANGE] = []
 
     @classmethod
@@ -312,17 +316,24 @@ class ID3DXMesh(D3DObject):
                         entry.FaceCount,
                     )
             return D3D_OK
-        hits = self._attributes == attribute
-        if not hits.any():
-            return D3D_OK
-        edges = np.flatnonzero(np.diff(np.concatenate(([0], hits.astype(np.int8), [0]))))
-        for start, stop in zip(edges[::2], edges[1::2], strict=True):
-            hr = device.DrawIndexedPrimitive(
-                D3DPT_TRIANGLELIST, 0, 0, self._num_vertices, int(start) * 3, int(stop - start)
-            )
+        for start, count in self._face_runs(attribute):
+            hr = device.DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 0, self._num_vertices, start * 3, count)
             if hr != D3D_OK:
                 return hr
         return D3D_OK
+
+    def _face_runs(self, attribute: int) -> list[tuple[int, int]]:
+        """(first face, face count) of each run of faces whose attribute is ``attribute``."""
+        if self._runs_of is not self._attributes:
+            self._runs, self._runs_of = {}, self._attributes
+        runs = self._runs.get(attribute)
+        if runs is None:
+            hits = self._attributes == attribute
+            edges = np.flatnonzero(np.diff(np.concatenate(([0], hits.astype(np.int8), [0]))))
+            starts, stops = edges[::2], edges[1::2]
+            runs = [(int(start), int(stop - start)) for start, stop in zip(starts, stops, strict=True)]
+            self._runs[attribute] = runs
+        return runs
 
     def GetNumVertices(self) -> int:
         """DWORD GetNumVertices()"""
@@ -394,11 +405,13 @@ class ID3DXMesh(D3DObject):
             # D3D9: a lock that may write drops the attribute table (oracle: mesh_probe special
             # attribute_table_after_attribute_lock).
             self._attribute_table = []
+            self._runs = {}
         return view
 
     @d3d_method
     def UnlockAttributeBuffer(self) -> HRESULT:
         """HRESULT UnlockAttributeBuffer()"""
+        self._runs = {}
         return D3D_OK
 
     @d3d_method
