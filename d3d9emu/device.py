@@ -590,6 +590,84 @@ class IDirect3DSwapChain9(D3DObject):
         return self._device.present_parameters
 
 
+class AdditionalSwapChain(IDirect3DSwapChain9):
+    """A swap chain of CreateAdditionalSwapChain: a back buffer of its own (a render target the program
+    draws into through SetRenderTarget), its presentation parameters, Present and its front buffer. There
+    is no window: Present keeps the back buffer's pixels as the front buffer."""
+
+    _interface = "IDirect3DSwapChain9"
+
+    def __init__(
+        self, device: IDirect3DDevice9, pp: D3DPRESENT_PARAMETERS, back_buffer: IDirect3DSurface9
+    ) -> None:
+        super().__init__(device)
+        self._refs = 1
+        self._pp = pp
+        self._back_buffer = back_buffer
+        self._front: np.ndarray | None = None
+        # D3D9: Reset fails until additional swap chains are released (IDirect3DDevice9::Reset page), as
+        # for D3DPOOL_DEFAULT resources
+        self.pool = D3DPOOL_DEFAULT
+
+    def Release(self) -> int:
+        """ULONG Release()"""
+        if self._refs > 0:
+            self._refs -= 1
+            if self._refs == 0:
+                self._released = True
+                self._back_buffer.Release()
+        return self._refs
+
+    @d3d_method
+    def Present(
+        self,
+        pSourceRect: Any = None,
+        pDestRect: Any = None,
+        hDestWindowOverride: Any = None,
+        pDirtyRegion: Any = None,
+        dwFlags: int = 0,
+    ) -> HRESULT:
+        """HRESULT Present(const RECT *pSourceRect, const RECT *pDestRect, HWND hDestWindowOverride,
+        const RGNDATA *pDirtyRegion, DWORD dwFlags)"""
+        dword("dwFlags", dwFlags)
+        self._front = self._back_buffer.bgrx_pixels().copy()
+        return D3D_OK
+
+    @d3d_method
+    def GetBackBuffer(self, iBackBuffer: int, Type: int) -> IDirect3DSurface9:
+        """HRESULT GetBackBuffer(UINT iBackBuffer, D3DBACKBUFFER_TYPE Type,
+        IDirect3DSurface9 **ppBackBuffer)"""
+        index = uint("iBackBuffer", iBackBuffer)
+        dword("Type", Type)
+        if index != 0:
+            raise fail(f"iBackBuffer {index}: the swap chain has one back buffer")
+        self._back_buffer.AddRef()
+        return self._back_buffer
+
+    @d3d_method
+    def GetFrontBufferData(self, pDestSurface: IDirect3DSurface9) -> HRESULT:
+        """HRESULT GetFrontBufferData(IDirect3DSurface9 *pDestSurface)
+
+        The back buffer as the last Present left it (black before the first), alpha 255."""
+        dst = of_type("pDestSurface", pDestSurface, IDirect3DSurface9)
+        dst.check_alive()
+        if dst.pool != D3DPOOL_SYSTEMMEM or dst.memory is None:
+            raise fail("pDestSurface must be a D3DPOOL_SYSTEMMEM surface")
+        back = self._back_buffer
+        if (dst.width, dst.height) != (back.width, back.height):
+            raise fail(
+                f"pDestSurface is {dst.width}x{dst.height}; the swap chain is {back.width}x{back.height}"
+            )
+        dst.memory[:] = self._front if self._front is not None else 0
+        dst.memory.reshape(back.height, back.width, 4)[:, :, 3] = 255
+        return D3D_OK
+
+    @d3d_method
+    def GetPresentParameters(self) -> D3DPRESENT_PARAMETERS:
+        """HRESULT GetPresentParameters(D3DPRESENT_PARAMETERS *pPresentationParameters)"""
+        return copy.deepcopy(self._pp)
+
+
 class IDirect3DQuery9(D3DObject):
     """An event query (signalled once issued, as every call before it has run when it returns here) or
     an occlusion query (the samples that passed depth and stencil between Issue(BEGIN) and Issue(END))."""
@@ -2752,6 +2830,33 @@ class IDirect3DDevice9(D3DObject):
             raise fail(f"iSwapChain {iSwapChain} does not exist (only 0)")
 
     @d3d_method
+    def CreateAdditionalSwapChain(
+        self, pPresentationParameters: D3DPRESENT_PARAMETERS
+    ) -> IDirect3DSwapChain9:
+        """HRESULT CreateAdditionalSwapChain(D3DPRESENT_PARAMETERS *pPresentationParameters,
+        IDirect3DSwapChain9 **pSwapChain)
+
+        A windowed swap chain with one back buffer: BackBufferWidth/Height 0 take the device's back buffer
+        size, D3DFMT_UNKNOWN the display's format (X8R8G8B8). GetSwapChain and GetBackBuffer reach the
+        implicit swap chain only, as in D3D9; the program keeps the interface this returns.
+        """
+        pp = copy.deepcopy(of_type("pPresentationParameters", pPresentationParameters, D3DPRESENT_PARAMETERS))
+        width = uint("BackBufferWidth", pp.BackBufferWidth) or self._pp.BackBufferWidth
+        height = uint("BackBufferHeight", pp.BackBufferHeight) or self._pp.BackBufferHeight
+        fmt = dword("BackBufferFormat", pp.BackBufferFormat) or D3DFMT_X8R8G8B8
+        if fmt not in BACK_BUFFER_FORMATS:
+            raise fail(f"BackBufferFormat {fmt} is not a back-buffer format (X8R8G8B8 22, A8R8G8B8 21)")
+        if uint("BackBufferCount", pp.BackBufferCount) > 1:
+            raise fail(
+                "BackBufferCount: additional swap chains have one back buffer here", D3DERR_NOTAVAILABLE
+            )
+        pp.BackBufferWidth, pp.BackBufferHeight, pp.BackBufferFormat = width, height, fmt
+        pp.BackBufferCount = 1
+        lockable = bool(pp.Flags & D3DPRESENTFLAG_LOCKABLE_BACKBUFFER)
+        back_buffer = self.CreateRenderTarget(width, height, fmt, 0, 0, lockable)
+        return self._adopt(AdditionalSwapChain(self, pp, back_buffer))
+
+    @d3d_method
     def GetSwapChain(self, iSwapChain: int) -> IDirect3DSwapChain9:
         """HRESULT GetSwapChain(UINT iSwapChain, IDirect3DSwapChain9 **pSwapChain)"""
         self._swap_chain_index(iSwapChain)
@@ -3341,11 +3446,6 @@ OUT_OF_SCOPE: dict[str, tuple[str, str]] = {
 # Not emulated yet: they need rendering work that other parts of issue 13 bring. Each raises
 # D3DError(D3DERR_NOTAVAILABLE) saying so, until that part defines the method on the class.
 NOT_YET: dict[str, tuple[str, str]] = {
-    "CreateAdditionalSwapChain": (
-        "HRESULT CreateAdditionalSwapChain(D3DPRESENT_PARAMETERS *pPresentationParameters, "
-        "IDirect3DSwapChain9 **pSwapChain)",
-        "render targets",
-    ),
     "CreateVolumeTexture": (
         "HRESULT CreateVolumeTexture(UINT Width, UINT Height, UINT Depth, UINT Levels, DWORD Usage, "
         "D3DFORMAT Format, D3DPOOL Pool, IDirect3DVolumeTexture9 **ppVolumeTexture, HANDLE "
