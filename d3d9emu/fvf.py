@@ -73,6 +73,9 @@ _USAGE_NAMES: dict[tuple[int, int], str] = {
     (int(U.D3DDECLUSAGE_BLENDWEIGHT), 0): "blend",
     (int(U.D3DDECLUSAGE_BLENDINDICES), 0): "blend_indices",
     (int(U.D3DDECLUSAGE_NORMAL), 0): "normal",
+    # the second position and normal D3DVBF_TWEENING blends with the first ("Using Vertex Tweening" page)
+    (int(U.D3DDECLUSAGE_POSITION), 1): "position2",
+    (int(U.D3DDECLUSAGE_NORMAL), 1): "normal2",
     (int(U.D3DDECLUSAGE_PSIZE), 0): "psize",
     (int(U.D3DDECLUSAGE_COLOR), 0): "diffuse",
     (int(U.D3DDECLUSAGE_COLOR), 1): "specular",
@@ -84,7 +87,8 @@ COLOR_NAMES = ("diffuse", "specular")
 @dataclass(frozen=True)
 class VertexElement:
     """One component a fixed-function draw reads: ``name`` (position, blend, blend_indices, normal, psize,
-    diffuse, specular, tex0..tex7), the stream and byte offset it lies at, its D3DDECLTYPE."""
+    diffuse, specular, tex0..tex7, and the tweened position2 and normal2), the stream and byte offset it
+    lies at, its D3DDECLTYPE."""
 
     name: str
     stream: int

@@ -139,7 +139,7 @@ _TABLE: tuple[tuple[str, int, int, Kind, Feeds], ...] = (
     ("D3DRS_POINTSIZE_MAX", 166, _f(64.0), Kind.FLOAT, R | C),
     ("D3DRS_INDEXEDVERTEXBLENDENABLE", 167, 0, Kind.BOOL, K),
     ("D3DRS_COLORWRITEENABLE", 168, 0xF, Kind.DWORD, R),
-    ("D3DRS_TWEENFACTOR", 170, _f(0.0), Kind.FLOAT, NONE),
+    ("D3DRS_TWEENFACTOR", 170, _f(0.0), Kind.FLOAT, C),
     ("D3DRS_BLENDOP", 171, 1, Kind.ENUM, R),
     ("D3DRS_POSITIONDEGREE", 172, 3, Kind.ENUM, NONE),
     ("D3DRS_NORMALDEGREE", 173, 1, Kind.ENUM, NONE),

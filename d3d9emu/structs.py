@@ -96,6 +96,7 @@ from .constants import (
     D3DVTXPCAPS_POSITIONALLIGHTS,
     D3DVTXPCAPS_TEXGEN,
     D3DVTXPCAPS_TEXGEN_SPHEREMAP,
+    D3DVTXPCAPS_TWEENING,
 )
 
 if sys.version_info >= (3, 11):
@@ -626,7 +627,8 @@ def emulator_caps() -> D3DCAPS9:
         | D3DVTXPCAPS_LOCALVIEWER
         | D3DVTXPCAPS_MATERIALSOURCE7
         | D3DVTXPCAPS_TEXGEN
-        | D3DVTXPCAPS_TEXGEN_SPHEREMAP,
+        | D3DVTXPCAPS_TEXGEN_SPHEREMAP
+        | D3DVTXPCAPS_TWEENING,  # D3DVBF_TWEENING ("Using Vertex Tweening" page: the cap to check)
         MaxActiveLights=8,
         MaxUserClipPlanes=6,
         # VERTEXBLEND 3WEIGHTS blends four matrices; indexed blending picks from D3DTS_WORLDMATRIX(0..255)

@@ -243,7 +243,7 @@ def test_emulator_caps() -> None:
     assert caps.FVFCaps & 0xFFFF == 8
     assert caps.FVFCaps & 0x80000 == 0
     # lights, local viewer, material source, TEXGEN, TEXGEN_SPHEREMAP
-    assert caps.VertexProcessingCaps == 0x08 | 0x10 | 0x20 | 0x02 | 0x01 | 0x100
+    assert caps.VertexProcessingCaps == 0x08 | 0x10 | 0x20 | 0x02 | 0x01 | 0x100 | 0x40  # 0x40: TWEENING
     assert caps.ShadeCaps == 0x00008 | 0x00200 | 0x80000
     assert caps.RasterCaps == 0x80 | 0x100 | 0x10000 | 0x10 | 0x200000 | 0x100000
     assert caps.ZCmpCaps == 0xFF

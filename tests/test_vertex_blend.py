@@ -5,7 +5,7 @@ by hand on both backends.
 A 16 x 16 pixel quad (x, y in -0.5..0.5) is moved by translations of half a viewport (8 pixels) per unit
 of weight; bounding boxes are exact (whole-pixel moves, no edge on a pixel centre but by the fill rule).
 The lit probe's tolerance is 1/255 (float32 against float64). tests/golden/ replays the oracle's
-vertex_blend scene on both backends. D3DVBF_TWEENING needs a second position stream: not emulated.
+vertex_blend scene on both backends. D3DVBF_TWEENING: tests/test_tweening.py.
 """
 
 from __future__ import annotations
@@ -92,7 +92,7 @@ B1 = D3DFVF_XYZB1 | D3DFVF_DIFFUSE
         (D3DVBF_1WEIGHTS, 1.0, moved(-8, 0)),
         (D3DVBF_1WEIGHTS, 0.0, moved(8, 0)),
         (D3DVBF_1WEIGHTS, 0.25, moved(4, 0)),  # 0.25 (-8) + 0.75 (+8)
-        (D3DVBF_TWEENING, 0.25, moved(-8, 0)),  # not emulated: drawn as DISABLE
+        (D3DVBF_TWEENING, 0.25, moved(-8, 0)),  # no second position: drawn as DISABLE
     ],
 )
 def test_one_weight_blends_two_matrices(matrices: IDirect3DDevice9, blend: int, weight: float,

@@ -127,6 +127,7 @@ class FFConstants:
     point_size_min: float = 1.0
     point_size_max: float = 64.0
     point_scale: np.ndarray = field(default_factory=lambda: np.array([1.0, 0.0, 0.0]))
+    tween_factor: float = 0.0  # D3DRS_TWEENFACTOR: D3DVBF_TWEENING's weight of the second position
     # The part objects these fields came from, in PARTS order (ConstantsCache): while a part is the
     # same object its fields are unchanged, which lets a backend skip them. Empty: unknown.
     parts: tuple[object, ...] = ()
@@ -163,6 +164,7 @@ PART_FIELDS = {
         "point_size_min",
         "point_size_max",
         "point_scale",
+        "tween_factor",
     ),
     "lights": ("directional", "point", "spot"),
     "textures": (
@@ -285,6 +287,7 @@ def _render_state_part(state: DeviceState) -> dict[str, Any]:
             [state.rs_float(d3d.D3DRS_POINTSCALE_A), state.rs_float(d3d.D3DRS_POINTSCALE_B),
              state.rs_float(d3d.D3DRS_POINTSCALE_C)]
         ),
+        "tween_factor": state.rs_float(d3d.D3DRS_TWEENFACTOR),
     }
 
 

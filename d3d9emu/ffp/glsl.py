@@ -170,8 +170,12 @@ def _header(w: GlslWriter, key: ShaderKey, stage: str) -> None:
 
 def _vertex_inputs(w: GlslWriter, key: ShaderKey) -> None:
     w.line("in vec4 in_position;" if key.transformed else "in vec3 in_position;")
+    if key.tweening:
+        w.line("in vec3 in_position2;")
     if key.has_normal:
         w.line("in vec3 in_normal;")
+        if key.tween_normals:
+            w.line("in vec3 in_normal2;")
     if key.has_diffuse:
         w.line("in vec4 in_diffuse;  // D3DCOLOR bytes B, G, R, A as 0..255")
     if key.has_specular:
@@ -193,6 +197,9 @@ def _normal_value(key: ShaderKey) -> str:
     """The view-space normal before NORMALIZENORMALS: blended, or through the normal matrix."""
     if not key.has_normal:
         return "vec3(0.0)"
+    if key.tween_normals:
+        # D3D9: N = N1 (1 - TWEENFACTOR) + N2 TWEENFACTOR in object space ("Vertex Tweening" page)
+        return "mix(in_normal, in_normal2, tween_factor) * normal_matrix"
     return "blended_normal" if key.blend_matrices else "in_normal * normal_matrix"
 
 
@@ -256,7 +263,12 @@ def _screen_position(w: GlslWriter) -> None:
 
 
 def _projected_position(w: GlslWriter, key: ShaderKey) -> None:
-    w.line("vec4 position = vec4(in_position, 1.0);  // D3D9 ignores the input W of XYZW")
+    if key.tweening:
+        # D3D9: POSITION = POSITION1 (1 - TWEENFACTOR) + POSITION2 TWEENFACTOR, before the transforms,
+        # lighting and clipping ("Vertex Tweening" page); mix(a, b, t) is a (1 - t) + b t
+        w.line("vec4 position = vec4(mix(in_position, in_position2, tween_factor), 1.0);")
+    else:
+        w.line("vec4 position = vec4(in_position, 1.0);  // D3D9 ignores the input W of XYZW")
     if key.blend_matrices:
         _blended_position(w, key)
         w.line("vec4 clip = view_position4 * projection;")

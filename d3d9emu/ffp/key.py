@@ -50,6 +50,7 @@ from ..constants import (
     D3DVBF_1WEIGHTS,
     D3DVBF_2WEIGHTS,
     D3DVBF_3WEIGHTS,
+    D3DVBF_TWEENING,
 )
 from ..fvf import LASTBETA_D3DCOLOR, LASTBETA_UBYTE4, PositionKind, VertexLayout
 from ..state import MAX_USER_CLIP_PLANES, DeviceState
@@ -168,6 +169,9 @@ class ShaderKey:
     blend_matrices: int = 0
     blend_weights: int = 0
     blend_indices: int = 0
+    # D3DVBF_TWEENING: the position (and the normal) blended with the declaration's second one
+    tweening: bool = False
+    tween_normals: bool = False
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "lighting_terms", lighting_terms(self.lighting_terms))
@@ -312,6 +316,8 @@ def shader_key(
     texgen_eye = bool(generated & _EYE_TEXGEN)
     vertex_fields = _vertex_op_fields(state, layout, transformed)
     if not lighting:
+        if not texgen_normal:
+            vertex_fields.pop("tween_normals", None)
         uses_specular_colour = (
             specular or fog_source is FogSource.SPECULAR_ALPHA or reads_argument(stages, D3DTA_SPECULAR)
         )
@@ -336,6 +342,8 @@ def shader_key(
     has_lights = sum(counts.values()) > 0
     has_normal = layout.has_normal and (has_lights or texgen_normal)
     lit_specular = specular and layout.has_normal and has_lights
+    if not has_normal:
+        vertex_fields.pop("tween_normals", None)
     if not lit_specular:
         sources[2] = Source.MATERIAL
     # The vertex specular alpha is the fog factor when both fog modes are NONE, lit or not.
@@ -371,14 +379,32 @@ def shader_key(
 _BLEND_WEIGHTS = {D3DVBF_0WEIGHTS: 0, D3DVBF_1WEIGHTS: 1, D3DVBF_2WEIGHTS: 2, D3DVBF_3WEIGHTS: 3}
 
 
-def _blend_fields(state: DeviceState, layout: VertexLayout, transformed: bool) -> dict[str, int]:
-    """blend_matrices, blend_weights and blend_indices of the key."""
+def _tween_fields(layout: VertexLayout) -> dict[str, bool]:
+    """tweening and tween_normals of the key, under D3DVBF_TWEENING."""
+    # D3D9: POSITION = POSITION1 (1 - TWEENFACTOR) + POSITION2 TWEENFACTOR, the same for normals, before
+    # lighting and clipping; the vertex type "uses a second normal or a second position", declared as
+    # POSITION and NORMAL usage index 1 ("Vertex Tweening" and "Using Vertex Tweening" pages). The pages
+    # do not say what a vertex without the second one draws: here the first one, as under DISABLE (Wine
+    # never tweens, so the oracle cannot tell).
+    fields = {}
+    if layout.element("position2") is not None:
+        fields["tweening"] = True
+    if layout.has_normal and layout.element("normal2") is not None:
+        fields["tween_normals"] = True
+    return fields
+
+
+def _blend_fields(state: DeviceState, layout: VertexLayout, transformed: bool) -> dict[str, int | bool]:
+    """blend_matrices, blend_weights and blend_indices of the key (tweening and tween_normals under
+    D3DVBF_TWEENING)."""
     rs = state.render_states
-    weights = _BLEND_WEIGHTS.get(rs[D3DRS_VERTEXBLEND])
-    if transformed or weights is None:
-        # D3DVBF_DISABLE; D3DVBF_TWEENING needs a second position stream (vertex declarations): not
-        # emulated, drawn as DISABLE
+    if transformed:
         return {}
+    if rs[D3DRS_VERTEXBLEND] == D3DVBF_TWEENING:
+        return dict(_tween_fields(layout))
+    weights = _BLEND_WEIGHTS.get(rs[D3DRS_VERTEXBLEND])
+    if weights is None:
+        return {}  # D3DVBF_DISABLE
     last_beta = layout.fvf & (LASTBETA_UBYTE4 | LASTBETA_D3DCOLOR)
     betas = layout.blend_weights
     indexed = bool(rs[D3DRS_INDEXEDVERTEXBLENDENABLE]) and bool(last_beta) and betas > 0

@@ -104,6 +104,7 @@ UNIFORMS: tuple[Uniform, ...] = (
     Uniform("point_size_min", "float", "point_size_min"),
     Uniform("point_size_max", "float", "point_size_max"),
     Uniform("point_scale", "vec3", "point_scale"),
+    Uniform("tween_factor", "float", "tween_factor"),
     Uniform("texture_factor", "vec4", "texture_factor"),
     Uniform("stage_constant", "vec4", "stage_constants", length=8),
     Uniform("texture_matrix", "mat4", "texture_matrices", length=8),

@@ -250,8 +250,8 @@ class GLBackend:
         self.compilations += 1
         attributes = {}
         texcoord_sets = [f"in_texcoord{index}" for index in range(MAX_TEXCOORD_SETS)]
-        inputs = ("in_position", "in_normal", "in_diffuse", "in_specular", "in_psize", "in_blend_weights",
-                  "in_blend_indices", *texcoord_sets)
+        inputs = ("in_position", "in_position2", "in_normal", "in_normal2", "in_diffuse", "in_specular",
+                  "in_psize", "in_blend_weights", "in_blend_indices", *texcoord_sets)
         for name in inputs:
             if name in program:
                 attributes[name] = program[name].location  # type: ignore[union-attr]
@@ -929,8 +929,11 @@ def bind_vertex_attributes(
         fmt = direct_format(element)
         if fmt is None:
             continue  # converted elements come through ``conversions``
-        if element.name == "position" and layout.position_kind is not PositionKind.XYZRHW and fmt == "4f":
-            fmt = "3f"  # D3D9 ignores the input W of XYZW (the vertex stage reads a vec3)
+        if element.name == "position2" or (
+            element.name == "position" and layout.position_kind is not PositionKind.XYZRHW
+        ):
+            # D3D9 ignores the input W of XYZW (the vertex stage reads a vec3)
+            fmt = "3f" if fmt == "4f" else fmt
         if element.stream == 0:
             source, start, step = buffer, offset, stride
         elif streams is not None and element.stream in streams:

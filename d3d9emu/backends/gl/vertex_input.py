@@ -18,7 +18,9 @@ T = D3DDECLTYPE
 # Inputs of the vertex stage -> the element each reads.
 ATTRIBUTE_ELEMENTS = {
     "in_position": "position",
+    "in_position2": "position2",
     "in_normal": "normal",
+    "in_normal2": "normal2",
     "in_diffuse": "diffuse",
     "in_specular": "specular",
     "in_psize": "psize",

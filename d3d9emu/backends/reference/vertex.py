@@ -6,6 +6,7 @@ multiplied on the right by D3D's matrices (v * World * View * Projection).
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
@@ -29,6 +30,8 @@ class VertexData:
     psize: np.ndarray | None = None  # (N,) D3DFVF_PSIZE
     blend_weights: np.ndarray | None = None  # (N, betas) the betas that are weights
     blend_indices: np.ndarray | None = None  # (N, 4) the last beta's bytes, in memory order
+    positions2: np.ndarray | None = None  # (N, 4) x, y, z, 1 of POSITION usage index 1 (tweening)
+    normals2: np.ndarray | None = None  # (N, 3) NORMAL usage index 1 (tweening)
 
 
 @dataclass
@@ -202,6 +205,9 @@ def decode_vertices(
         # the oracle README's known Wine difference).
         positions[:, :3] = position[:, :3]
     normals = value("normal")
+    positions2, normals2 = value("position2"), value("normal2")
+    if positions2 is not None:
+        positions2[:, 3] = 1.0
     texcoords: dict[int, np.ndarray] = {}
     for i in sets:
         coords = value(f"tex{i}")
@@ -223,7 +229,24 @@ def decode_vertices(
         else np.ascontiguousarray(rows_of[indices.stream][:, indices.offset : indices.offset + 4]).astype(
             np.int64
         ),
+        positions2=positions2,
+        normals2=None if normals2 is None else normals2[:, :3],
     )
+
+
+def tweened(key: ShaderKey, constants: FFConstants, decoded: VertexData) -> VertexData:
+    """``decoded`` with its position (and normal) blended with the second ones as D3DVBF_TWEENING blends
+    them (where the key says)."""
+    # D3D9: POSITION = POSITION1 (1 - TWEENFACTOR) + POSITION2 TWEENFACTOR, the same for normals, before
+    # the transforms, lighting and clipping ("Vertex Tweening" page)
+    t = constants.tween_factor
+    positions, normals = decoded.positions, decoded.normals
+    if key.tweening and decoded.positions2 is not None:
+        positions = decoded.positions * (1.0 - t) + decoded.positions2 * t
+        positions[:, 3] = 1.0
+    if key.tween_normals and normals is not None and decoded.normals2 is not None:
+        normals = normals * (1.0 - t) + decoded.normals2 * t
+    return dataclasses.replace(decoded, positions=positions, normals=normals)
 
 
 # D3DCOLOR indices: colour component i is memory byte 2, 1, 0, 3
@@ -616,6 +639,8 @@ def process_vertices(
     """
     sets = tuple(sorted({s.texcoord.index for s in key.stages if s.texcoord is not None}))
     decoded = decode_vertices(layout, data, stride, count, sets, streams)
+    if key.tweening or key.tween_normals:
+        decoded = tweened(key, constants, decoded)
     vertex_diffuse = decoded.diffuse if decoded.diffuse is not None else np.ones((count, 4))
     vertex_specular = decoded.specular if decoded.specular is not None else np.zeros((count, 4))
     if not key.has_specular:
