@@ -172,9 +172,11 @@ from .textures import (
     IDirect3DBaseTexture9,
     IDirect3DCubeTexture9,
     IDirect3DTexture9,
+    IDirect3DVolumeTexture9,
     TextureLevelSurface,
     create_cube_texture,
     create_texture,
+    create_volume_texture,
 )
 from .vertex_input import IDirect3DVertexDeclaration9, checked_elements, processed_vertices, write_vertices
 
@@ -1936,6 +1938,26 @@ class IDirect3DDevice9(D3DObject):
         )
 
     @d3d_method
+    def CreateVolumeTexture(
+        self,
+        Width: int,
+        Height: int,
+        Depth: int,
+        Levels: int,
+        Usage: int,
+        Format: int,
+        Pool: int,
+        pSharedHandle: Any = None,
+    ) -> IDirect3DVolumeTexture9:
+        """HRESULT CreateVolumeTexture(UINT Width, UINT Height, UINT Depth, UINT Levels, DWORD Usage,
+        D3DFORMAT Format, D3DPOOL Pool, IDirect3DVolumeTexture9 **ppVolumeTexture, HANDLE *pSharedHandle)"""
+        if pSharedHandle is not None:
+            raise fail("pSharedHandle must be NULL (shared resources need a D3D9Ex device)")
+        return self._adopt(
+            create_volume_texture(self, self._seam, Width, Height, Depth, Levels, Usage, Format, Pool)
+        )
+
+    @d3d_method
     def SetTexture(self, Stage: int, pTexture: IDirect3DBaseTexture9 | None) -> HRESULT:
         """HRESULT SetTexture(DWORD Stage, IDirect3DBaseTexture9 *pTexture)
 
@@ -3446,12 +3468,6 @@ OUT_OF_SCOPE: dict[str, tuple[str, str]] = {
 # Not emulated yet: they need rendering work that other parts of issue 13 bring. Each raises
 # D3DError(D3DERR_NOTAVAILABLE) saying so, until that part defines the method on the class.
 NOT_YET: dict[str, tuple[str, str]] = {
-    "CreateVolumeTexture": (
-        "HRESULT CreateVolumeTexture(UINT Width, UINT Height, UINT Depth, UINT Levels, DWORD Usage, "
-        "D3DFORMAT Format, D3DPOOL Pool, IDirect3DVolumeTexture9 **ppVolumeTexture, HANDLE "
-        "*pSharedHandle)",
-        "volume textures",
-    ),
 }
 
 

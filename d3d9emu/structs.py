@@ -79,8 +79,10 @@ from .constants import (
     D3DPTEXTURECAPS_CUBEMAP,
     D3DPTEXTURECAPS_MIPCUBEMAP,
     D3DPTEXTURECAPS_MIPMAP,
+    D3DPTEXTURECAPS_MIPVOLUMEMAP,
     D3DPTEXTURECAPS_PERSPECTIVE,
     D3DPTEXTURECAPS_PROJECTED,
+    D3DPTEXTURECAPS_VOLUMEMAP,
     D3DPTFILTERCAPS_MAGFANISOTROPIC,
     D3DPTFILTERCAPS_MAGFLINEAR,
     D3DPTFILTERCAPS_MAGFPOINT,
@@ -547,6 +549,16 @@ _BLEND_CAPS = (
     | D3DPBLENDCAPS_SRCALPHASAT
     | D3DPBLENDCAPS_BLENDFACTOR
 )
+_ADDRESS_CAPS = (
+    D3DPTADDRESSCAPS_WRAP
+    | D3DPTADDRESSCAPS_MIRROR
+    | D3DPTADDRESSCAPS_CLAMP
+    | D3DPTADDRESSCAPS_BORDER
+    | D3DPTADDRESSCAPS_INDEPENDENTUV
+    | D3DPTADDRESSCAPS_MIRRORONCE
+)
+MAX_VOLUME_EXTENT = 2048
+"""D3DCAPS9.MaxVolumeExtent: the largest width, height and depth of a volume texture."""
 _FILTER_CAPS = (
     D3DPTFILTERCAPS_MINFPOINT
     | D3DPTFILTERCAPS_MINFLINEAR
@@ -602,15 +614,15 @@ def emulator_caps() -> D3DCAPS9:
         | D3DPTEXTURECAPS_PROJECTED
         | D3DPTEXTURECAPS_CUBEMAP
         | D3DPTEXTURECAPS_MIPMAP
-        | D3DPTEXTURECAPS_MIPCUBEMAP,
+        | D3DPTEXTURECAPS_MIPCUBEMAP
+        | D3DPTEXTURECAPS_VOLUMEMAP
+        | D3DPTEXTURECAPS_MIPVOLUMEMAP,
         TextureFilterCaps=_FILTER_CAPS,
         CubeTextureFilterCaps=_FILTER_CAPS,
-        TextureAddressCaps=D3DPTADDRESSCAPS_WRAP
-        | D3DPTADDRESSCAPS_MIRROR
-        | D3DPTADDRESSCAPS_CLAMP
-        | D3DPTADDRESSCAPS_BORDER
-        | D3DPTADDRESSCAPS_INDEPENDENTUV
-        | D3DPTADDRESSCAPS_MIRRORONCE,
+        VolumeTextureFilterCaps=_FILTER_CAPS,
+        TextureAddressCaps=_ADDRESS_CAPS,
+        VolumeTextureAddressCaps=_ADDRESS_CAPS,
+        MaxVolumeExtent=MAX_VOLUME_EXTENT,
         MaxTextureWidth=16384,
         MaxTextureHeight=16384,
         MaxTextureRepeat=32768,
@@ -757,3 +769,31 @@ class D3DXATTRIBUTERANGE(Struct):
 
 
 __all__ += ["D3DVERTEXELEMENT9", "D3DDECL_END", "D3DXMATERIAL", "D3DXATTRIBUTERANGE"]
+
+
+@d3dstruct
+class D3DBOX(Struct):
+    Left: int = 0
+    Top: int = 0
+    Right: int = 0
+    Bottom: int = 0
+    Front: int = 0
+    Back: int = 0
+
+
+@d3dstruct
+class D3DVOLUME_DESC(Struct):
+    Format: int = 0
+    Type: int = 0
+    Usage: int = 0
+    Pool: int = 0
+    Width: int = 0
+    Height: int = 0
+    Depth: int = 0
+
+
+@d3dstruct
+class D3DLOCKED_BOX(Struct):
+    RowPitch: int = 0
+    SlicePitch: int = 0
+    pBits: Any = None

@@ -33,6 +33,8 @@ from .constants import (
     D3DRTYPE_CUBETEXTURE,
     D3DRTYPE_SURFACE,
     D3DRTYPE_TEXTURE,
+    D3DRTYPE_VOLUME,
+    D3DRTYPE_VOLUMETEXTURE,
     D3DTEXF_ANISOTROPIC,
     D3DTEXF_LINEAR,
     D3DTEXF_NONE,
@@ -47,7 +49,15 @@ from .constants import (
 from .ffp.stages import TextureKind
 from .interface import fail
 from .resources import BackendSeam, IDirect3DSurface9, Resource, d3d_method
-from .structs import D3DLOCKED_RECT, D3DSURFACE_DESC, RECT, emulator_caps
+from .structs import (
+    D3DBOX,
+    D3DLOCKED_BOX,
+    D3DLOCKED_RECT,
+    D3DSURFACE_DESC,
+    D3DVOLUME_DESC,
+    RECT,
+    emulator_caps,
+)
 
 POOLS = (D3DPOOL_DEFAULT, D3DPOOL_MANAGED, D3DPOOL_SYSTEMMEM, D3DPOOL_SCRATCH)
 RENDER_TARGET_FORMATS = (D3DFMT_A8R8G8B8, D3DFMT_X8R8G8B8)
@@ -70,14 +80,16 @@ class TextureSeam(Protocol):
 class _Level:
     """One level of one face: its memory, its version and lock, its decoded texels."""
 
-    __slots__ = ("width", "height", "memory", "version", "locked", "lock_flags", "decoded", "decoded_at",
-                 "stale")
+    __slots__ = ("width", "height", "depth", "memory", "version", "locked", "lock_flags", "decoded",
+                 "decoded_at", "stale")
 
-    def __init__(self, fmt: int, width: int, height: int, stored: bool) -> None:
+    def __init__(self, fmt: int, width: int, height: int, stored: bool, depth: int = 0) -> None:
         self.width = width
         self.height = height
+        self.depth = depth  # 0: a 2D level, (rows, pitch); else a volume level, (depth, rows, pitch)
         rows, pitch = texformats.level_rows(fmt, height), texformats.pitch(fmt, width)
-        self.memory = np.zeros((rows, pitch), dtype=np.uint8) if stored else None
+        shape = (depth, rows, pitch) if depth else (rows, pitch)
+        self.memory = np.zeros(shape, dtype=np.uint8) if stored else None
         self.version = 0
         self.locked = False
         self.lock_flags = 0
@@ -123,6 +135,7 @@ class IDirect3DBaseTexture9(Resource):
 
     _resource_type: ClassVar[int] = D3DRTYPE_TEXTURE
     kind: int = TextureKind.TEX2D
+    depth: int = 1
 
     def __init__(
         self,
@@ -135,10 +148,13 @@ class IDirect3DBaseTexture9(Resource):
         fmt: int,
         pool: int,
         faces: int,
+        depth: int = 0,
     ) -> None:
         super().__init__(device, seam)
         self.width = width
         self.height = height
+        if depth:
+            self.depth = depth
         self.format = fmt
         self.usage = usage
         self.pool = pool
@@ -150,7 +166,12 @@ class IDirect3DBaseTexture9(Resource):
         # an AUTOGENMIPMAP texture keeps memory for level 0 only; its sublevels are generated texels
         self._levels = [
             [
-                _Level(fmt, *texformats.level_size(width, height, level), stored=level < self._api_levels)
+                _Level(
+                    fmt,
+                    *texformats.level_size(width, height, level),
+                    stored=level < self._api_levels,
+                    depth=max(1, depth >> level) if depth else 0,
+                )
                 for level in range(self.level_count)
             ]
             for _ in range(faces)
@@ -185,13 +206,19 @@ class IDirect3DBaseTexture9(Resource):
         return self._levels[face][level].version
 
     def rgba(self, face: int, level: int) -> np.ndarray:
-        """The level's texels, (height, width, 4) R, G, B, A: uint8, int8 when ``signed``. Decoded once
+        """The level's texels, (height, width, 4) R, G, B, A ((depth, height, width, 4) for a volume
+        texture): uint8, int8 when ``signed``. Decoded once
         per level version; the array is shared, so callers must not write into it."""
         record = self._levels[face][level]
         version = self.level_version(face, level)
         if record.decoded_at != version or record.decoded is None:
             self._read_back(face, level)
-            if record.memory is not None:
+            if record.memory is not None and record.depth:
+                size = record.width, record.height
+                record.decoded = np.stack(
+                    [texformats.decode(self.format, one, *size) for one in record.memory]
+                )
+            elif record.memory is not None:
                 record.decoded = texformats.decode(self.format, record.memory, record.width, record.height)
             else:
                 record.decoded = box_filter(self.rgba(face, level - 1), point=self._filter == D3DTEXF_POINT)
@@ -309,7 +336,7 @@ class IDirect3DBaseTexture9(Resource):
             # unlock_not_locked; Wine's d3d9 returns it for 2D texture levels only, as Windows does) and
             # D3DERR_INVALIDCALL for a cube face (cube_unlock_face_5_again) and for plain surfaces (Wine's
             # surface.c test_surface_double_unlock, Windows)
-            if self._resource_type == D3DRTYPE_TEXTURE:
+            if self._resource_type == D3DRTYPE_TEXTURE:  # D3D9: a volume level: INVALIDCALL (Wine's volume.c)
                 return D3D_OK
             raise fail(f"level {level} of face {face} is not locked")
         record.locked = False
@@ -614,6 +641,170 @@ class TextureLevelSurface(IDirect3DSurface9):
         return np.array(self.container.rgba(self.face, self.level))
 
 
+class IDirect3DVolumeTexture9(IDirect3DBaseTexture9):
+    """A volume texture: ``depth`` slices of width x height texels, each level halving all three sizes.
+
+    A level's memory is (depth, rows, pitch): LockBox hands it out with RowPitch = pitch and SlicePitch =
+    rows * pitch; ``rgba`` decodes it slice by slice into (depth, height, width, 4)."""
+
+    _resource_type: ClassVar[int] = D3DRTYPE_VOLUMETEXTURE
+    kind: int = TextureKind.VOLUME
+
+    def __init__(
+        self,
+        device: Any,
+        seam: BackendSeam,
+        width: int,
+        height: int,
+        depth: int,
+        levels: int,
+        usage: int,
+        fmt: int,
+        pool: int,
+    ) -> None:
+        super().__init__(device, seam, width, height, levels, usage, fmt, pool, faces=1, depth=depth)
+        self._volumes: dict[int, IDirect3DVolume9] = {}
+
+    def volume_desc(self, level: int) -> D3DVOLUME_DESC:
+        """Beyond D3D9: GetLevelDesc of a checked level."""
+        record = self._levels[0][level]
+        return D3DVOLUME_DESC(
+            Format=self.format,
+            Type=D3DRTYPE_VOLUME,
+            Usage=self.usage,
+            Pool=self.pool,
+            Width=record.width,
+            Height=record.height,
+            Depth=record.depth,
+        )
+
+    def lock_box(self, level: int, pBox: Any, Flags: Any) -> D3DLOCKED_BOX:
+        """Beyond D3D9: LockBox of a checked level."""
+        flags = dword("Flags", Flags)
+        record = self._levels[0][level]
+        # D3D9: as for 2D textures, a DEFAULT-pool texture locks only when DYNAMIC (IDirect3DVolumeTexture9::
+        # LockBox page: the default pool is not lockable unless dynamic)
+        if self.pool == D3DPOOL_DEFAULT and not self.usage & D3DUSAGE_DYNAMIC:
+            raise fail("a D3DPOOL_DEFAULT texture is lockable only with D3DUSAGE_DYNAMIC")
+        if record.locked:
+            raise fail(f"level {level} is already locked")
+        memory = record.memory
+        assert memory is not None
+        view = memory
+        if pBox is not None:
+            left, top, right, bottom, front, back = _box(pBox, record.width, record.height, record.depth)
+            size = texformats.texel_format(self.format).size
+            view = memory[front:back, top:bottom, left * size : right * size]
+        record.locked = True
+        record.lock_flags = flags
+        self._locks += 1
+        rows, pitch = memory.shape[1:]
+        return D3DLOCKED_BOX(RowPitch=pitch, SlicePitch=rows * pitch, pBits=view)
+
+    def _volume(self, level: int) -> IDirect3DVolume9:
+        # every GetVolumeLevel of a level returns the same object, as GetSurfaceLevel does
+        volume = self._volumes.get(level)
+        if volume is None:
+            volume = IDirect3DVolume9(self, level)
+            self._volumes[level] = volume
+        self.AddRef()
+        return volume
+
+    @d3d_method
+    def GetLevelDesc(self, Level: int) -> D3DVOLUME_DESC:
+        """HRESULT GetLevelDesc(UINT Level, D3DVOLUME_DESC *pDesc)"""
+        return self.volume_desc(self._level_index(Level))
+
+    @d3d_method
+    def GetVolumeLevel(self, Level: int) -> IDirect3DVolume9:
+        """HRESULT GetVolumeLevel(UINT Level, IDirect3DVolume9 **ppVolumeLevel)
+
+        The volume shares the texture's reference count, as a texture's level surfaces do."""
+        return self._volume(self._level_index(Level))
+
+    @d3d_method
+    def LockBox(self, Level: int, pBox: D3DBOX | None = None, Flags: int = 0) -> D3DLOCKED_BOX:
+        """HRESULT LockBox(UINT Level, D3DLOCKED_BOX *pLockedVolume, const D3DBOX *pBox, DWORD Flags)
+
+        pBits is a writable (depth, rows, RowPitch) uint8 view of the level (of the box for pBox)."""
+        return self.lock_box(self._level_index(Level), pBox, Flags)
+
+    @d3d_method
+    def UnlockBox(self, Level: int) -> HRESULT:
+        """HRESULT UnlockBox(UINT Level)"""
+        return self._unlock(0, self._level_index(Level))
+
+    @d3d_method
+    def AddDirtyBox(self, pDirtyBox: D3DBOX | None = None) -> HRESULT:
+        """HRESULT AddDirtyBox(const D3DBOX *pDirtyBox)"""
+        if pDirtyBox is not None:
+            _box(pDirtyBox, self.width, self.height, self.depth)
+        for level in range(self._api_levels):
+            self._bump(0, level)
+        return D3D_OK
+
+    def describe(self) -> str:
+        """A line for the lab: format, size, levels, pool."""
+        name = texformats.texel_format(self.format).name
+        size = f"{self.width}x{self.height}x{self.depth}"
+        return f"{self._interface} {name} {size}, {self._api_levels} level(s), pool {self.pool}"
+
+
+class IDirect3DVolume9(Resource):
+    """One level of a volume texture (GetVolumeLevel): its LockBox locks the level, and its references are
+    the texture's."""
+
+    def __init__(self, container: IDirect3DVolumeTexture9, level: int) -> None:
+        super().__init__(container.GetDevice(), container.backend_seam)
+        self.container = container
+        self.level = level
+
+    def AddRef(self) -> int:
+        """ULONG AddRef()"""
+        return self.container.AddRef()
+
+    def Release(self) -> int:
+        """ULONG Release()"""
+        return self.container.Release()
+
+    @d3d_method
+    def GetContainer(self) -> IDirect3DVolumeTexture9:
+        """HRESULT GetContainer(REFIID riid, void **ppContainer)"""
+        self.container.AddRef()
+        return self.container
+
+    @d3d_method
+    def GetDesc(self) -> D3DVOLUME_DESC:
+        """HRESULT GetDesc(D3DVOLUME_DESC *pDesc)"""
+        return self.container.volume_desc(self.level)
+
+    @d3d_method
+    def LockBox(self, pBox: D3DBOX | None = None, Flags: int = 0) -> D3DLOCKED_BOX:
+        """HRESULT LockBox(D3DLOCKED_BOX *pLockedVolume, const D3DBOX *pBox, DWORD Flags)"""
+        return self.container.lock_box(self.level, pBox, Flags)
+
+    @d3d_method
+    def UnlockBox(self) -> HRESULT:
+        """HRESULT UnlockBox()"""
+        return self.container._unlock(0, self.level)
+
+    def to_array(self) -> np.ndarray:
+        """The level's texels as (Depth, Height, Width, 4) RGBA (int8 for the signed formats)."""
+        return np.array(self.container.rgba(0, self.level))
+
+
+def _box(pBox: Any, width: int, height: int, depth: int) -> tuple[int, int, int, int, int, int]:
+    """(left, top, right, bottom, front, back) of a lock or dirty box, checked against the level."""
+    box = of_type("pBox", pBox, D3DBOX)
+    left, top, right, bottom, front, back = box.Left, box.Top, box.Right, box.Bottom, box.Front, box.Back
+    # D3D9: an empty, inverted or outside box is D3DERR_INVALIDCALL, as for LockRect's rectangles (Wine's
+    # volume.c test_volume_lock records it on Windows)
+    if not (0 <= left < right <= width and 0 <= top < bottom <= height and 0 <= front < back <= depth):
+        raise fail(f"pBox ({left}, {top}, {front})-({right}, {bottom}, {back}) is not inside the "
+                   f"{width}x{height}x{depth} level")
+    return left, top, right, bottom, front, back
+
+
 # --- creation ---------------------------------------------------------------------------------------
 def _check_pool_and_usage(usage: int, fmt: int, pool: int) -> None:
     if pool not in POOLS:
@@ -726,3 +917,51 @@ def create_cube_texture(
     if usage_bits & D3DUSAGE_AUTOGENMIPMAP:
         count = 1
     return IDirect3DCubeTexture9(device, seam, edge, count, usage_bits, format_value, pool_value)
+
+
+def create_volume_texture(
+    device: Any,
+    seam: BackendSeam,
+    width: Any,
+    height: Any,
+    depth: Any,
+    levels: Any,
+    usage: Any,
+    fmt: Any,
+    pool: Any,
+) -> IDirect3DVolumeTexture9:
+    """What IDirect3DDevice9::CreateVolumeTexture(Width, Height, Depth, Levels, Usage, Format, Pool)
+    creates, checked as D3D9 checks it (``fail`` for invalid arguments)."""
+    w, h, d = uint("Width", width), uint("Height", height), uint("Depth", depth)
+    usage_bits, format_value, pool_value = dword("Usage", usage), dword("Format", fmt), dword("Pool", pool)
+    if usage_bits & (D3DUSAGE_RENDERTARGET | D3DUSAGE_AUTOGENMIPMAP):
+        # D3D9: volume textures are never render targets and generate no mip levels (Wine's d3d9
+        # volumetexture_init rejects AUTOGENMIPMAP; D3D9 has no way to render into a volume)
+        raise fail(f"Usage {usage_bits:#x}: volume textures take no D3DUSAGE_RENDERTARGET or AUTOGENMIPMAP")
+    _check_pool_and_usage(usage_bits, format_value, pool_value)
+    if texformats.FORMATS[format_value].block:
+        # D3D9: DXTn volume textures exist where CheckDeviceFormat (D3DRTYPE_VOLUMETEXTURE) offers them;
+        # d3d9emu decodes DXT blocks of 2D levels only and answers as a device without that format
+        raise fail(f"Format {format_value}: compressed volume textures are not emulated", D3DERR_NOTAVAILABLE)
+    if w == 0 or h == 0 or d == 0:
+        raise fail(f"the size {w}x{h}x{d} is empty")
+    extent = _CAPS.MaxVolumeExtent
+    # D3D9: beyond D3DCAPS9.MaxVolumeExtent is D3DERR_NOTAVAILABLE in the pools a device samples, as
+    # beyond MaxTextureWidth is for 2D textures (texture_probe tex_width_max_plus_1; assumed for volumes)
+    if pool_value in (D3DPOOL_DEFAULT, D3DPOOL_MANAGED) and max(w, h, d) > extent:
+        raise fail(f"the size {w}x{h}x{d} exceeds D3DCAPS9's MaxVolumeExtent {extent}", D3DERR_NOTAVAILABLE)
+    chain = texformats.chain_length(max(w, h), d)
+    count = uint("Levels", levels)
+    if count == 0:
+        count = chain
+    elif count > chain:
+        raise fail(f"Levels {count} exceeds the {chain} levels of a {w}x{h}x{d} mip chain")
+    total = sum(
+        texformats.level_bytes(format_value, *texformats.level_size(w, h, level)) * max(1, d >> level)
+        for level in range(count)
+    )
+    if total > MAX_TEXTURE_BYTES:
+        raise fail(
+            f"the texture would take {total} bytes (at most {MAX_TEXTURE_BYTES})", D3DERR_OUTOFVIDEOMEMORY
+        )
+    return IDirect3DVolumeTexture9(device, seam, w, h, d, count, usage_bits, format_value, pool_value)

@@ -214,7 +214,8 @@ class TextureSource(Protocol):
     """What a backend reads of a bound texture (d3d9emu.textures implements it).
 
     ``kind`` is a ffp.stages.TextureKind value; ``rgba(face, level)`` gives the level's texels as
-    (height, width, 4) uint8 R, G, B, A (int8 for signed formats, float32 values for the formats mixing
+    (height, width, 4) uint8 R, G, B, A ((depth, height, width, 4) for a volume texture, ``depth`` slices
+    at level 0; 1 for the others) (int8 for signed formats, float32 values for the formats mixing
     signed and unsigned channels), with what D3D9 reads for channels the format lacks filled in;
     ``version`` moves whenever any texel changes, ``level_version(face, level)`` when that level's do.
     ``lod`` is SetLOD's most detailed level.
@@ -223,6 +224,7 @@ class TextureSource(Protocol):
     kind: int
     width: int
     height: int
+    depth: int
     level_count: int
     face_count: int
     version: int

@@ -23,6 +23,7 @@ from ...ffp.stages import StageKey, TextureKind
 from .context import GLContext
 
 GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X = 0x0DE1, 0x8513, 0x8515
+GL_TEXTURE_3D = 0x806F
 GL_TEXTURE0, GL_UNPACK_ALIGNMENT = 0x84C0, 0x0CF5
 GL_RGBA, GL_RGBA8, GL_RGBA8_SNORM, GL_UNSIGNED_BYTE, GL_BYTE = 0x1908, 0x8058, 0x8F97, 0x1401, 0x1400
 GL_RGBA32F, GL_FLOAT = 0x8814, 0x1406
@@ -112,6 +113,8 @@ class TextureFunctions:
         self.active_texture = fn("glActiveTexture", u)
         self.tex_image_2d = fn("glTexImage2D", u, i, i, i, i, i, u, u, p)
         self.tex_sub_image_2d = fn("glTexSubImage2D", u, i, i, i, i, i, u, u, p)
+        self.tex_image_3d = fn("glTexImage3D", u, i, i, i, i, i, i, u, u, p)
+        self.tex_sub_image_3d = fn("glTexSubImage3D", u, i, i, i, i, i, i, i, u, u, p)
         self.tex_parameter_i = fn("glTexParameteri", u, u, i)
         self.pixel_store = fn("glPixelStorei", u, i)
         self.gen_samplers = fn("glGenSamplers", i, names)
@@ -211,14 +214,13 @@ class GLTextures:
         return record
 
     def _new(self, source: TextureSource, key: int) -> GLTexture:
-        if source.kind == TextureKind.VOLUME:
-            raise NotImplementedError("volume textures are not emulated")
         cube = source.kind == TextureKind.CUBE
+        volume = source.kind == TextureKind.VOLUME
         record = GLTexture(
             key,
             weakref.ref(source),
             self.functions.new_texture(),
-            GL_TEXTURE_CUBE_MAP if cube else GL_TEXTURE_2D,
+            GL_TEXTURE_CUBE_MAP if cube else (GL_TEXTURE_3D if volume else GL_TEXTURE_2D),
             source.rgba(0, 0).dtype,
             [[-1] * source.level_count for _ in range(source.face_count)],
         )
@@ -232,6 +234,11 @@ class GLTextures:
             target = GL_TEXTURE_CUBE_MAP_POSITIVE_X + face if cube else GL_TEXTURE_2D
             for level in range(source.level_count):
                 width, height = max(source.width >> level, 1), max(source.height >> level, 1)
+                if volume:
+                    depth = max(source.depth >> level, 1)
+                    size = (width, height, depth)
+                    fns.tex_image_3d(GL_TEXTURE_3D, level, internal, *size, 0, GL_RGBA, kind, None)
+                    continue
                 fns.tex_image_2d(target, level, internal, width, height, 0, GL_RGBA, kind, None)
         self.textures[key] = record
         return record
@@ -253,8 +260,15 @@ class GLTextures:
                     continue
                 # D3D9's row 0 is the top of the texture, v = 0; GL's t = 0 is the first row given
                 texels = np.ascontiguousarray(source.rgba(face, level), dtype=record.texels)
-                height, width = texels.shape[:2]
-                fns.tex_sub_image_2d(target, level, 0, 0, width, height, GL_RGBA, kind, texels.ctypes.data)
+                if record.target == GL_TEXTURE_3D:
+                    # slice 0 of a volume is GL's r = 0 (D3D9's w = 0), as row 0 is t = 0
+                    depth, height, width = texels.shape[:3]
+                    fns.tex_sub_image_3d(GL_TEXTURE_3D, level, 0, 0, 0, width, height, depth, GL_RGBA, kind,
+                                         texels.ctypes.data)
+                else:
+                    height, width = texels.shape[:2]
+                    data = texels.ctypes.data
+                    fns.tex_sub_image_2d(target, level, 0, 0, width, height, GL_RGBA, kind, data)
                 uploaded[level] = version
                 self.uploads += 1
         record.version = source.version

@@ -27,7 +27,10 @@ Conventions (D3D9's, which GL shares):
   addressed CLAMP (no filtering across faces). The quad's faces are the top-left pixel's.
 - Signed textures (``signed``: V8U8 and kin) read int8 / 127, -128 reading -1; SRGBTEXTURE decodes
   the texels to linear before filtering (the border colour is not decoded).
-- Volume textures are not sampled (the TextureSource protocol has no depth): they read (0, 0, 0, 1).
+- Volume textures: slice k of a level of depth d has its centre at w = (k + 0.5) / d; POINT takes
+  slice floor(w d), LINEAR the eight texels around (u w_l - 0.5, v h_l - 0.5, w d - 0.5) with trilinear
+  weights, ADDRESSW addressing the slices; rho takes the three scaled derivatives, and mip levels are
+  chosen and blended as for 2D textures.
 """
 
 from __future__ import annotations
@@ -106,20 +109,36 @@ def address(index: np.ndarray, size: int, mode: int) -> tuple[np.ndarray, np.nda
     return np.mod(index, size), None
 
 
+def _either(a: np.ndarray | None, b: np.ndarray | None) -> np.ndarray | None:
+    if a is None:
+        return b
+    return a if b is None else a | b
+
+
 def _fetch(
     texels: np.ndarray,
     ix: np.ndarray,
     iy: np.ndarray,
-    modes: tuple[int, int],
+    modes: tuple[int, ...],
     border: np.ndarray,
     signed: bool,
     srgb: bool,
+    iz: np.ndarray | None = None,
 ) -> np.ndarray:
-    height, width = texels.shape[:2]
+    """Texels at integer indices (x, y) of a (h, w, 4) level, or (x, y, z) of a (d, h, w, 4) one."""
+    if iz is None:
+        height, width = texels.shape[:2]
+    else:
+        height, width = texels.shape[1:3]
     x, outside_x = address(ix, width, modes[0])
     y, outside_y = address(iy, height, modes[1])
-    values = texel_floats(texels[y, x], signed, srgb)
-    outside = outside_x if outside_y is None else (outside_y if outside_x is None else outside_x | outside_y)
+    outside = _either(outside_x, outside_y)
+    if iz is None:
+        values = texel_floats(texels[y, x], signed, srgb)
+    else:
+        z, outside_z = address(iz, texels.shape[0], modes[2])
+        values = texel_floats(texels[z, y, x], signed, srgb)
+        outside = _either(outside, outside_z)
     if outside is not None and outside.any():
         values[outside] = border
     return values
@@ -173,6 +192,36 @@ def filter_level(
     return (1.0 - fy) * top + fy * bottom
 
 
+def filter_volume_level(
+    texels: np.ndarray,
+    u: np.ndarray,
+    v: np.ndarray,
+    w: np.ndarray,
+    linear: bool,
+    modes: tuple[int, ...],
+    border: np.ndarray,
+    signed: bool = False,
+    srgb: bool = False,
+) -> np.ndarray:
+    """(F, 4) samples of one (d, h, w, 4) volume level at (F,) coordinates u, v, w: POINT or trilinear."""
+    depth, height, width = texels.shape[:3]
+    x = _texel_coordinate(u, width)
+    y = _texel_coordinate(v, height)
+    z = _texel_coordinate(w, depth)
+    if not linear:
+        ix, iy, iz = (np.floor(c).astype(np.int64) for c in (x, y, z))
+        return _fetch(texels, ix, iy, modes, border, signed, srgb, iz)
+    x0, y0, z0 = np.floor(x - 0.5), np.floor(y - 0.5), np.floor(z - 0.5)
+    fx, fy, fz = ((c - 0.5 - c0)[:, None] for c, c0 in ((x, x0), (y, y0), (z, z0)))
+    ix, iy, iz = (c0.astype(np.int64) for c0 in (x0, y0, z0))
+    out = np.zeros((u.shape[0], 4))
+    for dz, wz in ((0, 1.0 - fz), (1, fz)):
+        for dy, wy in ((0, 1.0 - fy), (1, fy)):
+            for dx, wx in ((0, 1.0 - fx), (1, fx)):
+                out += wx * wy * wz * _fetch(texels, ix + dx, iy + dy, modes, border, signed, srgb, iz + dz)
+    return out
+
+
 def base_level(texture: TextureSource, sampler: SamplerState) -> int:
     """The most detailed level sampled: SetLOD's lod or MAXMIPLEVEL, whichever is less detailed;
     without a MIPFILTER, SetLOD's lod alone."""
@@ -182,16 +231,22 @@ def base_level(texture: TextureSource, sampler: SamplerState) -> int:
     return int(min(max(texture.lod, max_mip_level, 0), texture.level_count - 1))
 
 
-def lod(quad: np.ndarray | None, width: int, height: int, bias: float, count: int) -> np.ndarray:
+def lod(
+    quad: np.ndarray | None, width: int, height: int, bias: float, count: int, depth: int = 0
+) -> np.ndarray:
     """(F,) lambda of fragments whose (F, 3, 2) quad coordinates (top-left, right, below) are given,
-    on a base level ``width`` x ``height``; -inf where the derivatives are zero or unknown."""
+    on a base level ``width`` x ``height`` (x ``depth``: (F, 3, 3) coordinates of a volume);
+    -inf where the derivatives are zero or unknown."""
     if quad is None:
         return np.full(count, -np.inf)
-    scale = np.array([width, height], dtype=np.float64)
+    scale = np.array([width, height, depth][: 3 if depth else 2], dtype=np.float64)
     with np.errstate(invalid="ignore", over="ignore"):
         dx = (quad[:, 1] - quad[:, 0]) * scale
         dy = (quad[:, 2] - quad[:, 0]) * scale
-        rho = np.maximum(np.hypot(dx[:, 0], dx[:, 1]), np.hypot(dy[:, 0], dy[:, 1]))
+        if depth:
+            rho = np.maximum(np.linalg.norm(dx, axis=1), np.linalg.norm(dy, axis=1))
+        else:
+            rho = np.maximum(np.hypot(dx[:, 0], dx[:, 1]), np.hypot(dy[:, 0], dy[:, 1]))
     rho = np.where(np.isfinite(rho), rho, 0.0)
     with np.errstate(divide="ignore"):
         return np.log2(rho) + bias
@@ -205,20 +260,28 @@ def sample_face(
     u: np.ndarray,
     v: np.ndarray,
     quad: np.ndarray | None,
-    modes: tuple[int, int],
+    modes: tuple[int, ...],
+    w: np.ndarray | None = None,
 ) -> np.ndarray:
-    """(F, 4) samples of one face (0 for a 2D texture) at (F,) u, v, with mip selection from ``quad``."""
+    """(F, 4) samples of one face (0 for a 2D texture) at (F,) u, v (and w, a volume's third coordinate),
+    with mip selection from ``quad``."""
     signed = bool(getattr(texture, "signed", False))
     srgb = sampler.srgb and not signed
     border = np.array(d3dcolor_to_floats(sampler.border_color), dtype=np.float64)
     b = base_level(texture, sampler)
     last = texture.level_count - 1
     base = levels.get(texture, face, b)
-    lam = lod(quad, base.shape[1], base.shape[0], sampler.mip_lod_bias, u.shape[0])
+    if w is None:
+        lam = lod(quad, base.shape[1], base.shape[0], sampler.mip_lod_bias, u.shape[0])
+    else:
+        lam = lod(quad, base.shape[2], base.shape[1], sampler.mip_lod_bias, u.shape[0], depth=base.shape[0])
     out = np.empty((u.shape[0], 4))
 
     def level_samples(level: int, where: np.ndarray, linear: bool) -> np.ndarray:
         texels = levels.get(texture, face, level)
+        if w is not None:
+            uvw = (u[where], v[where], w[where])
+            return filter_volume_level(texels, *uvw, linear, modes, border, signed, srgb)
         return filter_level(texels, u[where], v[where], linear, modes, border, signed, srgb)
 
     magnified = ~(lam > 0.0)  # NaN: magnified
@@ -339,6 +402,12 @@ def sample(
                 clamp,
             )
         return out
+    if kind is TextureKind.VOLUME:
+        modes = (sampler.address_u, sampler.address_v, sampler.address_w)
+        quad_uvw = None if quad is None else quad[:, :, :3]
+        return sample_face(
+            texture, sampler, levels, 0, coords[:, 0], coords[:, 1], quad_uvw, modes, w=coords[:, 2]
+        )
     out = np.zeros((count, 4))
     out[:, 3] = 1.0
     return out
