@@ -1852,9 +1852,12 @@ class IDirect3DDevice9(D3DObject):
             raise fail(f"the source has {src_levels} levels, fewer than the destination's {dst_levels}")
         for level in range(dst_levels):
             src_desc, dst_desc = src.GetLevelDesc(level + skip), dst.GetLevelDesc(level)
-            if (src_desc.Width, src_desc.Height) != (dst_desc.Width, dst_desc.Height):
-                raise fail(f"level {level + skip} of the source is {src_desc.Width}x{src_desc.Height}, level "
-                           f"{level} of the destination {dst_desc.Width}x{dst_desc.Height}")
+            src_size, dst_size = _level_size(src_desc), _level_size(dst_desc)
+            if src_size != dst_size:
+                raise fail(
+                    f"level {level + skip} of the source is {src_size}, "
+                    f"level {level} of the destination {dst_size}"
+                )
         for face in range(dst.face_count):
             for level in range(dst_levels):
                 dst.write_level(face, level, 0, 0, np.array(src.level_memory(face, level + skip)))
@@ -3469,6 +3472,12 @@ OUT_OF_SCOPE: dict[str, tuple[str, str]] = {
 # D3DError(D3DERR_NOTAVAILABLE) saying so, until that part defines the method on the class.
 NOT_YET: dict[str, tuple[str, str]] = {
 }
+
+
+def _level_size(desc: Any) -> str:
+    """A D3DSURFACE_DESC's WxH, a D3DVOLUME_DESC's WxHxD."""
+    depth = getattr(desc, "Depth", None)
+    return f"{desc.Width}x{desc.Height}" + ("" if depth is None else f"x{depth}")
 
 
 def _unavailable(name: str, signature: str, message: str, status: str) -> Callable[..., Any]:

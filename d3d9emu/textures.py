@@ -88,8 +88,8 @@ class _Level:
         self.height = height
         self.depth = depth  # 0: a 2D level, (rows, pitch); else a volume level, (depth, rows, pitch)
         rows, pitch = texformats.level_rows(fmt, height), texformats.pitch(fmt, width)
-        shape = (depth, rows, pitch) if depth else (rows, pitch)
-        self.memory = np.zeros(shape, dtype=np.uint8) if stored else None
+        shape: tuple[int, ...] = (depth, rows, pitch) if depth else (rows, pitch)
+        self.memory: np.ndarray | None = np.zeros(shape, dtype=np.uint8) if stored else None
         self.version = 0
         self.locked = False
         self.lock_flags = 0
@@ -253,7 +253,10 @@ class IDirect3DBaseTexture9(Resource):
         memory = self._levels[face][level].memory
         assert memory is not None
         size = texformats.texel_format(self.format).size
-        memory[y : y + rows.shape[0], x * size : x * size + rows.shape[1]] = rows
+        if memory.ndim == 3:  # a volume level: (slices, rows, pitch) at slice 0
+            memory[: rows.shape[0], y : y + rows.shape[1], x * size : x * size + rows.shape[2]] = rows
+        else:
+            memory[y : y + rows.shape[0], x * size : x * size + rows.shape[1]] = rows
         self._bump(face, level)
 
     def rendered(self, face: int, level: int) -> None:

@@ -239,7 +239,9 @@ def test_emulator_caps() -> None:
     mip_filters = 0x10000 | 0x20000
     mag_filters = 0x1000000 | 0x2000000 | 0x4000000
     assert caps.TextureFilterCaps == min_filters | mip_filters | mag_filters
-    assert caps.TextureCaps == 0x01 | 0x04 | 0x400 | 0x800 | 0x4000 | 0x10000
+    # 0x2000 VOLUMEMAP, 0x8000 MIPVOLUMEMAP
+    assert caps.TextureCaps == 0x01 | 0x04 | 0x400 | 0x800 | 0x2000 | 0x4000 | 0x8000 | 0x10000
+    assert (caps.VolumeTextureFilterCaps, caps.MaxVolumeExtent) == (caps.TextureFilterCaps, 2048)
     assert caps.FVFCaps & 0xFFFF == 8
     assert caps.FVFCaps & 0x80000 == 0
     # lights, local viewer, material source, TEXGEN, TEXGEN_SPHEREMAP

@@ -327,3 +327,21 @@ def test_scratch_volume_may_exceed_max_volume_extent() -> None:
     with pytest.raises(D3DError, match="Levels 3 exceeds the 2 levels"):
         device.CreateVolumeTexture(2, 1, 2, 3, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, None)
     device.Release()
+
+
+def test_update_texture_copies_every_level_of_a_volume() -> None:
+    device = make_device(8, 8)
+    source = device.CreateVolumeTexture(4, 2, 2, 0, 0, D3DFMT_A8R8G8B8, D3DPOOL_SYSTEMMEM, None)
+    for level in range(source.GetLevelCount()):
+        locked = source.LockBox(level, None, 0)
+        locked.pBits[...] = np.arange(locked.pBits.size, dtype=np.uint8).reshape(locked.pBits.shape) + level
+        source.UnlockBox(level)
+    target = device.CreateVolumeTexture(4, 2, 2, 0, 0, D3DFMT_A8R8G8B8, D3DPOOL_DEFAULT, None)
+    device.UpdateTexture(source, target)
+    for level in range(3):
+        copied = target.GetVolumeLevel(level).to_array()
+        assert np.array_equal(copied, source.GetVolumeLevel(level).to_array()), level
+    flat = device.CreateVolumeTexture(4, 2, 1, 0, 0, D3DFMT_A8R8G8B8, D3DPOOL_DEFAULT, None)
+    with pytest.raises(D3DError, match="4x2x2, level 0 of the destination 4x2x1"):
+        device.UpdateTexture(source, flat)
+    device.Release()

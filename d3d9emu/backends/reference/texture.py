@@ -161,7 +161,7 @@ def filter_level(
     u: np.ndarray,
     v: np.ndarray,
     linear: bool,
-    modes: tuple[int, int],
+    modes: tuple[int, ...],
     border: np.ndarray,
     signed: bool = False,
     srgb: bool = False,
@@ -403,10 +403,10 @@ def sample(
             )
         return out
     if kind is TextureKind.VOLUME:
-        modes = (sampler.address_u, sampler.address_v, sampler.address_w)
+        modes_uvw = (sampler.address_u, sampler.address_v, sampler.address_w)
         quad_uvw = None if quad is None else quad[:, :, :3]
         return sample_face(
-            texture, sampler, levels, 0, coords[:, 0], coords[:, 1], quad_uvw, modes, w=coords[:, 2]
+            texture, sampler, levels, 0, coords[:, 0], coords[:, 1], quad_uvw, modes_uvw, w=coords[:, 2]
         )
     out = np.zeros((count, 4))
     out[:, 3] = 1.0
