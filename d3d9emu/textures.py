@@ -339,7 +339,8 @@ class IDirect3DBaseTexture9(Resource):
             # unlock_not_locked; Wine's d3d9 returns it for 2D texture levels only, as Windows does) and
             # D3DERR_INVALIDCALL for a cube face (cube_unlock_face_5_again) and for plain surfaces (Wine's
             # surface.c test_surface_double_unlock, Windows)
-            if self._resource_type == D3DRTYPE_TEXTURE:  # D3D9: a volume level: INVALIDCALL (Wine's volume.c)
+            # a volume level is treated as a cube face (INVALIDCALL): assumed, not probed on the oracle
+            if self._resource_type == D3DRTYPE_TEXTURE:
                 return D3D_OK
             raise fail(f"level {level} of face {face} is not locked")
         record.locked = False
@@ -685,8 +686,8 @@ class IDirect3DVolumeTexture9(IDirect3DBaseTexture9):
         """Beyond D3D9: LockBox of a checked level."""
         flags = dword("Flags", Flags)
         record = self._levels[0][level]
-        # D3D9: as for 2D textures, a DEFAULT-pool texture locks only when DYNAMIC (IDirect3DVolumeTexture9::
-        # LockBox page: the default pool is not lockable unless dynamic)
+        # as for 2D textures (texture_probe default_lock), a DEFAULT-pool volume locks only when DYNAMIC:
+        # assumed for volumes, not probed
         if self.pool == D3DPOOL_DEFAULT and not self.usage & D3DUSAGE_DYNAMIC:
             raise fail("a D3DPOOL_DEFAULT texture is lockable only with D3DUSAGE_DYNAMIC")
         if record.locked:
@@ -800,8 +801,8 @@ def _box(pBox: Any, width: int, height: int, depth: int) -> tuple[int, int, int,
     """(left, top, right, bottom, front, back) of a lock or dirty box, checked against the level."""
     box = of_type("pBox", pBox, D3DBOX)
     left, top, right, bottom, front, back = box.Left, box.Top, box.Right, box.Bottom, box.Front, box.Back
-    # D3D9: an empty, inverted or outside box is D3DERR_INVALIDCALL, as for LockRect's rectangles (Wine's
-    # volume.c test_volume_lock records it on Windows)
+    # an empty, inverted or outside box is D3DERR_INVALIDCALL, as Windows 7 answers for LockRect's
+    # rectangles (_rect): assumed for boxes, not probed
     if not (0 <= left < right <= width and 0 <= top < bottom <= height and 0 <= front < back <= depth):
         raise fail(f"pBox ({left}, {top}, {front})-({right}, {bottom}, {back}) is not inside the "
                    f"{width}x{height}x{depth} level")
@@ -938,8 +939,8 @@ def create_volume_texture(
     w, h, d = uint("Width", width), uint("Height", height), uint("Depth", depth)
     usage_bits, format_value, pool_value = dword("Usage", usage), dword("Format", fmt), dword("Pool", pool)
     if usage_bits & (D3DUSAGE_RENDERTARGET | D3DUSAGE_AUTOGENMIPMAP):
-        # D3D9: volume textures are never render targets and generate no mip levels (Wine's d3d9
-        # volumetexture_init rejects AUTOGENMIPMAP; D3D9 has no way to render into a volume)
+        # volume textures are never render targets (D3D9 has no way to bind a volume as one); AUTOGENMIPMAP
+        # is refused as well: assumed, not probed on the oracle
         raise fail(f"Usage {usage_bits:#x}: volume textures take no D3DUSAGE_RENDERTARGET or AUTOGENMIPMAP")
     _check_pool_and_usage(usage_bits, format_value, pool_value)
     if texformats.FORMATS[format_value].block:
