@@ -105,13 +105,12 @@ def test_out_of_scope_methods_say_so(name: str) -> None:
     assert getattr(make_device(errors="return"), name)(0) == D3DERR_NOTAVAILABLE
 
 
-@pytest.mark.parametrize("name", sorted(NOT_YET))
-def test_methods_not_emulated_yet_say_so(name: str) -> None:
-    if getattr(IDirect3DDevice9, name).__dict__.get("d3d9emu_status") != "not yet":
-        pytest.skip(f"{name} is emulated now")
-    with pytest.raises(D3DError, match="not emulated yet") as error:
-        getattr(make_device(), name)()
-    assert error.value.hr == D3DERR_NOTAVAILABLE
+def test_every_method_is_implemented_or_out_of_scope() -> None:
+    """No method is left "not emulated yet": each is implemented or raises its out-of-scope error."""
+    assert NOT_YET == {}
+    pending = [name for name in dir(IDirect3DDevice9)
+               if getattr(getattr(IDirect3DDevice9, name), "d3d9emu_status", None) == "not yet"]
+    assert pending == []
 
 
 def test_null_shaders_select_the_fixed_pipeline() -> None:
