@@ -19,14 +19,12 @@ it renders the frames asked for:
 
 from __future__ import annotations
 
-import argparse
-import os
 import sys
 
 import numpy as np
 
 from d3d9emu import *  # noqa: F403  (#include <d3dx9.h>, <windows.h>, <mmsystem.h>)
-from d3d9emu import win32  # the emulator's desktop: win32.simulate() scripts the clock and the keys
+from d3d9emu import tutorial, win32  # the emulator's desktop: win32.simulate() scripts the clock and the keys
 
 # -----------------------------------------------------------------------------
 # Global variables
@@ -227,83 +225,30 @@ def render_frame(time_ms: float) -> IDirect3DSurface9:
 
 def save_frame(path: str) -> None:
     """Saves the back buffer the way a D3D9 program would: GetRenderTargetData into system memory."""
-    pp_surface = g_pd3dDevice.GetRenderTarget(0)
-    desc = pp_surface.GetDesc()
-    system = g_pd3dDevice.CreateOffscreenPlainSurface(
-        desc.Width, desc.Height, desc.Format, D3DPOOL_SYSTEMMEM, None
-    )
-    g_pd3dDevice.GetRenderTargetData(pp_surface, system)
-    D3DXSaveSurfaceToFile(path, D3DXIFF_PNG, system, None, None)
-    system.Release()
-    pp_surface.Release()
+    tutorial.save_back_buffer(g_pd3dDevice, path)
 
 
 def run_window(frames: int, fps: float, gif: str | None) -> int:
     """The SDK's wWinMain: in a real window (0 frames: until Escape or the window is closed), or for
     ``frames`` frames of a scripted clock at ``fps``, headless, the frames written to ``gif``."""
-    hInstance = GetModuleHandle(NULL)
-    if not frames:
-        return wWinMain(hInstance, NULL, "", SW_SHOWDEFAULT)
-    with win32.simulate(frames=frames, fps=fps, record=bool(gif)) as desktop:
-        code = wWinMain(hInstance, NULL, "", SW_SHOWDEFAULT)
-    if gif:
-        desktop.frames[0].save(gif, save_all=True, append_images=desktop.frames[1:],
-                               duration=int(1000 / fps), loop=0)  # fmt: skip
-        print(f"wrote {gif} ({len(desktop.frames)} frames of the message loop)")
-    return code
+    return tutorial.run_message_loop(wWinMain, frames, fps, gif)
 
 
 def main(argv: list[str] | None = None) -> int:
     """Renders the asked frames, or with --window runs the SDK's wWinMain."""
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--time-ms", type=float, default=0.0, help="timeGetTime() of a single frame")
-    parser.add_argument("--frames", type=int, default=0, help="render this many frames from --time-ms")
-    parser.add_argument("--fps", type=float, default=30.0, help="frames per second of --frames/--gif")
-    parser.add_argument("--out", default=None, help="PNG path (one frame) or folder (--frames)")
-    parser.add_argument("--gif", default=None, help="write the frames as an animated GIF")
-    parser.add_argument("--size", default="300x300", help="back buffer WxH (the SDK's window is 300x300)")
-    parser.add_argument("--backend", default=None, help='"gl" (default) or "reference"')
-    parser.add_argument(
-        "--window", action="store_true", help="run the SDK's wWinMain and message loop (--frames: headless)"
-    )
-    args = parser.parse_args(argv)
-    width, height = (int(v) for v in args.size.lower().split("x"))
-    if args.backend:
-        os.environ["D3D9EMU_BACKEND"] = args.backend
-    if args.window:
-        return run_window(args.frames, args.fps, args.gif)
+    args = tutorial.frame_arguments(__doc__.splitlines()[0]).parse_args(argv)
 
     # CreateWindow( "D3D Tutorial", "D3D Tutorial 03: Matrices", ..., 100, 100, 300, 300, ...)
-    hWnd = (width, height)
-    code = 0
-    if SUCCEEDED(InitD3D(hWnd)) and SUCCEEDED(InitGeometry()):
-        times = [args.time_ms + 1000.0 * k / args.fps for k in range(max(args.frames, 1))]
-        if args.gif or args.frames:
-            frames = []
-            if args.out:
-                os.makedirs(args.out, exist_ok=True)
-            for k, t in enumerate(times):
-                surface = render_frame(t)
-                if args.out:
-                    save_frame(os.path.join(args.out, f"tut03_{k:04d}.png"))
-                if args.gif:
-                    frames.append(surface.to_image())
-            if args.gif:
-                frames[0].save(
-                    args.gif, save_all=True, append_images=frames[1:], duration=int(1000 / args.fps), loop=0
-                )
-                print(f"wrote {args.gif} ({len(frames)} frames)")
-            if args.out:
-                print(f"wrote {len(times)} frames to {args.out}")
-        else:
-            render_frame(times[0])
-            path = args.out or "tut03_matrices.png"
-            save_frame(path)
-            print(f"wrote {path} (t = {times[0]:g} ms, {width}x{height}, {g_pd3dDevice.emu.backend})")
-    else:
-        code = 1
-    Cleanup()
-    return code
+    return tutorial.run_tutorial(
+        args,
+        wWinMain,
+        lambda hWnd: SUCCEEDED(InitD3D(hWnd)) and SUCCEEDED(InitGeometry()),
+        render_frame,
+        save_frame,
+        Cleanup,
+        "tut03_matrices",
+        lambda: g_pd3dDevice.emu.backend,
+    )
 
 
 if __name__ == "__main__":

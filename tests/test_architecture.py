@@ -56,6 +56,7 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
             "d3d9emu.vertex_memory",
             "d3d9emu.vertex_input",
             "d3d9emu.win32",
+            "d3d9emu.tutorial",
         ),
     ),
     ("lab and tools", ("d3d9emu.lab", "d3d9emu.testing", "d3d9emu.cli", "d3d9emu.__main__")),
