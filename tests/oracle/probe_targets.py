@@ -13,12 +13,10 @@ The tests read the .txt file; they never need Wine.
 
 from __future__ import annotations
 
-import subprocess
 import sys
-import tempfile
 from pathlib import Path
 
-from d3d9emu.scene import oracle_env, oracle_player, wine_command
+from skipping_probe import run_skipping_probe
 
 HERE = Path(__file__).resolve().parent
 SOURCE = HERE / "target_probe.c"
@@ -26,25 +24,7 @@ OUTPUT = HERE / "target_probe.txt"
 
 
 def main() -> int:
-    env, wine = oracle_env(oracle_player()), wine_command()
-    with tempfile.TemporaryDirectory() as tmp:
-        exe = Path(tmp) / "target_probe.exe"
-        subprocess.run(["x86_64-w64-mingw32-gcc", "-O1", str(SOURCE), "-o", str(exe), "-ld3d9"], check=True)
-        crashed: list[str] = []
-        while True:
-            command = ["timeout", "60", wine, str(exe), *crashed]
-            run = subprocess.run(command, capture_output=True, text=True, env=env)
-            lines = [
-                line for line in run.stdout.splitlines() if line.strip() and not line.startswith("setup ")
-            ]
-            if run.returncode == 0:
-                break
-            if not lines or len(lines[-1].split()) != 1:
-                raise RuntimeError(f"the probe failed outside a check (exit {run.returncode})")
-            crashed.append(lines[-1].split()[0])
-    OUTPUT.write_text("\n".join(lines) + "\n")
-    print(f"{len(lines)} checks written to {OUTPUT.name}")
-    return 0
+    return run_skipping_probe(SOURCE, OUTPUT)
 
 
 if __name__ == "__main__":
