@@ -364,10 +364,17 @@ def _peer_run(scene: str, args: list[str]) -> str | None:
     env.setdefault("DISPLAY", ":77")
     env.setdefault("WINEPREFIX", str(oracle_dir() / "prefix"))
     env["WINEDEBUG"] = "-all"
-    out = subprocess.run([wine, program, scene, *args], capture_output=True, text=True, env=env, timeout=600)
-    if "ms_per_frame=" not in out.stdout:
-        raise RuntimeError(f"the native benchmark printed no time: {out.stdout!r} {out.stderr[-500:]!r}")
-    return out.stdout
+    # Files, not pipes: the first wine of a session starts Wine's services, which inherit the program's
+    # stdout and stderr and keep a pipe open after it exits (communicate() then waits forever).
+    with tempfile.TemporaryFile("w+") as stdout, tempfile.TemporaryFile("w+") as stderr:
+        subprocess.run([wine, program, scene, *args], stdin=subprocess.DEVNULL, stdout=stdout, stderr=stderr,
+                       text=True, env=env, timeout=600)
+        stdout.seek(0)
+        stderr.seek(0)
+        printed, errors = stdout.read(), stderr.read()
+    if "ms_per_frame=" not in printed:
+        raise RuntimeError(f"the native benchmark printed no time: {printed!r} {errors[-500:]!r}")
+    return printed
 
 
 def native_frames(
