@@ -128,6 +128,7 @@ from .ffp.drawcall import (
     vertex_indices,
 )
 from .ffp.key import ShaderKey, shader_key
+from .ffp.queue import FlushPoint, QueuedBackend
 from .fvf import MAX_STREAMS, PositionKind, VertexLayout, declaration_of_fvf, decode_fvf, fvf_is_valid
 from .interface import CallFailure, D3DObject, as_hresult, d3d_method, fail, name_failure
 from .resources import (
@@ -405,8 +406,12 @@ class D3DGAMMARAMP:
 class _BackendSeam:
     """What the device's resources may ask of its backend (a resources.BackendSeam)."""
 
-    def __init__(self, backend: Backend) -> None:
+    def __init__(self, backend: QueuedBackend) -> None:
         self._backend = backend
+
+    def before_cpu_write(self) -> None:
+        """A Lock is about to hand the CPU memory that queued draws may read: they run first."""
+        self._backend.queue.flush(FlushPoint.LOCK)
 
     def read_target_bgra(self, target: Any, out: Any) -> None:
         direct = getattr(self._backend, "read_bgra_into", None)
@@ -782,8 +787,9 @@ class IDirect3DDevice9(D3DObject):
         # D3DCREATE reference page); without it the program promises one thread at a time.
         super().__init__(return_hresults=errors == "return", serialized=multithreaded)
         self._d3d = d3d
-        self._backend = backend
-        self._seam = _BackendSeam(backend)
+        # draws and clears wait in the queue until something needs them (ffp/queue.py's flush points)
+        self._backend = QueuedBackend(backend)
+        self._seam = _BackendSeam(self._backend)
         self._creation = creation if creation is not None else D3DDEVICE_CREATION_PARAMETERS(0, 1, None, 0)
         width, height = pp.BackBufferWidth, pp.BackBufferHeight
         self._state = DeviceState(width, height)
@@ -830,9 +836,9 @@ class IDirect3DDevice9(D3DObject):
         self._sampler_cache: tuple[tuple[Any, ...], tuple[SamplerState | None, ...]] | None = None
         self._constants = ConstantsCache()
         self.emu = EmuExtras(
-            self, self._state, backend, self._target, self._has_depth, self._prepare, self._snapshot
+            self, self._state, self._backend, self._target, self._has_depth, self._prepare, self._snapshot
         )
-        backend.clear(self._target, [(0, 0, width, height)], 0xFF000000, 1.0)
+        self._backend.clear(self._target, [(0, 0, width, height)], 0xFF000000, 1.0)
 
     def _make_implicit_surfaces(self, pp: D3DPRESENT_PARAMETERS) -> None:
         """The back buffer and the automatic depth stencil of ``pp``, bound (the target drawn into)."""
@@ -2435,7 +2441,8 @@ class IDirect3DDevice9(D3DObject):
                 f"pVertexStreamZeroData holds {vertices.nbytes} bytes; {read} vertices "
                 f"of stride {stride} need {needed_bytes}",
             )
-        return vertices
+        # a copy of what the draw reads: the caller may change its memory before the queue runs the draw
+        return vertices[:needed_bytes].copy()
 
     def _after_up(self) -> None:
         # D3D9: the *UP draws leave stream 0 and the index buffer unset (DrawPrimitiveUP reference page).
@@ -2500,7 +2507,8 @@ class IDirect3DDevice9(D3DObject):
                 f"pIndexData holds {index_bytes.nbytes // dtype.itemsize} indices; "
                 f"{count} primitives need {needed}",
             )
-        indices = index_bytes[: needed * dtype.itemsize].view(dtype)
+        # a copy: D3D9 copies the indices at the call, and the caller may change them before the draw runs
+        indices = index_bytes[: needed * dtype.itemsize].view(dtype).copy()
         # D3D9 copies the vertices MinVertexIndex .. MinVertexIndex + NumVertices - 1; an index outside
         # them is still drawn (dipup_index_beyond_numvertices_in_data), from memory D3D9 did not copy (the
         # oracle draws stale data: dipup_index_beyond_numvertices_renders). d3d9emu draws the vertex the
@@ -2581,6 +2589,7 @@ class IDirect3DDevice9(D3DObject):
         values = processed_vertices(
             prepared.key, prepared.constants, layout, data, stride, count, streams, self._state.viewport
         )
+        self._backend.queue.flush(FlushPoint.LOCK)  # recorded draws may read the destination's old vertices
         write_vertices(destination.data, out_layout, out_stride, destination_index, values)
         destination.version += 1
         return D3D_OK

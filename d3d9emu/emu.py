@@ -19,6 +19,7 @@ from .ffp.constants import FFConstants
 from .ffp.drawcall import Backend, DrawCall, RasterState, SamplerState, TextureSource
 from .ffp.glsl import fragment_shader, vertex_shader
 from .ffp.key import ALL_TERMS, LightingTerm, ShaderKey, lighting_terms, term_names
+from .ffp.queue import FlushPoint, QueuedBackend
 from .state import DeviceState
 from .structs import D3DLIGHT9
 
@@ -71,7 +72,7 @@ class EmuExtras:
         self,
         device: Any,
         state: DeviceState,
-        backend: Backend,
+        backend: QueuedBackend,
         target: Any,
         has_depth_buffer: bool,
         prepare: Callable[[], Prepared],
@@ -144,17 +145,46 @@ class EmuExtras:
 
     @property
     def renderer(self) -> Backend:
-        """The backend object itself (GL or reference), for tools that drive it directly."""
-        return self._backend
+        """The backend object itself (GL or reference), for tools that drive it directly; the device's
+        recorded draws have run."""
+        self.flush()
+        return self._backend.inner
 
     @property
     def render_target(self) -> Any:
-        """The backend's render target of the back buffer (a GLTarget or a ReferenceTarget)."""
+        """The backend's render target of the back buffer (a GLTarget or a ReferenceTarget), with the
+        device's recorded draws run."""
+        self.flush()
         return self._target
+
+    # --- the command queue (ffp/queue.py) -------------------------------------------------------
+    def flush(self) -> None:
+        """Runs the draws and clears the device has recorded and not yet run."""
+        self._backend.queue.flush(FlushPoint.TOOL)
+
+    @property
+    def deferred(self) -> bool:
+        """Whether draws and clears wait in the command queue until a flush point (True, the default);
+        False runs each at its call."""
+        return self._backend.queue.deferred
+
+    @deferred.setter
+    def deferred(self, on: bool) -> None:
+        self.flush()
+        self._backend.queue.deferred = bool(on)
+
+    def queue_info(self) -> dict[str, int]:
+        """The command queue: commands recorded now, commands run by flushes, and flushes per flush
+        point (the FlushPoint values)."""
+        queue = self._backend.queue
+        info = {"queued": len(queue.commands), "flushed_commands": queue.flushed_commands}
+        info.update({point.value: queue.flushes[point] for point in FlushPoint})
+        return info
 
     def primitive_ids(self) -> np.ndarray:
         """(H, W) int64: the reference backend's id of the primitive that last wrote each pixel, -1 where
         a clear did. Only the reference backend keeps them."""
+        self.flush()
         ids = getattr(self._target, "primitive", None)
         if ids is None:
             raise ValueError("primitive_ids: only a device on the reference backend keeps primitive ids")

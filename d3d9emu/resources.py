@@ -44,6 +44,9 @@ class BackendSeam(Protocol):
     def release_buffer(self, buffer: Any) -> None:
         """Frees a colour or depth-stencil buffer of the backend's."""
 
+    def before_cpu_write(self) -> None:
+        """The CPU is about to write memory that recorded draws may read: they run first."""
+
 
 class Resource(D3DObject):
     """Reference counting and the released-object check shared by every resource.
@@ -122,6 +125,7 @@ class Buffer(Resource):
             uint("OffsetToLock", offset, negative_wraps=True), uint("SizeToLock", size, negative_wraps=True)
         )
         dword("Flags", flags)
+        self._seam.before_cpu_write()
         self._locks += 1
         return start, self.data[start : start + size]
 

@@ -250,6 +250,7 @@ class IDirect3DBaseTexture9(Resource):
         if surface is not None and surface.render_target is not None:
             surface.write_bgra(x, y, rows)
             return
+        self._seam.before_cpu_write()
         memory = self._levels[face][level].memory
         assert memory is not None
         size = texformats.texel_format(self.format).size
@@ -281,6 +282,8 @@ class IDirect3DBaseTexture9(Resource):
         return face
 
     def _bump(self, face: int, level: int) -> None:
+        # recorded draws sample what the level held before this change
+        self._seam.before_cpu_write()
         self._levels[face][level].version += 1
         self.version += 1
 
@@ -300,6 +303,7 @@ class IDirect3DBaseTexture9(Resource):
     def _lock(self, face: int, level: int, pRect: Any, Flags: Any) -> D3DLOCKED_RECT:
         """LockRect of ``level`` of ``face`` (level and face already checked)."""
         flags = dword("Flags", Flags)
+        self._seam.before_cpu_write()
         record = self._levels[face][level]
         # D3D9: a DEFAULT-pool texture locks only when DYNAMIC; render targets never (texture_probe
         # default_lock, rendertarget_lock, dynamic_lock)
@@ -685,6 +689,7 @@ class IDirect3DVolumeTexture9(IDirect3DBaseTexture9):
     def lock_box(self, level: int, pBox: Any, Flags: Any) -> D3DLOCKED_BOX:
         """Beyond D3D9: LockBox of a checked level."""
         flags = dword("Flags", Flags)
+        self._seam.before_cpu_write()
         record = self._levels[0][level]
         # as for 2D textures (texture_probe default_lock), a DEFAULT-pool volume locks only when DYNAMIC:
         # assumed for volumes, not probed

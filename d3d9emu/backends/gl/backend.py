@@ -24,6 +24,7 @@ from ...ffp.glsl import (
     wraps,
 )
 from ...ffp.key import ShaderKey
+from ...ffp.queue import Command
 from ...ffp.uniforms import Uniform
 from ...fvf import PositionKind
 from .context import GLContext, GLFunctions, shared_context
@@ -706,6 +707,25 @@ class GLBackend:
             if self._doomed:
                 self._free_doomed()
             self._draw(target, call)
+
+    defers_commands = True
+
+    def admit(self) -> None:
+        """Raises at a draw's or a clear's own call what running it would raise: a context this process
+        may not use (a forked child's)."""
+        self.gl.check_usable()
+
+    def execute(self, commands: list[Command]) -> None:
+        """Runs a device's recorded draws and clears in order, the context made current once."""
+        with self.gl:
+            if self._doomed:
+                self._free_doomed()
+            for target, command in commands:
+                if isinstance(command, DrawCall):
+                    self._draw(target, command)
+                else:
+                    self._clear(target, command.rects, command.color, command.z, command.stencil,
+                                command.srgb)
 
     def _draw(self, target: GLTarget, call: DrawCall) -> None:
         self._use(target)

@@ -121,9 +121,13 @@ class GLContext:
                 self.binding.unbind()
                 self._thread = None
 
-    def _bind(self) -> None:
+    def check_usable(self) -> None:
+        """Raises D3DError(D3DERR_NOTAVAILABLE) when this process may not use the context (a fork)."""
         if self.abandoned is not None:
             raise fail(self.abandoned, D3DERR_NOTAVAILABLE)  # named after the D3D method that ran into it
+
+    def _bind(self) -> None:
+        self.check_usable()
         me = threading.get_ident()
         if self._thread == me:
             return

@@ -91,6 +91,9 @@ class ReferenceBackend:
     """Renders draw calls in float64 numpy, following the D3D9 rules directly."""
 
     description = "reference: numpy float64"
+    # each draw runs at its call: batching saves nothing here, and a draw beyond the memory available
+    # must fail at its own call (E_OUTOFMEMORY)
+    defers_commands = False
 
     def __init__(self) -> None:
         self._next_primitive = 0
