@@ -117,7 +117,7 @@ from .constants import (
 from .d3dx.math import matrix_from_array
 from .emu import EmuExtras, Prepared
 from .errors import D3DError
-from .ffp.constants import ConstantsCache
+from .ffp.constants import ConstantsCache, FFConstants, PendingConstants
 from .ffp.drawcall import (
     Backend,
     DrawCall,
@@ -2121,10 +2121,11 @@ class IDirect3DDevice9(D3DObject):
             return 0, 0
         return count, vertex_indices(primitive_type, count)[0]
 
-    def _prepare(self, layout: VertexLayout | None = None) -> Prepared:
+    def _prepare(self, layout: VertexLayout | None = None, deferred: bool = False) -> Prepared:
         """The key, constants and raster state of a draw now; each recomputed only when its inputs changed.
         ``layout``: a declared draw's layout (less the elements of streams without a buffer); None for the
-        FVF's or the declaration's."""
+        FVF's or the declaration's. ``deferred``: a draw the queue runs later, whose transforms and
+        material may be computed there, with other draws' (PendingConstants)."""
         v = self._state.versions
         terms = self.emu.terms
         key_stamp: tuple[Any, ...] = (v[Feeds.KEY], terms, self.emu.per_pixel_lighting)
@@ -2152,9 +2153,11 @@ class IDirect3DDevice9(D3DObject):
                 raster = dataclasses.replace(raster, z_clip=False)
             self._raster_cache = (raster_stamp, raster)
         textures, samplers = self._stage_bindings(key)
-        return Prepared(
-            key, self._constants.prepare(self._state, key), self._raster_cache[1], textures, samplers
-        )
+        if deferred and not key.clip_planes and not key.blend_matrices:
+            constants: FFConstants | PendingConstants = self._constants.pending(self._state, key)
+        else:
+            constants = self._constants.prepare(self._state, key)
+        return Prepared(key, constants, self._raster_cache[1], textures, samplers)
 
     def _submit(
         self,
@@ -2186,7 +2189,9 @@ class IDirect3DDevice9(D3DObject):
             # backend binds reach the backend as whole vertices side by side; they read the same bytes.
             vertices, stride = _packed_vertices(vertices, stride, vertex_count, layout.size), layout.size
             source, source_offset = None, 0
-        prepared = self._prepare(layout if declared else None)
+        # observers are handed the call now, with its constants
+        deferred = self._backend.queue.deferred and not self.emu.observers
+        prepared = self._prepare(layout if declared else None, deferred)
         key = prepared.key
         if key.has_point_fields and primitive_type != D3DPT_POINTLIST:
             key = self._lines_key(key)

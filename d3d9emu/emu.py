@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
-from .ffp.constants import FFConstants
+from .ffp.constants import FFConstants, PendingConstants
 from .ffp.drawcall import Backend, DrawCall, RasterState, SamplerState, TextureSource
 from .ffp.glsl import fragment_shader, vertex_shader
 from .ffp.key import ALL_TERMS, LightingTerm, ShaderKey, lighting_terms, term_names
@@ -42,7 +42,7 @@ class Prepared:
     """What a draw with the current state would hand the backend, but the vertices."""
 
     key: ShaderKey
-    constants: FFConstants
+    constants: FFConstants | PendingConstants  # PendingConstants only in the device's own deferred draws
     raster: RasterState
     textures: tuple[TextureSource | None, ...] = ()  # per key stage (DrawCall.textures)
     samplers: tuple[SamplerState | None, ...] = ()  # per key stage (DrawCall.samplers)

@@ -13,7 +13,7 @@ import numpy as np
 
 from .. import constants as d3d
 from ..state import DeviceState, Feeds, decode_color
-from ..structs import D3DCOLORVALUE, D3DLIGHT9
+from ..structs import D3DCOLORVALUE, D3DLIGHT9, D3DMATERIAL9
 from .key import LIGHT_GROUPS, ShaderKey
 
 MAX_POINT_SIZE = 255.0
@@ -37,31 +37,48 @@ def safe_normalize(v: np.ndarray) -> np.ndarray:
 
 def normal_matrix(world_view: np.ndarray) -> np.ndarray:
     """The 3x3 that takes object-space normals (row vectors) to view space: inverse-transpose of WV."""
-    upper = world_view[:3, :3]
-    if world_view[:3, 3].any() or world_view[3, 3] != 1.0:
-        # D3D9: a non-affine world*view transforms normals by the upper 3x3 of the inverse-transpose of
-        # the whole 4x4 (visual.c lighting_test, "Lit quad with non-affine matrix": Windows draws black,
-        # the normal's view-space xyz is 0); for an affine matrix that is the 3x3's inverse-transpose.
-        det4 = float(np.linalg.det(world_view))
-        if det4 != 0.0 and np.isfinite(det4):
-            with np.errstate(all="ignore"):
-                inverse = np.linalg.inv(world_view)
-            if np.isfinite(inverse).all():
-                return np.ascontiguousarray(inverse[:3, :3].T)
-        return upper.copy()
-    (a, b, c), (d, e, f), (g, h, i) = upper.tolist()
+    return normal_matrices(world_view[None])[0]
+
+
+def normal_matrices(world_views: np.ndarray) -> np.ndarray:
+    """``normal_matrix`` of each of (N, 4, 4) world*view matrices, as (N, 3, 3)."""
+    upper = world_views[:, :3, :3]
     # the inverse-transpose is the cofactor matrix over the determinant
-    cofactors = [
-        [e * i - f * h, f * g - d * i, d * h - e * g],
-        [c * h - b * i, a * i - c * g, b * g - a * h],
-        [b * f - c * e, c * d - a * f, a * e - b * d],
-    ]
-    det = a * cofactors[0][0] + b * cofactors[0][1] + c * cofactors[0][2]
-    if det == 0.0 or not np.isfinite(det):
-        # D3D9: a singular world*view is used un-inverted for normals (Wine's tests of Windows;
-        # wined3d and Gallium Nine do the same).
-        return upper.copy()
-    return np.array(cofactors, dtype=np.float64) / det
+    a, b, c = upper[:, 0, 0], upper[:, 0, 1], upper[:, 0, 2]
+    d, e, f = upper[:, 1, 0], upper[:, 1, 1], upper[:, 1, 2]
+    g, h, i = upper[:, 2, 0], upper[:, 2, 1], upper[:, 2, 2]
+    with np.errstate(all="ignore"):
+        cofactors = np.stack(
+            [
+                np.stack([e * i - f * h, f * g - d * i, d * h - e * g], axis=-1),
+                np.stack([c * h - b * i, a * i - c * g, b * g - a * h], axis=-1),
+                np.stack([b * f - c * e, c * d - a * f, a * e - b * d], axis=-1),
+            ],
+            axis=-2,
+        )
+        det = a * cofactors[:, 0, 0] + b * cofactors[:, 0, 1] + c * cofactors[:, 0, 2]
+        result = cofactors / det[:, None, None]
+    # D3D9: a singular world*view is used un-inverted for normals (Wine's tests of Windows;
+    # wined3d and Gallium Nine do the same).
+    singular = (det == 0.0) | ~np.isfinite(det)
+    result[singular] = upper[singular]
+    affine = ~world_views[:, :3, 3].any(axis=1) & (world_views[:, 3, 3] == 1.0)
+    for index in np.flatnonzero(~affine):
+        result[index] = _non_affine_normal_matrix(world_views[index])
+    return result
+
+
+def _non_affine_normal_matrix(world_view: np.ndarray) -> np.ndarray:
+    # D3D9: a non-affine world*view transforms normals by the upper 3x3 of the inverse-transpose of
+    # the whole 4x4 (visual.c lighting_test, "Lit quad with non-affine matrix": Windows draws black,
+    # the normal's view-space xyz is 0); for an affine matrix that is the 3x3's inverse-transpose.
+    det4 = float(np.linalg.det(world_view))
+    if det4 != 0.0 and np.isfinite(det4):
+        with np.errstate(all="ignore"):
+            inverse = np.linalg.inv(world_view)
+        if np.isfinite(inverse).all():
+            return np.ascontiguousarray(inverse[:3, :3].T)
+    return world_view[:3, :3].copy()
 
 
 @dataclass
@@ -131,6 +148,10 @@ class FFConstants:
     # The part objects these fields came from, in PARTS order (ConstantsCache): while a part is the
     # same object its fields are unchanged, which lets a backend skip them. Empty: unknown.
     parts: tuple[object, ...] = ()
+    # Computed with other draws (``complete_pending``): the stacked arrays of the transform and material
+    # fields, of which this draw's are row ``batch_index`` (a backend may pack them all at once).
+    batch: ConstantsBatch | None = None
+    batch_index: int = 0
 
 
 PARTS = ("transforms", "viewport", "material", "rs", "lights", "textures")
@@ -215,16 +236,26 @@ def view_space_planes(planes: np.ndarray, view: np.ndarray) -> np.ndarray:
     return (inverse @ planes.T).T
 
 
+def _transform_arrays(
+    worlds: np.ndarray, views: np.ndarray, projections: np.ndarray, has_normal: bool
+) -> dict[str, np.ndarray]:
+    """The transform fields of N draws from their (N, 4, 4) world, view and projection matrices."""
+    world_views = np.matmul(worlds, views)
+    return {
+        "world_view": world_views,
+        "world_view_projection": np.matmul(world_views, projections),
+        "projection": projections,
+        "normal_matrix": (normal_matrices(world_views) if has_normal
+                          else np.broadcast_to(np.eye(3), (len(worlds), 3, 3))),
+    }
+
+
 def _transform_part(state: DeviceState, key: ShaderKey) -> dict[str, Any]:
     view = state.transform(d3d.D3DTS_VIEW)
-    world_view = state.transform(d3d.D3DTS_WORLD) @ view
     projection = state.transform(d3d.D3DTS_PROJECTION)
-    part = {
-        "world_view": world_view,
-        "world_view_projection": world_view @ projection,
-        "projection": projection,
-        "normal_matrix": normal_matrix(world_view) if key.has_normal else np.eye(3),
-    }
+    arrays = _transform_arrays(state.transform(d3d.D3DTS_WORLD)[None], view[None], projection[None],
+                               key.has_normal)
+    part: dict[str, Any] = {name: values[0] for name, values in arrays.items()}
     if key.clip_planes:
         enabled = [i for i in range(len(state.clip_planes)) if key.clip_planes >> i & 1]
         planes = np.array([state.clip_planes[i] for i in enabled], dtype=np.float64)
@@ -251,20 +282,25 @@ def _viewport_part(state: DeviceState) -> dict[str, Any]:
 
 
 def _material_part(state: DeviceState) -> dict[str, Any]:
-    material = state.material
-    colours = np.array(
-        [
-            [c.r, c.g, c.b, c.a]
-            for c in (material.Diffuse, material.Ambient, material.Specular, material.Emissive)
-        ],
-        dtype=np.float64,
-    )
+    return _material_arrays(np.array([_material_values(state.material)], dtype=np.float64), 0)
+
+
+def _material_values(material: D3DMATERIAL9) -> list[float]:
+    """Diffuse, Ambient, Specular, Emissive (RGBA each), then Power."""
+    values = [v for c in (material.Diffuse, material.Ambient, material.Specular, material.Emissive)
+              for v in (c.r, c.g, c.b, c.a)]
+    values.append(material.Power)
+    return values
+
+
+def _material_arrays(rows: np.ndarray, index: int) -> dict[str, Any]:
+    """Material fields of row ``index`` of (N, 17) ``_material_values`` rows."""
     return {
-        "material_diffuse": colours[0],
-        "material_ambient": colours[1],
-        "material_specular": colours[2],
-        "material_emissive": colours[3],
-        "material_power": float(material.Power),
+        "material_diffuse": rows[index, 0:4],
+        "material_ambient": rows[index, 4:8],
+        "material_specular": rows[index, 8:12],
+        "material_emissive": rows[index, 12:16],
+        "material_power": float(rows[index, 16]),
     }
 
 
@@ -359,15 +395,8 @@ class ConstantsCache:
             (v[Feeds.TRANSFORMS], key.has_normal, key.clip_planes, key.blend_matrices, key.blend_indices),
             lambda: _transform_part(state, key),
         )
-        viewport = self._part("viewport", (v[Feeds.VIEWPORT],), lambda: _viewport_part(state))
         material = self._part("material", (v[Feeds.MATERIAL],), lambda: _material_part(state))
-        render_states = self._part(
-            "rs", (v[Feeds.RENDER_STATE_CONSTANTS],), lambda: _render_state_part(state)
-        )
-        lights = self._part(
-            "lights", (v[Feeds.LIGHTS], key.lighting), lambda: _light_part(state, key.lighting)
-        )
-        textures = self._part("textures", (v[Feeds.TEXTURE_CONSTANTS],), lambda: _texture_part(state))
+        viewport, render_states, lights, textures = self._others(state, key)
         return FFConstants(
             **transforms,
             **viewport,
@@ -378,7 +407,98 @@ class ConstantsCache:
             parts=(transforms, viewport, material, render_states, lights, textures),
         )
 
+    def pending(self, state: DeviceState, key: ShaderKey) -> PendingConstants:
+        """What ``prepare`` needs, for a key without clip planes or vertex blending, with the transforms
+        and the material left to ``complete_pending``."""
+        return PendingConstants(
+            state.transform(d3d.D3DTS_WORLD),
+            state.transform(d3d.D3DTS_VIEW),
+            state.transform(d3d.D3DTS_PROJECTION),
+            state.material,
+            key.has_normal,
+            self._others(state, key),
+        )
+
+    def _others(self, state: DeviceState, key: ShaderKey) -> tuple[dict[str, Any], ...]:
+        """The viewport, render-state, lights and textures parts."""
+        v = state.versions
+        viewport = self._part("viewport", (v[Feeds.VIEWPORT],), lambda: _viewport_part(state))
+        render_states = self._part(
+            "rs", (v[Feeds.RENDER_STATE_CONSTANTS],), lambda: _render_state_part(state)
+        )
+        lights = self._part(
+            "lights", (v[Feeds.LIGHTS], key.lighting), lambda: _light_part(state, key.lighting)
+        )
+        textures = self._part("textures", (v[Feeds.TEXTURE_CONSTANTS],), lambda: _texture_part(state))
+        return viewport, render_states, lights, textures
+
 
 def prepare_constants(state: DeviceState, key: ShaderKey) -> FFConstants:
     """Everything the equations of ``key`` read, computed from ``state`` in float64."""
     return ConstantsCache().prepare(state, key)
+
+
+@dataclass(frozen=True)
+class PendingConstants:
+    """A draw's constants before they are computed: its world, view and projection matrices and its
+    material as the call found them (objects the device replaces and never changes), and the other
+    parts, prepared. ``complete_pending`` computes many at once."""
+
+    world: np.ndarray
+    view: np.ndarray
+    projection: np.ndarray
+    material: D3DMATERIAL9
+    has_normal: bool
+    others: tuple[dict[str, Any], ...]  # the viewport, render-state, lights and textures parts
+
+
+@dataclass
+class ConstantsBatch:
+    """The transform and material fields of the draws of one ``complete_pending``, stacked by field."""
+
+    arrays: dict[str, np.ndarray]
+    packed: dict[str, list[bytes]] = field(default_factory=dict)  # a backend's bytes per draw, by name
+
+
+def complete_pending(pending: list[PendingConstants]) -> list[FFConstants]:
+    """The constants of each pending draw: the equations of ``ConstantsCache.prepare`` over all the
+    draws at once (the same functions, on stacked arrays: the same bits as draw by draw)."""
+    worlds = np.array([p.world for p in pending])
+    views = np.array([p.view for p in pending])
+    projections = np.array([p.projection for p in pending])
+    with np.errstate(invalid="ignore", over="ignore"):
+        transforms = _transform_arrays(worlds, views, projections, True)
+    normals_off = np.eye(3)
+    materials = np.array([_material_values(p.material) for p in pending], dtype=np.float64)
+    batch = ConstantsBatch({**transforms, "material": materials})
+    completed: list[FFConstants] = []
+    transforms_part: dict[str, Any] = {}
+    material_part: dict[str, Any] = {}
+    previous: PendingConstants | None = None
+    for index, draw in enumerate(pending):
+        if (previous is None or draw.world is not previous.world or draw.view is not previous.view
+                or draw.projection is not previous.projection or draw.has_normal != previous.has_normal):
+            transforms_part = {name: values[index] for name, values in transforms.items()}
+            if not draw.has_normal:
+                transforms_part["normal_matrix"] = normals_off
+        if previous is None or draw.material is not previous.material:
+            material_part = _material_arrays(materials, index)
+        previous = draw
+        viewport, render_states, lights, textures = draw.others
+        constants = FFConstants.__new__(FFConstants)
+        constants.__dict__.update(transforms_part)
+        constants.__dict__.update(material_part)
+        for part in draw.others:
+            constants.__dict__.update(part)
+        constants.__dict__.update(
+            clip_planes=_NO_PLANES, blend_world_view=_NO_BLENDING, blend_normal_matrices=_NO_BLENDED_NORMALS,
+            parts=(transforms_part, viewport, material_part, render_states, lights, textures),
+            batch=batch, batch_index=index,
+        )
+        completed.append(constants)
+    return completed
+
+
+_NO_PLANES = np.zeros((0, 4))
+_NO_BLENDING = np.zeros((0, 4, 4))
+_NO_BLENDED_NORMALS = np.zeros((0, 3, 3))

@@ -65,7 +65,7 @@ from ..constants import (
 )
 from ..fvf import VertexLayout
 from ..state import DeviceState, dword_to_float
-from .constants import MAX_POINT_SIZE, FFConstants
+from .constants import MAX_POINT_SIZE, FFConstants, PendingConstants
 from .key import ShaderKey
 
 MIN_DEPTH_SPAN = 0.001
@@ -292,7 +292,8 @@ class DrawCall:
     """
 
     key: ShaderKey
-    constants: FFConstants
+    # PendingConstants while the call waits in a device's command queue; a backend is handed FFConstants
+    constants: FFConstants | PendingConstants
     raster: RasterState
     primitive_type: int
     primitive_count: int

@@ -29,6 +29,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+from .constants import PendingConstants, complete_pending
 from .drawcall import Backend, DrawCall
 
 MAX_QUEUED = 4096
@@ -102,7 +103,21 @@ class CommandQueue:
         commands, self.commands = self.commands, []
         self.flushes[point] += 1
         self.flushed_commands += len(commands)
+        complete_constants(commands)
         self._execute(commands)
+
+
+def complete_constants(commands: list[Command]) -> None:
+    """Computes the constants of the draws recorded with PendingConstants, all in one batch."""
+    waiting = [
+        command
+        for _, command in commands
+        if isinstance(command, DrawCall) and isinstance(command.constants, PendingConstants)
+    ]
+    if waiting:
+        completed = complete_pending([call.constants for call in waiting])  # type: ignore[misc]
+        for call, constants in zip(waiting, completed, strict=True):
+            call.constants = constants
 
 
 class QueuedBackend:
