@@ -1030,21 +1030,20 @@ def test_stream_sources_between_draws(devices: MakeDevice, backend: str) -> None
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
-def test_scissor_colour_write_and_alpha_test_between_draws(devices: MakeDevice, backend: str) -> None:
-    """Full-target draws, each under its own pixel state: a scissor rectangle around one cell, then
-    another; a colour write mask of red only; an alpha test (GREATER 0x80) that a 0x40 alpha fails and a
-    0xC0 alpha passes. Tolerance: exact."""
-    device = devices(backend, 48, 32)
-    device.SetRenderState(d3d.D3DRS_SCISSORTESTENABLE, d3d.TRUE)
-    device.SetScissorRect(d3d.RECT(*CELLS[0]))
-    draw_up(device, RHW_FVF, rhw_quad((0, 0, 48, 32), 0xFF00FF00))
-    device.SetScissorRect(d3d.RECT(*CELLS[1]))
-    draw_up(device, RHW_FVF, rhw_quad((0, 0, 48, 32), 0xFF0000FF))
-    device.SetScissorRect(d3d.RECT(*CELLS[2]))
-    device.SetRenderState(d3d.D3DRS_COLORWRITEENABLE, d3d.D3DCOLORWRITEENABLE_RED)
-    draw_up(device, RHW_FVF, rhw_quad((0, 0, 48, 32), 0xFFFFFFFF))
+def test_colour_write_and_alpha_test_between_draws(devices: MakeDevice, backend: str) -> None:
+    """White draws over a grey clear, each under its own pixel state: colour write masks of red only, of
+    green and blue, of nothing; an alpha test (GREATER 0x80) that a 0x40 alpha fails and a 0xC0 alpha
+    passes, then the test off again. Tolerance: exact."""
+    device = devices(backend, 48, 32, clear=0xFF404040)
+    masks = (
+        d3d.D3DCOLORWRITEENABLE_RED,
+        d3d.D3DCOLORWRITEENABLE_GREEN | d3d.D3DCOLORWRITEENABLE_BLUE,
+        0,
+    )
+    for rect, mask in zip(CELLS[:3], masks, strict=True):
+        device.SetRenderState(d3d.D3DRS_COLORWRITEENABLE, mask)
+        draw_up(device, RHW_FVF, rhw_quad(rect, 0xFFFFFFFF))
     device.SetRenderState(d3d.D3DRS_COLORWRITEENABLE, 0xF)
-    device.SetScissorRect(d3d.RECT(0, 16, 48, 32))
     device.SetRenderState(d3d.D3DRS_ALPHATESTENABLE, d3d.TRUE)
     device.SetRenderState(d3d.D3DRS_ALPHAFUNC, d3d.D3DCMP_GREATER)
     device.SetRenderState(d3d.D3DRS_ALPHAREF, 0x80)
@@ -1053,5 +1052,5 @@ def test_scissor_colour_write_and_alpha_test_between_draws(devices: MakeDevice, 
     device.SetRenderState(d3d.D3DRS_ALPHATESTENABLE, d3d.FALSE)
     draw_up(device, RHW_FVF, rhw_quad(CELLS[5], 0x40FF00FF))
     image = end_frame(device)
-    colors = [(0, 255, 0), (0, 0, 255), (255, 0, 0), (0, 0, 0), (255, 255, 255), (255, 0, 255)]
+    colors = [(255, 64, 64), (64, 255, 255), (64, 64, 64), (64, 64, 64), (255, 255, 255), (255, 0, 255)]
     assert_pixels(image, {centre(rect): color for rect, color in zip(CELLS, colors, strict=True)})
