@@ -198,6 +198,8 @@ PART_FIELDS = {
     ),
 }
 PART_OF_FIELD = {name: index for index, part in enumerate(PARTS) for name in PART_FIELDS[part]}
+BATCHED_PARTS = frozenset((PARTS.index("transforms"), PARTS.index("material")))
+"""The parts ``complete_pending`` computes for many draws at once (ConstantsBatch.arrays)."""
 
 
 def light_constants(light: D3DLIGHT9, view: np.ndarray) -> LightConstants:
@@ -293,15 +295,22 @@ def _material_values(material: D3DMATERIAL9) -> list[float]:
     return values
 
 
+def _material_arrays_stacked(rows: np.ndarray) -> dict[str, np.ndarray]:
+    """The material fields of N draws, stacked, from (N, 17) ``_material_values`` rows."""
+    return {
+        "material_diffuse": rows[:, 0:4],
+        "material_ambient": rows[:, 4:8],
+        "material_specular": rows[:, 8:12],
+        "material_emissive": rows[:, 12:16],
+        "material_power": rows[:, 16],
+    }
+
+
 def _material_arrays(rows: np.ndarray, index: int) -> dict[str, Any]:
     """Material fields of row ``index`` of (N, 17) ``_material_values`` rows."""
-    return {
-        "material_diffuse": rows[index, 0:4],
-        "material_ambient": rows[index, 4:8],
-        "material_specular": rows[index, 8:12],
-        "material_emissive": rows[index, 12:16],
-        "material_power": float(rows[index, 16]),
-    }
+    fields: dict[str, Any] = {name: values[index] for name, values in _material_arrays_stacked(rows).items()}
+    fields["material_power"] = float(fields["material_power"])
+    return fields
 
 
 def _render_state_part(state: DeviceState) -> dict[str, Any]:
@@ -378,6 +387,7 @@ class ConstantsCache:
 
     def __init__(self) -> None:
         self._parts: dict[str, tuple[tuple[Any, ...], dict[str, Any]]] = {}
+        self._last_others: tuple[dict[str, Any], ...] = ({}, {}, {}, {})
 
     def _part(self, name: str, stamp: tuple[Any, ...], make: Any) -> dict[str, Any]:
         cached = self._parts.get(name)
@@ -430,7 +440,12 @@ class ConstantsCache:
             "lights", (v[Feeds.LIGHTS], key.lighting), lambda: _light_part(state, key.lighting)
         )
         textures = self._part("textures", (v[Feeds.TEXTURE_CONSTANTS],), lambda: _texture_part(state))
-        return viewport, render_states, lights, textures
+        others = self._last_others
+        if (others[0] is not viewport or others[1] is not render_states or others[2] is not lights
+                or others[3] is not textures):
+            # the same tuple while the parts are the same: complete_pending merges each tuple's fields once
+            others = self._last_others = (viewport, render_states, lights, textures)
+        return others
 
 
 def prepare_constants(state: DeviceState, key: ShaderKey) -> FFConstants:
@@ -469,11 +484,17 @@ def complete_pending(pending: list[PendingConstants]) -> list[FFConstants]:
     with np.errstate(invalid="ignore", over="ignore"):
         transforms = _transform_arrays(worlds, views, projections, True)
     normals_off = np.eye(3)
-    materials = np.array([_material_values(p.material) for p in pending], dtype=np.float64)
-    batch = ConstantsBatch({**transforms, "material": materials})
+    without_normals = [index for index, p in enumerate(pending) if not p.has_normal]
+    transforms["normal_matrix"][without_normals] = normals_off
+    materials = _material_arrays_stacked(
+        np.array([_material_values(p.material) for p in pending], dtype=np.float64)
+    )
+    batch = ConstantsBatch({**transforms, **materials})
+    powers = materials["material_power"].tolist()
     completed: list[FFConstants] = []
     transforms_part: dict[str, Any] = {}
     material_part: dict[str, Any] = {}
+    merged_others: dict[int, dict[str, Any]] = {}  # the four other parts' fields, by id of their tuple
     previous: PendingConstants | None = None
     for index, draw in enumerate(pending):
         if (previous is None or draw.world is not previous.world or draw.view is not previous.view
@@ -482,19 +503,27 @@ def complete_pending(pending: list[PendingConstants]) -> list[FFConstants]:
             if not draw.has_normal:
                 transforms_part["normal_matrix"] = normals_off
         if previous is None or draw.material is not previous.material:
-            material_part = _material_arrays(materials, index)
+            material_part = {name: values[index] for name, values in materials.items()}
+            material_part["material_power"] = powers[index]
         previous = draw
+        others = merged_others.get(id(draw.others))
+        if others is None:
+            others = merged_others[id(draw.others)] = {
+                **{name: value for part in draw.others for name, value in part.items()},
+                "clip_planes": _NO_PLANES,
+                "blend_world_view": _NO_BLENDING,
+                "blend_normal_matrices": _NO_BLENDED_NORMALS,
+                "batch": batch,
+            }
         viewport, render_states, lights, textures = draw.others
         constants = FFConstants.__new__(FFConstants)
-        constants.__dict__.update(transforms_part)
-        constants.__dict__.update(material_part)
-        for part in draw.others:
-            constants.__dict__.update(part)
-        constants.__dict__.update(
-            clip_planes=_NO_PLANES, blend_world_view=_NO_BLENDING, blend_normal_matrices=_NO_BLENDED_NORMALS,
-            parts=(transforms_part, viewport, material_part, render_states, lights, textures),
-            batch=batch, batch_index=index,
-        )
+        constants.__dict__ = {
+            **others,
+            **transforms_part,
+            **material_part,
+            "parts": (transforms_part, viewport, material_part, render_states, lights, textures),
+            "batch_index": index,
+        }
         completed.append(constants)
     return completed
 

@@ -68,12 +68,21 @@ class Uniform:
             return _int32.pack(int(value))
         if self.glsl_type == "float" and not self.length:
             return _float32.pack(float(value))
+        return self._packed(np.asarray(value, dtype=np.float64))
+
+    def _packed(self, values: np.ndarray) -> bytes:
         if self.glsl_type in MATRIX_TYPES:
             # GLSL matrices are column-major; uploading D3D's matrix column by column makes the GLSL
             # matrix equal to the D3D one, so `position * world_view` in GLSL is D3D's row-vector product.
-            matrices = np.asarray(value, dtype=np.float64)
-            return np.ascontiguousarray(np.swapaxes(matrices, -1, -2), dtype=np.float32).tobytes()
-        return _floats(np.asarray(value, dtype=np.float64), self.glsl_type)
+            return np.ascontiguousarray(np.swapaxes(values, -1, -2), dtype=np.float32).tobytes()
+        return _floats(values, self.glsl_type)
+
+    def rows(self, values: np.ndarray) -> list[bytes]:
+        """``data`` of a single (not per-light, not array) float uniform for each of N draws, from its
+        values stacked on axis 0 (a float's bytes are the float32 ``struct`` packs)."""
+        packed = self._packed(np.asarray(values, dtype=np.float64))
+        size = len(packed) // len(values)
+        return [packed[start : start + size] for start in range(0, len(packed), size)]
 
 
 def _floats(values: np.ndarray, glsl_type: str) -> bytes:

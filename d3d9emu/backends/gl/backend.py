@@ -12,7 +12,7 @@ import numpy as np
 
 from ... import constants as d3d
 from ...errors import ShaderCompileError
-from ...ffp.constants import PARTS, FFConstants
+from ...ffp.constants import BATCHED_PARTS, PARTS, ConstantsBatch, FFConstants
 from ...ffp.drawcall import DrawCall, RasterState, vertex_indices
 from ...ffp.glsl import (
     COMPARISON_OPERATORS,
@@ -171,6 +171,9 @@ class CachedProgram:
     by_part: list[list[tuple[Uniform, Any]]] = field(default_factory=list)
     part_tokens: list[object | None] = field(default_factory=list)
     geometry_source: str | None = None  # a key that wraps texture coordinates: D3DRS_WRAPn
+    # the batch last drawn from, and per batched part its uniforms' (name, location, bytes per draw)
+    batch: ConstantsBatch | None = None
+    batch_rows: dict[int, list[tuple[str, Any, list[bytes]]]] = field(default_factory=dict)
 
 
 class GLBackend:
@@ -288,12 +291,39 @@ class GLBackend:
 
     def _upload(self, cached: CachedProgram, constants: FFConstants) -> None:
         if constants.parts:
+            batch = constants.batch
             for index, part in enumerate(constants.parts):
                 if cached.part_tokens[index] is not part:
                     cached.part_tokens[index] = part
-                    self._upload_uniforms(cached, cached.by_part[index], constants)
+                    if batch is not None and index in BATCHED_PARTS:
+                        self._upload_rows(cached, index, batch, constants.batch_index)
+                    else:
+                        self._upload_uniforms(cached, cached.by_part[index], constants)
         else:
             self._upload_uniforms(cached, cached.uniforms, constants)
+
+    @staticmethod
+    def _upload_rows(cached: CachedProgram, part: int, batch: ConstantsBatch, index: int) -> None:
+        """A batched draw's uniforms of constants part ``part``: the bytes of every draw of the batch
+        are packed at once, on the first draw that needs them."""
+        if cached.batch is not batch:
+            cached.batch, cached.batch_rows = batch, {}
+        entries = cached.batch_rows.get(part)
+        if entries is None:
+            entries = []
+            for uniform, location in cached.by_part[part]:
+                rows = batch.packed.get(uniform.name)
+                if rows is None:
+                    rows = batch.packed[uniform.name] = uniform.rows(batch.arrays[uniform.source])
+                entries.append((uniform.name, location, rows))
+            cached.batch_rows[part] = entries
+        uploaded, sources = cached.uploaded, cached.sources
+        for name, location, rows in entries:
+            data = rows[index]
+            sources[name] = None  # packed from a batch: no FFConstants value to recognise
+            if uploaded.get(name) != data:
+                location.write(data)
+                uploaded[name] = data
 
     @staticmethod
     def _upload_uniforms(cached: CachedProgram, uniforms: list[tuple[Uniform, Any]],
@@ -720,14 +750,27 @@ class GLBackend:
         with self.gl:
             if self._doomed:
                 self._free_doomed()
+            run: tuple[GLTarget, DrawCall, CachedProgram, moderngl.VertexArray] | None = None
             for target, command in commands:
-                if isinstance(command, DrawCall):
-                    self._draw(target, command)
-                else:
+                if not isinstance(command, DrawCall):
+                    run = None
                     self._clear(target, command.rects, command.color, command.z, command.stencil,
                                 command.srgb)
+                elif run is not None and target is run[0] and _continues_run(run[1], command):
+                    # the program, raster state, buffers, vertex array and textures of the run's first draw
+                    cached, vao = run[2], run[3]
+                    needed = vertex_indices(command.primitive_type, command.primitive_count)[0]
+                    self._upload(cached, command.constants)  # type: ignore[arg-type]
+                    self._count_render(target, vao, _RUN_MODES[command.primitive_type], needed,
+                                       command.index_start)
+                else:
+                    run = self._draw(target, command)
 
-    def _draw(self, target: GLTarget, call: DrawCall) -> None:
+    def _draw(
+        self, target: GLTarget, call: DrawCall
+    ) -> tuple[GLTarget, DrawCall, CachedProgram, moderngl.VertexArray] | None:
+        """Draws ``call``; returns what a following draw of the same run reuses (None: the call cannot
+        start a run)."""
         self._use(target)
         needed, topology = vertex_indices(call.primitive_type, call.primitive_count)
         cached = self._program(call.key, topology)
@@ -766,6 +809,20 @@ class GLBackend:
             target.samples_passed += self._query.samples
         else:
             self._render(vao, call, topology, needed, first, buffer, offset, vertex_record)
+        if call.source is None or call.layout.declared or call.primitive_type not in _RUN_MODES:
+            return None  # memory vertices share one stream buffer; declared streams vary; lines add points
+        if call.index_source is None and call.indices is not None:
+            return None
+        return target, call, cached, vao
+
+    def _count_render(self, target: GLTarget, vao: moderngl.VertexArray, mode: int, needed: int,
+                      first: int) -> None:
+        if target.counting:
+            with self._query:
+                vao.render(mode, vertices=needed, first=first)
+            target.samples_passed += self._query.samples
+        else:
+            vao.render(mode, vertices=needed, first=first)
 
     def _render(self, vao: moderngl.VertexArray, call: DrawCall, topology: str, needed: int, first: int,
                 buffer: moderngl.Buffer, offset: int, vertex_record: GLBuffer | None) -> None:
@@ -961,3 +1018,32 @@ def bind_vertex_attributes(
         else:
             continue
         vao.bind(location, "f", source, fmt, offset=start + element.offset, stride=step)
+
+
+_RUN_MODES = {
+    d3d.D3DPT_POINTLIST: moderngl.POINTS,
+    d3d.D3DPT_TRIANGLELIST: moderngl.TRIANGLES,
+    d3d.D3DPT_TRIANGLESTRIP: moderngl.TRIANGLE_STRIP,
+    d3d.D3DPT_TRIANGLEFAN: moderngl.TRIANGLE_FAN,
+}
+"""The primitive types a run of draws may continue with (lines draw their last pixels apart)."""
+
+
+def _continues_run(first: DrawCall, call: DrawCall) -> bool:
+    """Whether ``call`` draws with everything ``first`` bound but its constants, its first index and its
+    primitive count: the same key, raster state, vertex and index buffers at the same offsets, layout,
+    textures and samplers."""
+    return (
+        call.key is first.key
+        and call.raster is first.raster
+        and call.source is first.source
+        and call.source_offset == first.source_offset
+        and call.source_version == first.source_version
+        and call.index_source is first.index_source
+        and call.primitive_type == first.primitive_type
+        and call.layout is first.layout
+        and call.stride == first.stride
+        and call.textures == first.textures
+        and call.samplers == first.samplers
+        and not call.streams
+    )
