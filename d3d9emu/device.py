@@ -2121,11 +2121,17 @@ class IDirect3DDevice9(D3DObject):
             return 0, 0
         return count, vertex_indices(primitive_type, count)[0]
 
-    def _prepare(self, layout: VertexLayout | None = None, deferred: bool = False) -> Prepared:
-        """The key, constants and raster state of a draw now; each recomputed only when its inputs changed.
-        ``layout``: a declared draw's layout (less the elements of streams without a buffer); None for the
-        FVF's or the declaration's. ``deferred``: a draw the queue runs later, whose transforms and
-        material may be computed there, with other draws' (PendingConstants)."""
+    def _prepare(self) -> Prepared:
+        """The key, constants and raster state a draw with the FVF's or the declaration's layout would use."""
+        return Prepared(*self._prepared())
+
+    def _prepared(
+        self, layout: VertexLayout | None = None, deferred: bool = False
+    ) -> tuple[ShaderKey, FFConstants | PendingConstants, RasterState, tuple[Any, ...], tuple[Any, ...]]:
+        """The key, constants, raster state, textures and samplers of a draw now; each recomputed only when
+        its inputs changed. ``layout``: a declared draw's layout (less the elements of streams without a
+        buffer); None for the FVF's or the declaration's. ``deferred``: a draw the queue runs later, whose
+        transforms and material may be computed there, with other draws' (PendingConstants)."""
         v = self._state.versions
         terms = self.emu.terms
         key_stamp: tuple[Any, ...] = (v[Feeds.KEY], terms, self.emu.per_pixel_lighting)
@@ -2157,7 +2163,7 @@ class IDirect3DDevice9(D3DObject):
             constants: FFConstants | PendingConstants = self._constants.pending(self._state, key)
         else:
             constants = self._constants.prepare(self._state, key)
-        return Prepared(key, constants, self._raster_cache[1], textures, samplers)
+        return key, constants, self._raster_cache[1], textures, samplers
 
     def _submit(
         self,
@@ -2191,14 +2197,13 @@ class IDirect3DDevice9(D3DObject):
             source, source_offset = None, 0
         # observers are handed the call now, with its constants
         deferred = self._backend.queue.deferred and not self.emu.observers
-        prepared = self._prepare(layout if declared else None, deferred)
-        key = prepared.key
+        key, constants, raster, textures, samplers = self._prepared(layout if declared else None, deferred)
         if key.has_point_fields and primitive_type != D3DPT_POINTLIST:
             key = self._lines_key(key)
         call = DrawCall(
             key,
-            prepared.constants,
-            prepared.raster,
+            constants,
+            raster,
             primitive_type,
             count,
             layout,
@@ -2211,8 +2216,8 @@ class IDirect3DDevice9(D3DObject):
             source.version if source is not None else 0,
             index_source,
             index_start,
-            prepared.textures,
-            prepared.samplers,
+            textures,
+            samplers,
             streams,
         )
         self._backend.draw(self._target, call)

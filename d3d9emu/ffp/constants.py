@@ -388,6 +388,7 @@ class ConstantsCache:
     def __init__(self) -> None:
         self._parts: dict[str, tuple[tuple[Any, ...], dict[str, Any]]] = {}
         self._last_others: tuple[dict[str, Any], ...] = ({}, {}, {}, {})
+        self._others_stamp: tuple[Any, ...] = ()
 
     def _part(self, name: str, stamp: tuple[Any, ...], make: Any) -> dict[str, Any]:
         cached = self._parts.get(name)
@@ -432,6 +433,11 @@ class ConstantsCache:
     def _others(self, state: DeviceState, key: ShaderKey) -> tuple[dict[str, Any], ...]:
         """The viewport, render-state, lights and textures parts."""
         v = state.versions
+        stamp = (v[Feeds.VIEWPORT], v[Feeds.RENDER_STATE_CONSTANTS], v[Feeds.LIGHTS], key.lighting,
+                 v[Feeds.TEXTURE_CONSTANTS])
+        if stamp == self._others_stamp:
+            return self._last_others
+        self._others_stamp = stamp
         viewport = self._part("viewport", (v[Feeds.VIEWPORT],), lambda: _viewport_part(state))
         render_states = self._part(
             "rs", (v[Feeds.RENDER_STATE_CONSTANTS],), lambda: _render_state_part(state)
@@ -453,7 +459,7 @@ def prepare_constants(state: DeviceState, key: ShaderKey) -> FFConstants:
     return ConstantsCache().prepare(state, key)
 
 
-@dataclass(frozen=True)
+@dataclass(slots=True)  # not frozen: a frozen dataclass's __init__ costs a draw about a microsecond
 class PendingConstants:
     """A draw's constants before they are computed: its world, view and projection matrices and its
     material as the call found them (objects the device replaces and never changes), and the other
