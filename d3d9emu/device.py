@@ -838,7 +838,8 @@ class IDirect3DDevice9(D3DObject):
         self.emu = EmuExtras(
             self, self._state, self._backend, self._target, self._has_depth, self._prepare, self._snapshot
         )
-        self._backend.clear(self._target, [(0, 0, width, height)], 0xFF000000, 1.0)
+        # D3D9 leaves a new depth-stencil buffer's contents undefined; a known stencil lets clears go faster
+        self._backend.clear(self._target, [(0, 0, width, height)], 0xFF000000, 1.0, 0)
 
     def _make_implicit_surfaces(self, pp: D3DPRESENT_PARAMETERS) -> None:
         """The back buffer and the automatic depth stencil of ``pp``, bound (the target drawn into)."""
@@ -1037,8 +1038,11 @@ class IDirect3DDevice9(D3DObject):
                     raise fail(f"pLight.{name} is {value}; attenuation must not be negative")
         if self._recording is not None:
             return self._record(("light", index), light)
+        previous = self._state.lights.get(index)
         self._state.lights[index] = light
-        self._state.changed(LIGHT_FEEDS)
+        # the key counts the enabled lights by type: a light keeping its type changes constants only
+        same_type = previous is not None and previous.Type == light.Type
+        self._state.changed(Feeds.LIGHTS if same_type else LIGHT_FEEDS)
         return D3D_OK
 
     @d3d_method
@@ -1060,8 +1064,11 @@ class IDirect3DDevice9(D3DObject):
             # D3D9: enabling (or disabling) a light never set installs the default light
             # (IDirect3DDevice9::LightEnable reference page; oracle scene default_light).
             self._state.lights[index] = default_light()
+        before = [light.Type for _, light in self._state.active_lights()]
         self._state.enable_light(index, enable)
-        self._state.changed(LIGHT_FEEDS)
+        after = [light.Type for _, light in self._state.active_lights()]
+        # the key counts the enabled lights by type
+        self._state.changed(Feeds.LIGHTS if before == after else LIGHT_FEEDS)
         return D3D_OK
 
     @d3d_method
@@ -3170,7 +3177,8 @@ class IDirect3DDevice9(D3DObject):
                 setattr(self._state, f.name, getattr(fresh, f.name))
         self._state.changed(Feeds(sum(Feeds)))
         self._front, self._presented, self._drawn_since_present = None, False, False
-        self._backend.clear(self._target, [(0, 0, width, height)], 0xFF000000, 1.0)
+        # D3D9 leaves a new depth-stencil buffer's contents undefined; a known stencil lets clears go faster
+        self._backend.clear(self._target, [(0, 0, width, height)], 0xFF000000, 1.0, 0)
 
     # --- lifetime -------------------------------------------------------------------------------
     def Release(self) -> int:

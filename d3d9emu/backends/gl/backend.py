@@ -125,6 +125,9 @@ class GLDepthStencil:
     attachment: int = GL_DEPTH_ATTACHMENT
     finalizer: weakref.finalize | None = None
     freed: bool = False
+    # the value every stencil sample holds, while one does (a whole-buffer stencil clear, and no
+    # stencil-testing draw since); None: unknown
+    stencil_value: int | None = None
 
 
 @dataclass(eq=False)
@@ -497,9 +500,19 @@ class GLBackend:
         self.functions.depth_range(0.0, 1.0)
         # D3D9: a colour clear is encoded to sRGB while SRGBWRITEENABLE is on (oracle scene scissor_srgb)
         self.pixel_ops.set_srgb(srgb and color is not None)
+        depth = target.depth
+        whole = [(0, 0, target.width, target.height)]
+        if (stencil is None and z is not None and depth is not None and depth.stencil_value is not None
+                and rects == whole):
+            # A depth clear that keeps the stencil makes llvmpipe keep every sample's stencil bits (a
+            # 640x480 D24S8 clear then takes twice as long); where the whole stencil holds one value,
+            # clearing it to that value too leaves the same bits, faster.
+            stencil = depth.stencil_value
         if stencil is not None:
             boxes = [(x1, y1, x2 - x1, y2 - y1) for x1, y1, x2, y2 in rects if x2 > x1 and y2 > y1]
             self.pixel_ops.clear_stencil(boxes, stencil, srgb)
+            if depth is not None:
+                depth.stencil_value = (stencil & 0xFF) if rects == whole else None
         if color is None and z is None:
             fbo.scissor = None
             fbo.use()
@@ -793,6 +806,8 @@ class GLBackend:
             index_buffer = (self._index_stream, 4)
         if call.key.stages:
             self.textures.bind(call.key.stages, call.textures, call.samplers)
+        if call.raster.stencil_test is not None and target.depth is not None:
+            target.depth.stencil_value = None  # the draw may write stencil values
         self._apply_vertex_ops(call.key, call.raster)
         if call.layout.declared:
             streams, conversions, records = self._declared_inputs(cached, call)
