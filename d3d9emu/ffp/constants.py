@@ -496,7 +496,10 @@ def complete_pending(pending: list[PendingConstants]) -> list[FFConstants]:
         np.array([_material_values(p.material) for p in pending], dtype=np.float64)
     )
     batch = ConstantsBatch({**transforms, **materials})
-    powers = materials["material_power"].tolist()
+    # each draw's fields as views made in one go (indexing N times costs more)
+    transform_rows = {name: list(values) for name, values in transforms.items()}
+    material_rows = {name: list(values) for name, values in materials.items()}
+    material_rows["material_power"] = materials["material_power"].tolist()
     completed: list[FFConstants] = []
     transforms_part: dict[str, Any] = {}
     material_part: dict[str, Any] = {}
@@ -505,12 +508,11 @@ def complete_pending(pending: list[PendingConstants]) -> list[FFConstants]:
     for index, draw in enumerate(pending):
         if (previous is None or draw.world is not previous.world or draw.view is not previous.view
                 or draw.projection is not previous.projection or draw.has_normal != previous.has_normal):
-            transforms_part = {name: values[index] for name, values in transforms.items()}
+            transforms_part = {name: values[index] for name, values in transform_rows.items()}
             if not draw.has_normal:
                 transforms_part["normal_matrix"] = normals_off
         if previous is None or draw.material is not previous.material:
-            material_part = {name: values[index] for name, values in materials.items()}
-            material_part["material_power"] = powers[index]
+            material_part = {name: values[index] for name, values in material_rows.items()}
         previous = draw
         others = merged_others.get(id(draw.others))
         if others is None:
@@ -522,14 +524,13 @@ def complete_pending(pending: list[PendingConstants]) -> list[FFConstants]:
                 "batch": batch,
             }
         viewport, render_states, lights, textures = draw.others
+        fields = others.copy()
+        fields.update(transforms_part)
+        fields.update(material_part)
+        fields["parts"] = (transforms_part, viewport, material_part, render_states, lights, textures)
+        fields["batch_index"] = index
         constants = FFConstants.__new__(FFConstants)
-        constants.__dict__ = {
-            **others,
-            **transforms_part,
-            **material_part,
-            "parts": (transforms_part, viewport, material_part, render_states, lights, textures),
-            "batch_index": index,
-        }
+        constants.__dict__ = fields
         completed.append(constants)
     return completed
 
