@@ -1465,6 +1465,8 @@ class IDirect3DDevice9(D3DObject):
             # D3D9: Present on a device whose Reset failed is D3DERR_DEVICELOST (oracle device_probe
             # present_after_failed_reset).
             raise fail("the device is lost: a Reset failed; Reset it again", D3DERR_DEVICELOST)
+        # the frame's draws run now, as D3D9 submits its command buffer at Present
+        self._backend.queue.flush(FlushPoint.PRESENT)
         if self._front_wanted:
             self._front = self._back_buffer.bgrx_pixels().copy()
         else:

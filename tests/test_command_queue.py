@@ -269,3 +269,13 @@ def test_a_depth_clear_keeps_the_stencil_a_draw_wrote(backend: str) -> None:
     pixels = device.GetRenderTarget(0).to_array()
     assert tuple(pixels[8, 3][:3]) == (255, 255, 255)
     assert tuple(pixels[8, 12][:3]) == (0, 0, 0)
+
+
+@needs_gl
+def test_present_runs_the_frame() -> None:
+    device = headless_device(16, 16, "gl")
+    device.Clear(0, None, d3d.D3DCLEAR_TARGET, 0xFF0000FF, 1.0, 0)
+    assert device.emu.queue_info()["queued"] >= 1
+    device.Present(None, None, None, None)
+    info = device.emu.queue_info()
+    assert info["queued"] == 0 and info[FlushPoint.PRESENT.value] == 1

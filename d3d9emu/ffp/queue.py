@@ -10,6 +10,7 @@ The flush points, each counted in ``CommandQueue.flushes``:
 - ``FlushPoint.BACKEND``: any backend call but a draw or a clear: reading or writing pixels
   (GetRenderTargetData, LockRect of a render target, ColorFill, StretchRect, Present, GetFrontBufferData),
   counting samples (occlusion queries), creating, binding or releasing what a queued command may use;
+- ``FlushPoint.PRESENT``: Present (the frame is submitted, as D3D9 submits its command buffer);
 - ``FlushPoint.LOCK``: a Lock, LockRect or LockBox, before the CPU may write memory a queued draw reads;
 - ``FlushPoint.TOOL``: a tool asks for the backend or its render target (``device.emu``), or ``emu.flush()``;
 - ``FlushPoint.FULL``: the queue holds ``MAX_QUEUED`` commands;
@@ -38,6 +39,7 @@ MAX_QUEUED = 4096
 
 class FlushPoint(enum.Enum):
     BACKEND = "backend"
+    PRESENT = "present"
     LOCK = "lock"
     TOOL = "tool"
     FULL = "full"
