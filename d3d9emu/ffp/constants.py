@@ -506,6 +506,11 @@ def complete_pending(pending: list[PendingConstants]) -> list[FFConstants]:
     merged_others: dict[int, dict[str, Any]] = {}  # the four other parts' fields, by id of their tuple
     previous: PendingConstants | None = None
     for index, draw in enumerate(pending):
+        if (previous is not None and draw.world is previous.world and draw.view is previous.view
+                and draw.projection is previous.projection and draw.material is previous.material
+                and draw.has_normal == previous.has_normal and draw.others is previous.others):
+            completed.append(completed[-1])  # nothing changed since the previous draw: its constants
+            continue
         if (previous is None or draw.world is not previous.world or draw.view is not previous.view
                 or draw.projection is not previous.projection or draw.has_normal != previous.has_normal):
             transforms_part = {name: values[index] for name, values in transform_rows.items()}
