@@ -40,31 +40,30 @@ def normal_matrix(world_view: np.ndarray) -> np.ndarray:
     return normal_matrices(world_view[None])[0]
 
 
+_NEXT, _AFTER = [1, 2, 0], [2, 0, 1]
+
+
 def normal_matrices(world_views: np.ndarray) -> np.ndarray:
     """``normal_matrix`` of each of (N, 4, 4) world*view matrices, as (N, 3, 3)."""
     upper = world_views[:, :3, :3]
-    # the inverse-transpose is the cofactor matrix over the determinant
-    a, b, c = upper[:, 0, 0], upper[:, 0, 1], upper[:, 0, 2]
-    d, e, f = upper[:, 1, 0], upper[:, 1, 1], upper[:, 1, 2]
-    g, h, i = upper[:, 2, 0], upper[:, 2, 1], upper[:, 2, 2]
+    # the inverse-transpose is the cofactor matrix over the determinant: cofactor (r, c) is
+    # u[r+1][c+1] u[r+2][c+2] - u[r+1][c+2] u[r+2][c+1], indices modulo 3
+    next_rows, after_rows = upper[:, _NEXT], upper[:, _AFTER]
     with np.errstate(all="ignore"):
-        cofactors = np.stack(
-            [
-                np.stack([e * i - f * h, f * g - d * i, d * h - e * g], axis=-1),
-                np.stack([c * h - b * i, a * i - c * g, b * g - a * h], axis=-1),
-                np.stack([b * f - c * e, c * d - a * f, a * e - b * d], axis=-1),
-            ],
-            axis=-2,
-        )
-        det = a * cofactors[:, 0, 0] + b * cofactors[:, 0, 1] + c * cofactors[:, 0, 2]
+        cofactors = (next_rows[:, :, _NEXT] * after_rows[:, :, _AFTER]
+                     - next_rows[:, :, _AFTER] * after_rows[:, :, _NEXT])
+        terms = upper[:, 0] * cofactors[:, 0]
+        det = terms[:, 0] + terms[:, 1] + terms[:, 2]
         result = cofactors / det[:, None, None]
     # D3D9: a singular world*view is used un-inverted for normals (Wine's tests of Windows;
     # wined3d and Gallium Nine do the same).
     singular = (det == 0.0) | ~np.isfinite(det)
-    result[singular] = upper[singular]
-    affine = ~world_views[:, :3, 3].any(axis=1) & (world_views[:, 3, 3] == 1.0)
-    for index in np.flatnonzero(~affine):
-        result[index] = _non_affine_normal_matrix(world_views[index])
+    if singular.any():
+        result[singular] = upper[singular]
+    non_affine = world_views[:, :3, 3].any(axis=1) | (world_views[:, 3, 3] != 1.0)
+    if non_affine.any():
+        for index in np.flatnonzero(non_affine):
+            result[index] = _non_affine_normal_matrix(world_views[index])
     return result
 
 
