@@ -367,8 +367,15 @@ def _peer_run(scene: str, args: list[str]) -> str | None:
     # Files, not pipes: the first wine of a session starts Wine's services, which inherit the program's
     # stdout and stderr and keep a pipe open after it exits (communicate() then waits forever).
     with tempfile.TemporaryFile("w+") as stdout, tempfile.TemporaryFile("w+") as stderr:
-        subprocess.run([wine, program, scene, *args], stdin=subprocess.DEVNULL, stdout=stdout, stderr=stderr,
-                       text=True, env=env, timeout=600)
+        subprocess.run(
+            [wine, program, scene, *args],
+            stdin=subprocess.DEVNULL,
+            stdout=stdout,
+            stderr=stderr,
+            text=True,
+            env=env,
+            timeout=600,
+        )
         stdout.seek(0)
         stderr.seek(0)
         printed, errors = stdout.read(), stderr.read()
@@ -433,6 +440,93 @@ def native_picture(
             return None
         with Image.open(path) as image:
             return np.asarray(image.convert("RGB"))
+
+
+PACKAGE_ROOT = Path(__file__).resolve().parents[2]
+
+
+class PeerSkipped(Exception):
+    """The PyOpenGL peer cannot run here (PyOpenGL, or a GL context with the fixed-function pipeline, is
+    missing); the message says which."""
+
+
+def parse_pyopengl(stdout: str) -> dict[str, dict[str, Any]]:
+    """The PyOpenGL peer's lines, ``key=value ...`` each, by variant; PeerSkipped on its ``skipped=``."""
+    runs: dict[str, dict[str, Any]] = {}
+    for line in stdout.splitlines():
+        fields = dict(item.split("=", 1) for item in line.split() if "=" in item)
+        if "skipped" in fields:
+            raise PeerSkipped(fields["skipped"].replace("_", " "))
+        if "variant" in fields and "median_ms_per_frame" in fields:
+            runs[fields["variant"]] = {
+                key: value if key in ("scene", "variant", "size", "platform", "gl") else float(value)
+                for key, value in fields.items()
+            }
+    if not runs:
+        raise RuntimeError(f"the PyOpenGL peer printed no time: {stdout[-500:]!r}")
+    return runs
+
+
+def pyopengl_frames(scene: str, width: int, height: int, frames: int, draws: int = 1) -> dict[str, Any]:
+    """One run of the PyOpenGL peer (d3d9emu/lab/pyopengl_peer.py, every variant in one fresh process, as
+    the native peer runs in its own): its figures by variant (see parse_pyopengl)."""
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(PACKAGE_ROOT), env.get("PYTHONPATH")]))
+    command = [sys.executable, "-m", "d3d9emu.lab.pyopengl_peer", scene, str(width), str(height)]
+    out = subprocess.run(
+        [*command, str(frames), str(draws)],
+        stdin=subprocess.DEVNULL,
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=600,
+    )
+    if out.returncode != 0:
+        raise RuntimeError(f"the PyOpenGL peer failed: {out.stderr[-800:]}")
+    return parse_pyopengl(out.stdout)
+
+
+def pyopengl(
+    scene: str, width: int, height: int, frames: int, draws: int = 1, runs: int = 3
+) -> dict[str, Any]:
+    """ms per frame of the PyOpenGL peer's variants, each the median over ``runs`` runs of the run's
+    median frame, the fastest variant, and what its frame held (triangles, covered fraction)."""
+    found = [pyopengl_frames(scene, width, height, frames, draws) for _ in range(runs)]
+    variants = {
+        name: statistics.median(run[name]["median_ms_per_frame"] for run in found) for name in found[0]
+    }
+    fastest = min(variants, key=variants.__getitem__)
+    first = found[0][fastest]
+    return {
+        "variants_ms_per_frame": variants,
+        "fastest": fastest,
+        "ms_per_frame": variants[fastest],
+        "triangles_per_frame": first["triangles_per_frame"],
+        "covered": first["covered"],
+        "platform": first["platform"],
+        "gl": first["gl"].replace("_", " "),
+    }
+
+
+class GLPeer:
+    """The PyOpenGL peer of one bench run: None for every workload once it was skipped (the reason kept)."""
+
+    def __init__(self, enabled: bool = True) -> None:
+        self.skipped: str | None = None if enabled else "not asked for"
+        self.platform: str | None = None
+
+    def __call__(
+        self, scene: str, width: int, height: int, frames: int, draws: int = 1, runs: int = 3
+    ) -> dict[str, Any] | None:
+        if self.skipped is not None:
+            return None
+        try:
+            found = pyopengl(scene, width, height, frames, draws, runs)
+        except PeerSkipped as reason:
+            self.skipped = str(reason)
+            return None
+        self.platform = f"{found['platform']}, GL {found['gl']}"
+        return found
 
 
 def read_back_rgb(scene: Scene) -> np.ndarray:
@@ -770,7 +864,9 @@ def leaving_out(frames: int, mesh_triangles: int) -> dict[str, float]:
     return results
 
 
-def reference_megapixels(size: int) -> float:
+def reference_frame_ms(size: int, frames: int = 5) -> float:
+    """ms per frame of the reference backend at ``size`` x ``size``: one lit triangle covering every pixel,
+    cleared and read back each frame."""
     scene = Scene(size, size, backend="reference")
     dev = scene.device
     triangle = np.array([[-3, -3, 0.5, 0, 0, -1], [-3, 6, 0.5, 0, 0, -1], [6, -3, 0.5, 0, 0, -1]], np.float32)
@@ -784,29 +880,115 @@ def reference_megapixels(size: int) -> float:
         dev.DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, triangle, 24)
         scene.end()
 
-    ms = median_ms(frame, 5, warmup=1)
-    return size * size / 1e6 / (ms / 1000.0)
+    return median_ms(frame, frames, warmup=1)
 
 
-def run(quick: bool) -> dict[str, Any]:
+def reference_megapixels(size: int) -> float:
+    return size * size / 1e6 / (reference_frame_ms(size) / 1000.0)
+
+
+def reference_scaling(sizes: tuple[int, ...]) -> list[dict[str, float]]:
+    """The reference backend's cost per pixel at each size (the frame's fixed cost included)."""
+    rows = []
+    for size in sizes:
+        ms = reference_frame_ms(size)
+        rows.append(
+            {
+                "size": size,
+                "ms_per_frame": ms,
+                "megapixels_per_s": size * size / 1e3 / ms,
+                "ns_per_pixel": 1e6 * ms / (size * size),
+            }
+        )
+    return rows
+
+
+def native_median(
+    scene: str, width: int, height: int, frames: int, draws: int = 1, runs: int = 3
+) -> float | None:
+    """ms per frame of the native peer: the median over ``runs`` runs of each run's median frame (its mean
+    where the program prints no median, as the oracle's bench.exe), or None without wine or the program."""
+    times = []
+    for _ in range(runs):
+        found = native_frames(scene, width, height, frames, draws)
+        if found is None:
+            return None
+        times.append(found.get("median", found["mean"]))
+    return statistics.median(times)
+
+
+def scaling_row(emulator: float, native_ms: float | None, gl: dict[str, Any] | None) -> dict[str, Any]:
+    """One row of a scaling table: ms per frame of each side and the ratios."""
+    gl_ms = gl["ms_per_frame"] if gl else None
+    return {
+        "emulator_ms_per_frame": emulator,
+        "native_ms_per_frame": native_ms,
+        "ratio": emulator / native_ms if native_ms else None,
+        "pyopengl_ms_per_frame": gl_ms,
+        "pyopengl_variant": gl["fastest"] if gl else None,
+        "pyopengl_ratio": emulator / gl_ms if gl_ms else None,
+    }
+
+
+def draw_scaling(counts: tuple[int, ...], runs: int, gl_peer: GLPeer, with_native: bool = True) -> list[dict]:
+    """The draws scene at 640x480 with each of ``counts`` draws per frame: ms per frame of the emulator
+    (median frame), the native peer and the PyOpenGL peer's fastest variant (medians of ``runs`` runs)."""
+    scene = Scene(640, 480)
+    rows = []
+    for count in counts:
+        frames = max(5, min(20, 20_000 // count))
+        emu = median_ms(lambda f, n=count: scene.draws(f, n), frames)
+        peer = native_median("draws", 640, 480, frames, count, runs) if with_native else None
+        rows.append(
+            {"draws": count, **scaling_row(emu, peer, gl_peer("draws", 640, 480, frames, count, runs))}
+        )
+    return rows
+
+
+def pixel_scaling(
+    sizes: tuple[int, ...], frames: int, runs: int, gl_peer: GLPeer, with_native: bool = True
+) -> list[dict]:
+    """tut04 at ``size`` x ``size`` for each of ``sizes``, the three sides as in draw_scaling, and the cost
+    per pixel (the frame's fixed cost included)."""
+    rows = []
+    for size in sizes:
+        scene = Scene(size, size)
+        emu = median_ms(scene.tut04, frames)
+        del scene
+        peer = native_median("tut04", size, size, frames, 1, runs) if with_native else None
+        row = scaling_row(emu, peer, gl_peer("tut04", size, size, frames, 1, runs))
+        pixels = size * size
+        row["emulator_ns_per_pixel"] = 1e6 * emu / pixels
+        row["native_ns_per_pixel"] = 1e6 * peer / pixels if peer else None
+        rows.append({"size": size, **row})
+    return rows
+
+
+def run(quick: bool, with_pyopengl: bool = True) -> dict[str, Any]:
     frames = 20 if quick else 100
+    runs = 1 if quick else 3
+    gl_peer = GLPeer(with_pyopengl)
     results: dict[str, Any] = {}
     scene = Scene(640, 480)
     results["backend"] = scene.device.emu.backend
     emu = median_ms(scene.tut04, frames)
-    peer = native("tut04", 640, 480, frames)
+    peer = native_median("tut04", 640, 480, frames)
+    gl = gl_peer("tut04", 640, 480, frames, 1, runs)
     results["tut04"] = {
         "emulator_ms_per_frame": emu,
         "native_ms_per_frame": peer,
         "ratio": emu / peer if peer else None,
+        **pyopengl_fields(emu, gl, 1),
     }
     for count in (10, 1000) if not quick else (10, 100):
         emu = median_ms(lambda f, n=count: scene.draws(f, n), 5 if quick else 20)
-        peer = native("draws", 640, 480, 5 if quick else 20, count)
+        peer = native_median("draws", 640, 480, 5 if quick else 20, count)
+        gl = gl_peer("draws", 640, 480, 5 if quick else 20, count, runs)
         results[f"draws_{count}"] = {
             "emulator_us_per_draw": 1000 * emu / count,
             "native_us_per_draw": 1000 * peer / count if peer else None,
             "ratio": emu / peer if peer else None,
+            **pyopengl_fields(emu, gl, count),
         }
     results["first_frame_s"] = first_frame_seconds()
     results["state_churn"] = state_churn(40 if quick else 400)
@@ -814,47 +996,170 @@ def run(quick: bool) -> dict[str, Any]:
     results["leaving_out"] = leaving_out(5 if quick else 30, 20_000 if quick else 1_000_000)
     results["reference_megapixels_per_s"] = reference_megapixels(128 if quick else 512)
     results.update(textured(quick))
+    results["scaling_draws"] = draw_scaling(
+        (1, 10, 100) if quick else (1, 10, 100, 1000, 10_000), runs, gl_peer
+    )
+    sizes = (128, 256) if quick else (128, 256, 512, 1024, 2048)
+    results["scaling_pixels"] = pixel_scaling(sizes, 10 if quick else 20, runs, gl_peer)
+    results["reference_scaling"] = reference_scaling((32, 64, 128) if quick else (128, 256, 512, 1024))
+    results["pyopengl"] = {"skipped": gl_peer.skipped, "platform": gl_peer.platform}
     return results
+
+
+def pyopengl_fields(emulator_ms: float, gl: dict[str, Any] | None, draws: int) -> dict[str, Any]:
+    """A main-table row's PyOpenGL figures: its fastest variant per frame (or per draw when ``draws`` > 1),
+    every variant's, and the emulator's ratio to the fastest."""
+    if gl is None:
+        return {}
+    unit, scale = ("us_per_draw", 1000 / draws) if draws > 1 else ("ms_per_frame", 1.0)
+    return {
+        f"pyopengl_{unit}": scale * gl["ms_per_frame"],
+        "pyopengl_ratio": emulator_ms / gl["ms_per_frame"],
+        "pyopengl_variant": gl["fastest"],
+        f"pyopengl_variants_{unit}": {k: scale * v for k, v in gl["variants_ms_per_frame"].items()},
+        "pyopengl_triangles_per_frame": gl["triangles_per_frame"],
+        "pyopengl_covered": gl["covered"],
+    }
 
 
 def table(results: dict[str, Any]) -> str:
     fmt = format_number
+
+    def gl_cells(row: dict[str, Any], unit: str) -> str:
+        value = row.get(f"pyopengl_{unit}")
+        if value is None:
+            return "| | |"
+        return f"| {fmt(value)} ({row['pyopengl_variant']}) | {fmt(row['pyopengl_ratio'])} |"
+
     lines = [
         f"backend: {results['backend']}",
         "",
-        "| workload | emulator | native | ratio |",
-        "| --- | --- | --- | --- |",
+        "| workload | emulator | native | ratio | PyOpenGL (fastest) | ratio |",
+        "| --- | --- | --- | --- | --- | --- |",
     ]
     t = results["tut04"]
     lines.append(
         f"| tut04 640x480, ms/frame | {fmt(t['emulator_ms_per_frame'])} | {fmt(t['native_ms_per_frame'])} "
-        f"| {fmt(t['ratio'])} |"
+        f"| {fmt(t['ratio'])} {gl_cells(t, 'ms_per_frame')}"
     )
     for key in [k for k in results if k.startswith("draws_")]:
         d = results[key]
         lines.append(
             f"| {key.split('_')[1]} draws/frame, us/draw | {fmt(d['emulator_us_per_draw'])} "
-            f"| {fmt(d['native_us_per_draw'])} | {fmt(d['ratio'])} |"
+            f"| {fmt(d['native_us_per_draw'])} | {fmt(d['ratio'])} {gl_cells(d, 'us_per_draw')}"
         )
-    lines.append(f"| first frame (import to PNG), s | {fmt(results['first_frame_s'])} | | |")
+    lines.append(f"| first frame (import to PNG), s | {fmt(results['first_frame_s'])} | | | | |")
     c = results["state_churn"]
-    lines.append(f"| state churn: compilations after warm-up | {c['compilations_after_warmup']:g} | | |")
+    lines.append(f"| state churn: compilations after warm-up | {c['compilations_after_warmup']:g} | | | | |")
     lines.append(
         f"| state churn: us/draw with a key change / same key | {fmt(c['us_per_draw_with_key_change'])} / "
-        f"{fmt(c['us_per_draw_same_key'])} | | |"
+        f"{fmt(c['us_per_draw_same_key'])} | | | | |"
     )
     b = results["big_mesh"]
-    lines.append(f"| big mesh ({b['triangles']:.0f} triangles), ms/frame | {fmt(b['ms_per_frame'])} | | |")
-    lines.append(f"| reference backend, Mpixel/s | {fmt(results['reference_megapixels_per_s'])} | | |")
+    lines.append(
+        f"| big mesh ({b['triangles']:.0f} triangles), ms/frame | {fmt(b['ms_per_frame'])} | | | | |"
+    )
+    lines.append(f"| reference backend, Mpixel/s | {fmt(results['reference_megapixels_per_s'])} | | | | |")
     o = results["leaving_out"]
     for name, label in (("tut04", "tut04 frame"), ("mesh", f"{b['triangles']:.0f}-triangle mesh frame")):
         lines.append(
             f"| {label}: one shader for everything / specialised, ms | {fmt(o[name + '_everything_ms'])} / "
-            f"{fmt(o[name + '_specialised_ms'])} | | {fmt(o[name + '_ratio'])} |"
+            f"{fmt(o[name + '_specialised_ms'])} | | {fmt(o[name + '_ratio'])} | | |"
         )
+    lines += pyopengl_table(results)
     if "tut05" in results:
         lines += ["", *textured_table(results)]
+    lines += scaling_tables(results)
     return "\n".join(lines)
+
+
+def pyopengl_table(results: dict[str, Any]) -> list[str]:
+    """The PyOpenGL peer's variants for the rows it ran, or why it did not run."""
+    peer = results.get("pyopengl") or {}
+    if peer.get("skipped"):
+        return ["", f"PyOpenGL peer skipped: {peer['skipped']}."]
+    rows = [(k, results[k]) for k in ("tut04", *[k for k in results if k.startswith("draws_")])]
+    rows = [(k, r) for k, r in rows if "pyopengl_variant" in r]
+    if not rows:
+        return []
+    fmt = format_number
+    lines = [
+        "",
+        f"PyOpenGL peer ({peer.get('platform')}), its variants (d3d9emu/lab/pyopengl_peer.py):",
+        "",
+        "| workload | arrays | lists | raw | triangles/frame | pixels covered |",
+        "| --- | --- | --- | --- | --- | --- |",
+    ]
+    for key, row in rows:
+        unit, label = (
+            ("ms_per_frame", "tut04 640x480, ms/frame")
+            if key == "tut04"
+            else (
+                "us_per_draw",
+                f"{key.split('_')[1]} draws/frame, us/draw",
+            )
+        )
+        variants = row[f"pyopengl_variants_{unit}"]
+        cells = " | ".join(fmt(variants.get(name)) for name in ("arrays", "lists", "raw"))
+        triangles, covered = row["pyopengl_triangles_per_frame"], row["pyopengl_covered"]
+        lines.append(f"| {label} | {cells} | {triangles:g} | {fmt(covered)} |")
+    return lines
+
+
+def scaling_tables(results: dict[str, Any]) -> list[str]:
+    """How the cost grows with draws per frame and with pixels, and the reference backend per pixel."""
+    fmt = format_number
+    lines: list[str] = []
+
+    def sides(row: dict[str, Any]) -> str:
+        gl = row["pyopengl_ms_per_frame"]
+        gl_cell = f"{fmt(gl)} ({row['pyopengl_variant']})" if gl is not None else fmt(None)
+        return (
+            f"{fmt(row['emulator_ms_per_frame'])} | {fmt(row['native_ms_per_frame'])} | {fmt(row['ratio'])} "
+            f"| {gl_cell} | {fmt(row['pyopengl_ratio'])}"
+        )
+
+    if results.get("scaling_draws"):
+        lines += [
+            "",
+            "Draws per frame (the draws scene at 640x480), ms/frame, median frames:",
+            "",
+            "| draws/frame | emulator | native | ratio | PyOpenGL (fastest) | ratio | emulator us/draw "
+            "| native us/draw |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- |",
+        ]
+        for row in results["scaling_draws"]:
+            n, native_ms = row["draws"], row["native_ms_per_frame"]
+            lines.append(
+                f"| {n} | {sides(row)} | {fmt(1000 * row['emulator_ms_per_frame'] / n)} "
+                f"| {fmt(1000 * native_ms / n if native_ms else None)} |"
+            )
+    if results.get("scaling_pixels"):
+        lines += [
+            "",
+            "Pixels (tut04 at size x size), ms/frame, median frames:",
+            "",
+            "| size | emulator | native | ratio | PyOpenGL (fastest) | ratio | emulator ns/pixel "
+            "| native ns/pixel |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- |",
+        ]
+        for row in results["scaling_pixels"]:
+            lines.append(
+                f"| {row['size']}x{row['size']} | {sides(row)} | {fmt(row['emulator_ns_per_pixel'])} "
+                f"| {fmt(row['native_ns_per_pixel'])} |"
+            )
+    if results.get("reference_scaling"):
+        lines += [
+            "",
+            "Reference backend (one lit triangle covering every pixel, cleared and read back):",
+            "",
+            "| size | ms/frame | Mpixel/s | ns/pixel |",
+            "| --- | --- | --- | --- |",
+        ]
+        for row in results["reference_scaling"]:
+            size, ms, rate = row["size"], row["ms_per_frame"], row["megapixels_per_s"]
+            lines.append(f"| {size}x{size} | {fmt(ms)} | {fmt(rate)} | {fmt(row['ns_per_pixel'])} |")
+    return lines
 
 
 def textured_table(results: dict[str, Any]) -> list[str]:
@@ -898,8 +1203,13 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m d3d9emu.lab.bench", description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="small sizes (CI): runs, asserts nothing")
     parser.add_argument("--json", default=None, help="also write the results as JSON here")
+    parser.add_argument(
+        "--no-pyopengl",
+        action="store_true",
+        help="leave out the PyOpenGL peer (d3d9emu/lab/pyopengl_peer.py)",
+    )
     args = parser.parse_args(argv)
-    results = run(args.quick)
+    results = run(args.quick, with_pyopengl=not args.no_pyopengl)
     print(table(results))
     if args.json:
         with open(args.json, "w", encoding="utf-8") as out:
