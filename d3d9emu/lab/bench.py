@@ -8,7 +8,11 @@ change), specialised versus one-shader-for-all, big mesh (1M triangles), and the
 with a SetTexture every 10 draws, priced against the same boxes untextured (us per draw, bind cost).
 The native times come from the project's peer, benchmarks/bench.c, built with mingw when it is newer
 than its executable (or from D3D9EMU_ORACLE_BENCH, or the oracle's bench.exe for the untextured rows),
-run under wine in the same run; the ratios are printed.
+run under wine in the same run; the ratios are printed. The tut04 and draws rows have a second peer, the
+same scenes hand-written in PyOpenGL's fixed-function GL (d3d9emu/lab/pyopengl_peer.py, skipped with a
+note when PyOpenGL or a compatibility-profile context is missing). Scaling tables: the draws scene with 1
+to 10000 draws per frame, tut04 at 128x128 to 2048x2048, each beside both peers, and the reference
+backend's cost per pixel at a few sizes.
 ``--quick`` runs small sizes for CI: it runs, it asserts nothing.
 """
 
