@@ -54,8 +54,13 @@ def test_parse_pyopengl_reads_each_variant_and_the_skip() -> None:
     assert runs["raw"]["triangles_per_frame"] == 120.0 and runs["raw"]["gl"] == "4.5_(Compat)"
     with pytest.raises(bench.PeerSkipped, match="PyOpenGL is not installed"):
         bench.parse_pyopengl("skipped=PyOpenGL_is_not_installed\n")
+    second = bench.parse_pyopengl(line.format("lists", "2.5") + "\n" + line.format("raw", "0.7"))
+    third = bench.parse_pyopengl(line.format("lists", "0.5") + "\n" + line.format("raw", "0.6"))
+    summary = bench.summarize_pyopengl([runs, second, third])
+    assert summary["variants_ms_per_frame"] == {"lists": 1.5, "raw": 0.6}  # medians over the runs
+    assert summary["fastest"] == "raw" and summary["ms_per_frame"] == 0.6 and summary["gl"] == "4.5 (Compat)"
     peer = bench.GLPeer(enabled=False)
-    assert peer("draws", 64, 64, 1, 1, 1) is None and peer.skipped == "not asked for"
+    assert peer("draws", 64, 64, 1, 1) is None and peer.skipped == "not asked for"
 
 
 def test_the_peer_says_it_is_skipped_without_pyopengl() -> None:

@@ -490,12 +490,10 @@ def pyopengl_frames(scene: str, width: int, height: int, frames: int, draws: int
     return parse_pyopengl(out.stdout)
 
 
-def pyopengl(
-    scene: str, width: int, height: int, frames: int, draws: int = 1, runs: int = 3
-) -> dict[str, Any]:
-    """ms per frame of the PyOpenGL peer's variants, each the median over ``runs`` runs of the run's
-    median frame, the fastest variant, and what its frame held (triangles, covered fraction)."""
-    found = [pyopengl_frames(scene, width, height, frames, draws) for _ in range(runs)]
+def summarize_pyopengl(found: list[dict[str, Any]]) -> dict[str, Any]:
+    """Runs of the PyOpenGL peer (pyopengl_frames' results) as one figure per variant, the median over
+    the runs of each run's median frame, the fastest variant, and what its frame held (triangles, the
+    covered fraction)."""
     variants = {
         name: statistics.median(run[name]["median_ms_per_frame"] for run in found) for name in found[0]
     }
@@ -513,23 +511,25 @@ def pyopengl(
 
 
 class GLPeer:
-    """The PyOpenGL peer of one bench run: None for every workload once it was skipped (the reason kept)."""
+    """The PyOpenGL peer of one bench run: a call is one run (pyopengl_frames), None once the peer was
+    skipped (the reason kept in ``skipped``)."""
 
     def __init__(self, enabled: bool = True) -> None:
         self.skipped: str | None = None if enabled else "not asked for"
         self.platform: str | None = None
 
     def __call__(
-        self, scene: str, width: int, height: int, frames: int, draws: int = 1, runs: int = 3
+        self, scene: str, width: int, height: int, frames: int, draws: int = 1
     ) -> dict[str, Any] | None:
         if self.skipped is not None:
             return None
         try:
-            found = pyopengl(scene, width, height, frames, draws, runs)
+            found = pyopengl_frames(scene, width, height, frames, draws)
         except PeerSkipped as reason:
             self.skipped = str(reason)
             return None
-        self.platform = f"{found['platform']}, GL {found['gl']}"
+        first = next(iter(found.values()))
+        self.platform = f"{first['platform']}, GL {first['gl'].replace('_', ' ')}"
         return found
 
 
@@ -907,18 +907,37 @@ def reference_scaling(sizes: tuple[int, ...]) -> list[dict[str, float]]:
     return rows
 
 
-def native_median(
-    scene: str, width: int, height: int, frames: int, draws: int = 1, runs: int = 3
-) -> float | None:
-    """ms per frame of the native peer: the median over ``runs`` runs of each run's median frame (its mean
-    where the program prints no median, as the oracle's bench.exe), or None without wine or the program."""
-    times = []
+def side_by_side(
+    work: Callable[[int], None],
+    frames: int,
+    scene: str,
+    size: tuple[int, int],
+    draws: int,
+    runs: int,
+    gl_peer: GLPeer,
+    with_native: bool = True,
+) -> tuple[float, float | None, dict[str, Any] | None]:
+    """ms per frame of one workload on the three sides, ``runs`` times in turn (the emulator's ``work``
+    over ``frames`` frames, one native run of ``scene``, one PyOpenGL run), so that each side sees the
+    same load on the machine: the medians over the runs of each run's median frame (the native mean
+    where the program prints no median, as the oracle's bench.exe), None for a side that cannot run."""
+    width, height = size
+    emulator: list[float] = []
+    natives: list[float] = []
+    gls: list[dict[str, Any]] = []
     for _ in range(runs):
-        found = native_frames(scene, width, height, frames, draws)
-        if found is None:
-            return None
-        times.append(found.get("median", found["mean"]))
-    return statistics.median(times)
+        emulator.append(median_ms(work, frames))
+        found = native_frames(scene, width, height, frames, draws) if with_native else None
+        if found is not None:
+            natives.append(found.get("median", found["mean"]))
+        gl = gl_peer(scene, width, height, frames, draws)
+        if gl is not None:
+            gls.append(gl)
+    return (
+        statistics.median(emulator),
+        statistics.median(natives) if natives else None,
+        summarize_pyopengl(gls) if gls else None,
+    )
 
 
 def scaling_row(emulator: float, native_ms: float | None, gl: dict[str, Any] | None) -> dict[str, Any]:
@@ -934,38 +953,52 @@ def scaling_row(emulator: float, native_ms: float | None, gl: dict[str, Any] | N
     }
 
 
-def draw_scaling(counts: tuple[int, ...], runs: int, gl_peer: GLPeer, with_native: bool = True) -> list[dict]:
-    """The draws scene at 640x480 with each of ``counts`` draws per frame: ms per frame of the emulator
-    (median frame), the native peer and the PyOpenGL peer's fastest variant (medians of ``runs`` runs)."""
+def draw_scaling(
+    counts: tuple[int, ...], runs: int, gl_peer: GLPeer, with_native: bool = True
+) -> list[dict[str, Any]]:
+    """The draws scene at 640x480 with each of ``counts`` draws per frame, ms per frame of the emulator,
+    the native peer and the PyOpenGL peer's fastest variant (see side_by_side)."""
     scene = Scene(640, 480)
     rows = []
     for count in counts:
         frames = max(5, min(20, 20_000 // count))
-        emu = median_ms(lambda f, n=count: scene.draws(f, n), frames)
-        peer = native_median("draws", 640, 480, frames, count, runs) if with_native else None
-        rows.append(
-            {"draws": count, **scaling_row(emu, peer, gl_peer("draws", 640, 480, frames, count, runs))}
+        emu, peer, gl = side_by_side(
+            lambda f, n=count: scene.draws(f, n),
+            frames,
+            "draws",
+            (640, 480),
+            count,
+            runs,
+            gl_peer,
+            with_native,
         )
+        rows.append({"draws": count, **scaling_row(emu, peer, gl)})
     return rows
 
 
 def pixel_scaling(
     sizes: tuple[int, ...], frames: int, runs: int, gl_peer: GLPeer, with_native: bool = True
-) -> list[dict]:
+) -> list[dict[str, Any]]:
     """tut04 at ``size`` x ``size`` for each of ``sizes``, the three sides as in draw_scaling, and the cost
     per pixel (the frame's fixed cost included)."""
     rows = []
     for size in sizes:
         scene = Scene(size, size)
-        emu = median_ms(scene.tut04, frames)
+        emu, peer, gl = side_by_side(
+            scene.tut04, frames, "tut04", (size, size), 1, runs, gl_peer, with_native
+        )
         del scene
-        peer = native_median("tut04", size, size, frames, 1, runs) if with_native else None
-        row = scaling_row(emu, peer, gl_peer("tut04", size, size, frames, 1, runs))
+        row = scaling_row(emu, peer, gl)
         pixels = size * size
         row["emulator_ns_per_pixel"] = 1e6 * emu / pixels
         row["native_ns_per_pixel"] = 1e6 * peer / pixels if peer else None
         rows.append({"size": size, **row})
     return rows
+
+
+def load_average() -> float | None:
+    """The machine's load over the last minute (other work on it disturbs the native peer most)."""
+    return os.getloadavg()[0] if hasattr(os, "getloadavg") else None
 
 
 def run(quick: bool, with_pyopengl: bool = True) -> dict[str, Any]:
@@ -975,9 +1008,8 @@ def run(quick: bool, with_pyopengl: bool = True) -> dict[str, Any]:
     results: dict[str, Any] = {}
     scene = Scene(640, 480)
     results["backend"] = scene.device.emu.backend
-    emu = median_ms(scene.tut04, frames)
-    peer = native_median("tut04", 640, 480, frames)
-    gl = gl_peer("tut04", 640, 480, frames, 1, runs)
+    results["load_average_at_start"] = load_average()
+    emu, peer, gl = side_by_side(scene.tut04, frames, "tut04", (640, 480), 1, runs, gl_peer)
     results["tut04"] = {
         "emulator_ms_per_frame": emu,
         "native_ms_per_frame": peer,
@@ -985,9 +1017,15 @@ def run(quick: bool, with_pyopengl: bool = True) -> dict[str, Any]:
         **pyopengl_fields(emu, gl, 1),
     }
     for count in (10, 1000) if not quick else (10, 100):
-        emu = median_ms(lambda f, n=count: scene.draws(f, n), 5 if quick else 20)
-        peer = native_median("draws", 640, 480, 5 if quick else 20, count)
-        gl = gl_peer("draws", 640, 480, 5 if quick else 20, count, runs)
+        emu, peer, gl = side_by_side(
+            lambda f, n=count: scene.draws(f, n),
+            5 if quick else 20,
+            "draws",
+            (640, 480),
+            count,
+            runs,
+            gl_peer,
+        )
         results[f"draws_{count}"] = {
             "emulator_us_per_draw": 1000 * emu / count,
             "native_us_per_draw": 1000 * peer / count if peer else None,
@@ -1007,6 +1045,7 @@ def run(quick: bool, with_pyopengl: bool = True) -> dict[str, Any]:
     results["scaling_pixels"] = pixel_scaling(sizes, 10 if quick else 20, runs, gl_peer)
     results["reference_scaling"] = reference_scaling((32, 64, 128) if quick else (128, 256, 512, 1024))
     results["pyopengl"] = {"skipped": gl_peer.skipped, "platform": gl_peer.platform}
+    results["load_average_at_end"] = load_average()
     return results
 
 
@@ -1035,8 +1074,14 @@ def table(results: dict[str, Any]) -> str:
             return "| | |"
         return f"| {fmt(value)} ({row['pyopengl_variant']}) | {fmt(row['pyopengl_ratio'])} |"
 
-    lines = [
-        f"backend: {results['backend']}",
+    lines = [f"backend: {results['backend']}"]
+    if results.get("load_average_at_start") is not None:
+        start, end = results["load_average_at_start"], results.get("load_average_at_end")
+        lines.append(
+            f"load average (1 min) at the start / end: {start:.2f} / {fmt(end)} on {os.cpu_count()} CPUs "
+            "(other work disturbs the native peer most)"
+        )
+    lines += [
         "",
         "| workload | emulator | native | ratio | PyOpenGL (fastest) | ratio |",
         "| --- | --- | --- | --- | --- | --- |",
