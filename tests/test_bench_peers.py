@@ -128,11 +128,13 @@ def test_scaling_rows_run_and_reach_the_table() -> None:
     assert reference[0]["ns_per_pixel"] == pytest.approx(1e6 * reference[0]["ms_per_frame"] / 256)
     gl = {
         "ms_per_frame": 2.0,
+        "best_ms_per_frame": 1.0,
         "fastest": "raw",
         "variants_ms_per_frame": {"arrays": 4.0, "lists": 3.0, "raw": 2.0},
     }
-    row = bench.scaling_row(8.0, 4.0, gl)
+    row = bench.scaling_row(bench.Sides(8.0, 4.0, gl, 6.0, 3.0))
     assert row["ratio"] == 2.0 and row["pyopengl_ratio"] == 4.0 and row["pyopengl_variant"] == "raw"
+    assert row["best_ratio"] == 2.0 and row["pyopengl_best_ratio"] == 6.0
     fields = bench.pyopengl_fields(8.0, {**gl, "triangles_per_frame": 1200, "covered": 0.25}, 100)
     assert (
         fields["pyopengl_us_per_draw"] == 20.0 and fields["pyopengl_variants_us_per_draw"]["arrays"] == 40.0
@@ -146,6 +148,6 @@ def test_scaling_rows_run_and_reach_the_table() -> None:
         "pyopengl": {"skipped": None, "platform": "osmesa"},
     }
     text = "\n".join(bench.scaling_tables(results) + bench.pyopengl_table(results))
-    assert "| 1000 | 8 | 4 | 2 | 2 (raw) | 4 | 8 | 4 |" in text
+    assert "| 1000 | 8 | 4 | 2 | 2 (raw) | 4 | 2 / 6 | 8 | 4 |" in text
     assert "| 48x48 |" in text and "| 16x16 |" in text
     assert "| 100 draws/frame, us/draw | 40 | 30 | 20 | 1200 | 0.25 |" in text

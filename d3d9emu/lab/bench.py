@@ -503,6 +503,7 @@ def summarize_pyopengl(found: list[dict[str, Any]]) -> dict[str, Any]:
         "variants_ms_per_frame": variants,
         "fastest": fastest,
         "ms_per_frame": variants[fastest],
+        "best_ms_per_frame": min(run[fastest]["min_ms_per_frame"] for run in found),
         "triangles_per_frame": first["triangles_per_frame"],
         "covered": first["covered"],
         "platform": first["platform"],
@@ -907,6 +908,19 @@ def reference_scaling(sizes: tuple[int, ...]) -> list[dict[str, float]]:
     return rows
 
 
+@dataclasses.dataclass(frozen=True)
+class Sides:
+    """ms per frame of one workload on the emulator and both peers (None: the peer cannot run here):
+    medians over the runs of each run's median frame, and the fastest frame of all runs on the emulator
+    and the native side (the figures least disturbed by other work on the machine)."""
+
+    emulator: float
+    native: float | None
+    gl: dict[str, Any] | None  # summarize_pyopengl's
+    emulator_best: float
+    native_best: float | None
+
+
 def side_by_side(
     work: Callable[[int], None],
     frames: int,
@@ -916,40 +930,62 @@ def side_by_side(
     runs: int,
     gl_peer: GLPeer,
     with_native: bool = True,
-) -> tuple[float, float | None, dict[str, Any] | None]:
-    """ms per frame of one workload on the three sides, ``runs`` times in turn (the emulator's ``work``
-    over ``frames`` frames, one native run of ``scene``, one PyOpenGL run), so that each side sees the
-    same load on the machine: the medians over the runs of each run's median frame (the native mean
-    where the program prints no median, as the oracle's bench.exe), None for a side that cannot run."""
+    warmup: int = 3,
+) -> Sides:
+    """One workload on the three sides, ``runs`` times in turn (the emulator's ``work`` over ``frames``
+    frames after ``warmup``, one native run of ``scene``, one PyOpenGL run), so that each side sees the
+    same load on the machine. The native median is its mean where the program prints no median (the
+    oracle's bench.exe)."""
     width, height = size
     emulator: list[float] = []
-    natives: list[float] = []
+    best = math.inf
+    natives: list[dict[str, float]] = []
     gls: list[dict[str, Any]] = []
     for _ in range(runs):
-        emulator.append(median_ms(work, frames))
+        for f in range(warmup):
+            work(f)
+        times = []
+        for f in range(frames):
+            start = time.perf_counter()
+            work(warmup + f)
+            times.append(time.perf_counter() - start)
+        emulator.append(1000.0 * statistics.median(times))
+        best = min(best, 1000.0 * min(times))
         found = native_frames(scene, width, height, frames, draws) if with_native else None
         if found is not None:
-            natives.append(found.get("median", found["mean"]))
+            natives.append(found)
         gl = gl_peer(scene, width, height, frames, draws)
         if gl is not None:
             gls.append(gl)
-    return (
+    return Sides(
         statistics.median(emulator),
-        statistics.median(natives) if natives else None,
+        statistics.median(n.get("median", n["mean"]) for n in natives) if natives else None,
         summarize_pyopengl(gls) if gls else None,
+        best,
+        min(n["min"] for n in natives) if natives and all("min" in n for n in natives) else None,
     )
 
 
-def scaling_row(emulator: float, native_ms: float | None, gl: dict[str, Any] | None) -> dict[str, Any]:
-    """One row of a scaling table: ms per frame of each side and the ratios."""
-    gl_ms = gl["ms_per_frame"] if gl else None
+def ratio(emulator: float | None, peer: float | None) -> float | None:
+    return emulator / peer if emulator is not None and peer else None
+
+
+def scaling_row(sides: Sides) -> dict[str, Any]:
+    """One row of a scaling table: ms per frame of each side and the ratios, of medians and of the
+    fastest frames."""
+    gl = sides.gl or {}
     return {
-        "emulator_ms_per_frame": emulator,
-        "native_ms_per_frame": native_ms,
-        "ratio": emulator / native_ms if native_ms else None,
-        "pyopengl_ms_per_frame": gl_ms,
-        "pyopengl_variant": gl["fastest"] if gl else None,
-        "pyopengl_ratio": emulator / gl_ms if gl_ms else None,
+        "emulator_ms_per_frame": sides.emulator,
+        "native_ms_per_frame": sides.native,
+        "ratio": ratio(sides.emulator, sides.native),
+        "pyopengl_ms_per_frame": gl.get("ms_per_frame"),
+        "pyopengl_variant": gl.get("fastest"),
+        "pyopengl_ratio": ratio(sides.emulator, gl.get("ms_per_frame")),
+        "emulator_best_ms_per_frame": sides.emulator_best,
+        "native_best_ms_per_frame": sides.native_best,
+        "pyopengl_best_ms_per_frame": gl.get("best_ms_per_frame"),
+        "best_ratio": ratio(sides.emulator_best, sides.native_best),
+        "pyopengl_best_ratio": ratio(sides.emulator_best, gl.get("best_ms_per_frame")),
     }
 
 
@@ -962,7 +998,7 @@ def draw_scaling(
     rows = []
     for count in counts:
         frames = max(5, min(20, 20_000 // count))
-        emu, peer, gl = side_by_side(
+        sides = side_by_side(
             lambda f, n=count: scene.draws(f, n),
             frames,
             "draws",
@@ -972,7 +1008,7 @@ def draw_scaling(
             gl_peer,
             with_native,
         )
-        rows.append({"draws": count, **scaling_row(emu, peer, gl)})
+        rows.append({"draws": count, **scaling_row(sides)})
     return rows
 
 
@@ -984,14 +1020,12 @@ def pixel_scaling(
     rows = []
     for size in sizes:
         scene = Scene(size, size)
-        emu, peer, gl = side_by_side(
-            scene.tut04, frames, "tut04", (size, size), 1, runs, gl_peer, with_native
-        )
+        sides = side_by_side(scene.tut04, frames, "tut04", (size, size), 1, runs, gl_peer, with_native)
         del scene
-        row = scaling_row(emu, peer, gl)
+        row = scaling_row(sides)
         pixels = size * size
-        row["emulator_ns_per_pixel"] = 1e6 * emu / pixels
-        row["native_ns_per_pixel"] = 1e6 * peer / pixels if peer else None
+        row["emulator_ns_per_pixel"] = 1e6 * sides.emulator / pixels
+        row["native_ns_per_pixel"] = 1e6 * sides.native / pixels if sides.native else None
         rows.append({"size": size, **row})
     return rows
 
@@ -1009,15 +1043,16 @@ def run(quick: bool, with_pyopengl: bool = True) -> dict[str, Any]:
     scene = Scene(640, 480)
     results["backend"] = scene.device.emu.backend
     results["load_average_at_start"] = load_average()
-    emu, peer, gl = side_by_side(scene.tut04, frames, "tut04", (640, 480), 1, runs, gl_peer)
+    t = side_by_side(scene.tut04, frames, "tut04", (640, 480), 1, runs, gl_peer)
     results["tut04"] = {
-        "emulator_ms_per_frame": emu,
-        "native_ms_per_frame": peer,
-        "ratio": emu / peer if peer else None,
-        **pyopengl_fields(emu, gl, 1),
+        "emulator_ms_per_frame": t.emulator,
+        "native_ms_per_frame": t.native,
+        "ratio": ratio(t.emulator, t.native),
+        **pyopengl_fields(t.emulator, t.gl, 1),
+        "fastest_frames": scaling_row(t),
     }
     for count in (10, 1000) if not quick else (10, 100):
-        emu, peer, gl = side_by_side(
+        d = side_by_side(
             lambda f, n=count: scene.draws(f, n),
             5 if quick else 20,
             "draws",
@@ -1027,10 +1062,11 @@ def run(quick: bool, with_pyopengl: bool = True) -> dict[str, Any]:
             gl_peer,
         )
         results[f"draws_{count}"] = {
-            "emulator_us_per_draw": 1000 * emu / count,
-            "native_us_per_draw": 1000 * peer / count if peer else None,
-            "ratio": emu / peer if peer else None,
-            **pyopengl_fields(emu, gl, count),
+            "emulator_us_per_draw": 1000 * d.emulator / count,
+            "native_us_per_draw": 1000 * d.native / count if d.native else None,
+            "ratio": ratio(d.emulator, d.native),
+            **pyopengl_fields(d.emulator, d.gl, count),
+            "fastest_frames": scaling_row(d),
         }
     results["first_frame_s"] = first_frame_seconds()
     results["state_churn"] = state_churn(40 if quick else 400)
@@ -1165,7 +1201,8 @@ def scaling_tables(results: dict[str, Any]) -> list[str]:
         gl_cell = f"{fmt(gl)} ({row['pyopengl_variant']})" if gl is not None else fmt(None)
         return (
             f"{fmt(row['emulator_ms_per_frame'])} | {fmt(row['native_ms_per_frame'])} | {fmt(row['ratio'])} "
-            f"| {gl_cell} | {fmt(row['pyopengl_ratio'])}"
+            f"| {gl_cell} | {fmt(row['pyopengl_ratio'])} "
+            f"| {fmt(row.get('best_ratio'))} / {fmt(row.get('pyopengl_best_ratio'))}"
         )
 
     if results.get("scaling_draws"):
@@ -1173,9 +1210,9 @@ def scaling_tables(results: dict[str, Any]) -> list[str]:
             "",
             "Draws per frame (the draws scene at 640x480), ms/frame, median frames:",
             "",
-            "| draws/frame | emulator | native | ratio | PyOpenGL (fastest) | ratio | emulator us/draw "
-            "| native us/draw |",
-            "| --- | --- | --- | --- | --- | --- | --- | --- |",
+            "| draws/frame | emulator | native | ratio | PyOpenGL (fastest) | ratio "
+            "| ratios of the fastest frames, native / PyOpenGL | emulator us/draw | native us/draw |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
         ]
         for row in results["scaling_draws"]:
             n, native_ms = row["draws"], row["native_ms_per_frame"]
@@ -1188,9 +1225,9 @@ def scaling_tables(results: dict[str, Any]) -> list[str]:
             "",
             "Pixels (tut04 at size x size), ms/frame, median frames:",
             "",
-            "| size | emulator | native | ratio | PyOpenGL (fastest) | ratio | emulator ns/pixel "
-            "| native ns/pixel |",
-            "| --- | --- | --- | --- | --- | --- | --- | --- |",
+            "| size | emulator | native | ratio | PyOpenGL (fastest) | ratio "
+            "| ratios of the fastest frames, native / PyOpenGL | emulator ns/pixel | native ns/pixel |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
         ]
         for row in results["scaling_pixels"]:
             lines.append(
