@@ -358,6 +358,19 @@ def peer_program(scene: str) -> str | None:
     return program
 
 
+# wined3d without its command-stream thread (CSMT), unless WINE_D3D_CONFIG is set (set it empty for Wine's
+# default). Measured on this project's 2-core llvmpipe machine with wine 8.0: with CSMT a whole run of the
+# same tut04 256x256 frame takes 0.4 ms or 6-37 ms per frame by chance (the thread competes with
+# llvmpipe's for the cores), 1000 box draws 21.5 ms; without it 0.38-0.40 ms in 8 runs of 8, and 9.8 ms.
+# The native side is then both steadier and faster: the harder baseline.
+NATIVE_D3D_CONFIG = "csmt=0x0"
+
+
+def native_config() -> str:
+    """The wined3d configuration the native peer runs with (WINE_D3D_CONFIG)."""
+    return os.environ.get("WINE_D3D_CONFIG", NATIVE_D3D_CONFIG)
+
+
 def _peer_run(scene: str, args: list[str]) -> str | None:
     """The peer's stdout for ``scene`` run with ``args``, or None when wine or the program is missing."""
     wine = shutil.which("wine")
@@ -368,6 +381,7 @@ def _peer_run(scene: str, args: list[str]) -> str | None:
     env.setdefault("DISPLAY", ":77")
     env.setdefault("WINEPREFIX", str(oracle_dir() / "prefix"))
     env["WINEDEBUG"] = "-all"
+    env.setdefault("WINE_D3D_CONFIG", NATIVE_D3D_CONFIG)
     # Files, not pipes: the first wine of a session starts Wine's services, which inherit the program's
     # stdout and stderr and keep a pipe open after it exits (communicate() then waits forever).
     with tempfile.TemporaryFile("w+") as stdout, tempfile.TemporaryFile("w+") as stderr:
@@ -1043,6 +1057,7 @@ def run(quick: bool, with_pyopengl: bool = True) -> dict[str, Any]:
     scene = Scene(640, 480)
     results["backend"] = scene.device.emu.backend
     results["load_average_at_start"] = load_average()
+    results["native_d3d_config"] = native_config()
     t = side_by_side(scene.tut04, frames, "tut04", (640, 480), 1, runs, gl_peer)
     results["tut04"] = {
         "emulator_ms_per_frame": t.emulator,
@@ -1117,6 +1132,8 @@ def table(results: dict[str, Any]) -> str:
             f"load average (1 min) at the start / end: {start:.2f} / {fmt(end)} on {os.cpu_count()} CPUs "
             "(other work disturbs the native peer most)"
         )
+    if results.get("native_d3d_config") is not None:
+        lines.append(f"native peer: Wine's d3d9 with WINE_D3D_CONFIG={results['native_d3d_config']!r}")
     lines += [
         "",
         "| workload | emulator | native | ratio | PyOpenGL (fastest) | ratio |",
