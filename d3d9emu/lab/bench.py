@@ -423,27 +423,6 @@ def native_frames(
     return found
 
 
-def native(
-    scene: str,
-    width: int,
-    height: int,
-    frames: int,
-    draws: int = 1,
-    runs: int = 3,
-    interval: int = 10,
-    statistic: str = "mean",
-) -> float | None:
-    """ms per frame of the native D3D9 peer: the median over ``runs`` runs of each run's ``statistic``
-    (see native_frames), or None when wine or the program is missing."""
-    times = []
-    for _ in range(runs):
-        found = native_frames(scene, width, height, frames, draws, interval)
-        if found is None:
-            return None
-        times.append(found[statistic])
-    return statistics.median(times)
-
-
 def native_picture(
     scene: str, width: int, height: int, frames: int, draws: int, interval: int
 ) -> np.ndarray | None:
@@ -575,6 +554,18 @@ class Paired:
     native_best: float | None
 
 
+def emulator_frames(work: Callable[[int], None], frames: int, warmup: int) -> tuple[float, float]:
+    """(median, fastest) ms of ``frames`` frames of ``work`` after ``warmup`` frames."""
+    for f in range(warmup):
+        work(f)
+    times = []
+    for f in range(frames):
+        start = time.perf_counter()
+        work(warmup + f)
+        times.append(time.perf_counter() - start)
+    return 1000.0 * statistics.median(times), 1000.0 * min(times)
+
+
 def alternating(
     work: Callable[[int], None],
     frames: int,
@@ -588,15 +579,9 @@ def alternating(
     best = math.inf
     natives: list[dict[str, float]] = []
     for _ in range(runs):
-        for f in range(warmup):
-            work(f)
-        times = []
-        for f in range(frames):
-            start = time.perf_counter()
-            work(warmup + f)
-            times.append(time.perf_counter() - start)
-        medians.append(1000.0 * statistics.median(times))
-        best = min(best, 1000.0 * min(times))
+        median, fastest = emulator_frames(work, frames, warmup)
+        medians.append(median)
+        best = min(best, fastest)
         found = peer() if peer is not None else None
         if found is not None:
             natives.append(found)
@@ -956,15 +941,9 @@ def side_by_side(
     natives: list[dict[str, float]] = []
     gls: list[dict[str, Any]] = []
     for _ in range(runs):
-        for f in range(warmup):
-            work(f)
-        times = []
-        for f in range(frames):
-            start = time.perf_counter()
-            work(warmup + f)
-            times.append(time.perf_counter() - start)
-        emulator.append(1000.0 * statistics.median(times))
-        best = min(best, 1000.0 * min(times))
+        median, fastest = emulator_frames(work, frames, warmup)
+        emulator.append(median)
+        best = min(best, fastest)
         found = native_frames(scene, width, height, frames, draws) if with_native else None
         if found is not None:
             natives.append(found)
