@@ -40,21 +40,31 @@ def normal_matrix(world_view: np.ndarray) -> np.ndarray:
     return normal_matrices(world_view[None])[0]
 
 
-_NEXT, _AFTER = [1, 2, 0], [2, 0, 1]
+def _cofactor_factors() -> np.ndarray:
+    """Where, in a row-major 3x3, the four factors of each cofactor lie: cofactor (r, c) is
+    u[r+1][c+1] u[r+2][c+2] - u[r+1][c+2] u[r+2][c+1], indices modulo 3."""
+    plus_one, plus_two = (1, 2, 0), (2, 0, 1)
+    pairs = ((plus_one, plus_one), (plus_two, plus_two), (plus_one, plus_two), (plus_two, plus_one))
+    return np.array(
+        [[3 * rows[r] + columns[c] for r in range(3) for c in range(3)] for rows, columns in pairs]
+    )
+
+
+_COFACTOR_FACTORS = _cofactor_factors()
 
 
 def normal_matrices(world_views: np.ndarray) -> np.ndarray:
     """``normal_matrix`` of each of (N, 4, 4) world*view matrices, as (N, 3, 3)."""
+    count = len(world_views)
     upper = world_views[:, :3, :3]
-    # the inverse-transpose is the cofactor matrix over the determinant: cofactor (r, c) is
-    # u[r+1][c+1] u[r+2][c+2] - u[r+1][c+2] u[r+2][c+1], indices modulo 3
-    next_rows, after_rows = upper[:, _NEXT], upper[:, _AFTER]
+    flat = upper.reshape(count, 9)
+    # the inverse-transpose is the cofactor matrix over the determinant
+    factors = flat[:, _COFACTOR_FACTORS]
     with np.errstate(all="ignore"):
-        cofactors = (next_rows[:, :, _NEXT] * after_rows[:, :, _AFTER]
-                     - next_rows[:, :, _AFTER] * after_rows[:, :, _NEXT])
-        terms = upper[:, 0] * cofactors[:, 0]
+        cofactors = factors[:, 0] * factors[:, 1] - factors[:, 2] * factors[:, 3]
+        terms = flat[:, :3] * cofactors[:, :3]
         det = terms[:, 0] + terms[:, 1] + terms[:, 2]
-        result = cofactors / det[:, None, None]
+        result = (cofactors / det[:, None]).reshape(count, 3, 3)
     # D3D9: a singular world*view is used un-inverted for normals (Wine's tests of Windows;
     # wined3d and Gallium Nine do the same).
     singular = (det == 0.0) | ~np.isfinite(det)
