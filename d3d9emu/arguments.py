@@ -43,6 +43,8 @@ def _integer(name: str, value: Any, c_type: str) -> int:
 
 def dword(name: str, value: Any) -> int:
     """A DWORD argument: an integer 0 .. 0xFFFFFFFF (a bool is C's BOOL, 0 or 1)."""
+    if type(value) is int and 0 <= value <= DWORD_MAX:
+        return value
     if isinstance(value, int) and 0 <= value <= DWORD_MAX:
         return int(value)
     number = _integer(name, value, "DWORD")
@@ -136,10 +138,24 @@ def memory(name: str, data: Any) -> np.ndarray:
 _matrix_fields = operator.attrgetter(*MATRIX_FIELDS)
 _sixteen_floats = struct.Struct("<16f")
 
+MATRIX_MEMO = "_matrix_memo"
+"""The ``__dict__`` key under which a D3DMATRIX keeps what ``matrix`` made of it: a struct whose
+``__dict__`` holds this key (a D3DXMATRIX) sets it to None whenever a field changes."""
+
 
 def matrix(name: str, value: Any) -> np.ndarray:
-    """A ``const D3DMATRIX *`` argument as a float64 4x4 array holding float32 values."""
+    """A ``const D3DMATRIX *`` argument as a float64 4x4 array holding float32 values.
+
+    The array is read-only and may be shared: the same unchanged D3DXMATRIX gives the same array again
+    (it keeps it under ``MATRIX_MEMO``, and a D3DX function that fills one makes it then). Nothing
+    writes into it afterwards, so a caller may keep it as it is.
+    """
+    fields = None
     if isinstance(value, D3DMATRIX):
+        fields = value.__dict__
+        kept = fields.get(MATRIX_MEMO)
+        if kept is not None:
+            return kept
         values: Sequence[Any] = _matrix_fields(value)
     elif value is None:
         raise fail(f"{name} is NULL")
@@ -149,7 +165,11 @@ def matrix(name: str, value: Any) -> np.ndarray:
         except (TypeError, ValueError) as error:
             raise fail(f"{name}: {error}") from None
     floats = _packed(_sixteen_floats, values, name, MATRIX_FIELDS)
-    return np.frombuffer(floats, np.float32).astype(np.float64).reshape(4, 4)
+    result = np.ndarray((4, 4), np.float32, floats).astype(np.float64)
+    result.setflags(write=False)
+    if fields is not None and MATRIX_MEMO in fields:
+        fields[MATRIX_MEMO] = result
+    return result
 
 
 def rounded_product(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -218,17 +238,31 @@ MATERIAL_COLOURS = ("Diffuse", "Ambient", "Specular", "Emissive")
 _MATERIAL_FIELDS = tuple(f"{c}.{v}" for c in MATERIAL_COLOURS for v in "rgba") + ("Power",)
 
 
+def _colour_value(r: float, g: float, b: float, a: float) -> D3DCOLORVALUE:
+    colour = _new_colour(D3DCOLORVALUE)
+    colour.__dict__.update(r=r, g=g, b=b, a=a)
+    return colour
+
+
+_new_colour = D3DCOLORVALUE.__new__
+
+
 def material_copy(material: D3DMATERIAL9, name: str = "pMaterial") -> D3DMATERIAL9:
     """SetMaterial's copy: ``rounded_copy``'s result, with the 17 floats rounded in one step."""
-    colours = (material.Diffuse, material.Ambient, material.Specular, material.Emissive)
-    values = [v for c in colours for v in (c.r, c.g, c.b, c.a)]
-    values.append(material.Power)
-    packed = _packed(_material_floats, values, name, _MATERIAL_FIELDS)
-    rounded = _material_floats.unpack(packed)
+    d, a, s, e = material.Diffuse, material.Ambient, material.Specular, material.Emissive
+    values = (
+        d.r, d.g, d.b, d.a, a.r, a.g, a.b, a.a, s.r, s.g, s.b, s.a, e.r, e.g, e.b, e.a, material.Power,
+    )  # fmt: skip
+    try:
+        rounded = _material_floats.unpack(_material_floats.pack(*values))
+    except (OverflowError, struct.error):
+        rounded = _material_floats.unpack(_packed(_material_floats, values, name, _MATERIAL_FIELDS))
     result = D3DMATERIAL9.__new__(D3DMATERIAL9)
-    for index, colour_name in enumerate(MATERIAL_COLOURS):
-        colour = D3DCOLORVALUE.__new__(D3DCOLORVALUE)
-        colour.__dict__.update(zip("rgba", rounded[4 * index : 4 * index + 4], strict=True))
-        result.__dict__[colour_name] = colour
-    result.__dict__["Power"] = rounded[16]
+    result.__dict__.update(
+        Diffuse=_colour_value(*rounded[0:4]),
+        Ambient=_colour_value(*rounded[4:8]),
+        Specular=_colour_value(*rounded[8:12]),
+        Emissive=_colour_value(*rounded[12:16]),
+        Power=rounded[16],
+    )
     return result

@@ -7,11 +7,17 @@ without it (``mat = D3DXMatrixRotationX(angle)`` returns a new object); the numb
 arguments decides which.  Results are computed in float64 and each stored component
 is then rounded to float32, so they agree with D3DX's single-precision results to
 float32 precision.  Constructors store the values they are given unchanged.
+
+The functions are written for per-draw use: the arithmetic runs on Python floats where it is elementwise
+(the same IEEE doubles numpy would compute), numpy is called only where its result could differ (dot
+products and matrix products go through BLAS, which may fuse multiply-adds; ``np.tan``), and a
+D3DXMATRIX keeps the float64 arrays its readers want (see ``D3DXMATRIX``).
 """
 
 import math
 import numbers
 import operator
+import struct
 from array import array
 from collections.abc import Callable, Iterator, Sequence
 from functools import partial
@@ -19,6 +25,7 @@ from typing import Any, ClassVar, TypeVar
 
 import numpy as np
 
+from d3d9emu.arguments import MATRIX_MEMO
 from d3d9emu.structs import (
     D3DCOLORVALUE,
     D3DMATRIX,
@@ -119,6 +126,42 @@ def _scalars(*values: Any) -> list[np.float64]:
     return [np.float64(v) for v in values]
 
 
+def _real(value: Any) -> float:
+    """``np.float64(value)`` as a Python float: the same double, which Python's arithmetic keeps."""
+    return value if type(value) is float else float(np.float64(value))
+
+
+def _plain_floats(values: Sequence[Any]) -> list[float] | None:
+    """``values`` as the floats the fields' own check would store, when each is a float or an int (the
+    common case, taken in one step); None for anything else, which goes through that check."""
+    for value in values:
+        if type(value) is not float and type(value) is not int:
+            return None
+    try:
+        return [float(value) for value in values]
+    except OverflowError:
+        return None
+
+
+def _nan_free(values: Sequence[float]) -> bool:
+    """No NaN among ``values`` (or an inf beside a -inf: a false alarm costs only the numpy way).
+
+    The Python-float paths here compute what numpy computed, IEEE operation for IEEE operation, and so
+    the same bits, but for which NaN survives where two NaNs meet: numpy's loops and CPython's float
+    operations choose differently (CPython not even always alike). A result holding a NaN is computed
+    again the numpy way."""
+    total = sum(values)
+    return total == total
+
+
+def _quotient(a: float, b: float) -> float:
+    """``a / b`` as C divides doubles: by zero it is +-inf, or nan for 0 / 0 (Python raises)."""
+    if b:
+        return a / b
+    with _ieee():
+        return float(np.float64(a) / b)
+
+
 def D3DXToRadian(degree: float) -> float:
     """D3DXToRadian(degree): degrees to radians, ``degree * (D3DX_PI / 180)``."""
     return degree * (D3DX_PI / 180.0)
@@ -144,23 +187,42 @@ def _operator(compute: _Compute, in_place: bool = False) -> Callable[[Any, Any],
     return method
 
 
-def _componentwise(combine: Callable[[np.ndarray, np.ndarray], np.ndarray]) -> _Compute:
-    def compute(value: "_Value", other: Any) -> np.ndarray | None:
-        theirs = value._other(other)
-        return None if theirs is None else combine(value._values(), theirs)
+def _componentwise(combine: Callable[[Any, Any], Any]) -> _Compute:
+    """``combine(mine, theirs)`` component by component on Python floats, or on numpy arrays where that
+    gives a NaN (see ``_nan_free``)."""
+
+    def compute(value: "_Value", other: Any) -> Any:
+        if not isinstance(other, value._stands_in):
+            return None
+        mine, theirs = value._components(value), value._components(other)
+        result = [combine(a, b) for a, b in zip(mine, theirs, strict=True)]
+        if _nan_free(result):
+            return result
+        return combine(np.array(mine, dtype=np.float64), np.array(theirs, dtype=np.float64))
 
     return compute
 
 
-def _scaled(value: "_Value", s: Any) -> np.ndarray | None:
-    return value._values() * float(s) if _is_scalar(s) else None
-
-
-def _divided(value: "_Value", s: Any) -> np.ndarray | None:
+def _scaled(value: "_Value", s: Any) -> Any:
     if not _is_scalar(s):
         return None
+    s = float(s)
+    components = value._components(value)
+    result = [a * s for a in components]
+    return result if _nan_free(result) else np.array(components, dtype=np.float64) * s
+
+
+def _divided(value: "_Value", s: Any) -> Any:
+    if not _is_scalar(s):
+        return None
+    divisor = np.float64(s)
+    components = value._components(value)
+    if divisor:
+        result = [a / float(divisor) for a in components]
+        if _nan_free(result):
+            return result
     with _ieee():
-        return value._values() / np.float64(s)
+        return np.array(components, dtype=np.float64) / divisor
 
 
 _sum = _componentwise(operator.add)
@@ -188,6 +250,11 @@ class _Value:
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         names = self.field_names
+        if len(args) == len(names) and not kwargs:
+            floats = _plain_floats(args)
+            if floats is not None:
+                self.__dict__.update(zip(names, floats, strict=True))
+                return
         if not args:
             self.__dict__.update(dict.fromkeys(names, 0.0))
         elif len(args) == 1 and not _is_scalar(args[0]):
@@ -226,6 +293,12 @@ class _Value:
         raise TypeError(f"{what}: expected a {cls._kinds()} or {len(names)} numbers, got {value!r}")
 
     @classmethod
+    def _components(cls, value: Any) -> Sequence[float]:
+        """The fields of ``value``, an instance of the struct this type extends, as they are."""
+        fields = value.__dict__
+        return [fields[name] for name in cls.field_names]
+
+    @classmethod
     def _array(cls, value: Any, what: str = "argument") -> np.ndarray:
         return np.array(cls._read(value, what), dtype=np.float64)
 
@@ -239,12 +312,6 @@ class _Value:
         out.__dict__.update(zip(cls.field_names, _f32_list(values), strict=True))
         return out
 
-    def _values(self) -> np.ndarray:
-        return self._array(self)
-
-    def _other(self, other: Any) -> np.ndarray | None:
-        return self._array(other) if isinstance(other, self._stands_in) else None
-
     __add__ = __radd__ = _operator(_sum)
     __sub__ = _operator(_difference)
     __rsub__ = _operator(_difference_from)
@@ -256,10 +323,10 @@ class _Value:
     __itruediv__ = _operator(_divided, in_place=True)
 
     def __neg__(self: _V) -> _V:
-        return self._store(None, -self._values())
+        return self._store(None, [-a for a in self._components(self)])
 
     def __pos__(self: _V) -> _V:
-        return self._store(None, self._values())
+        return self._store(None, self._components(self))
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}({', '.join(repr(v) for v in self._read(self))})"
@@ -357,20 +424,97 @@ class D3DXCOLOR(_Value, D3DCOLORVALUE):
     __index__ = __int__
 
 
-def _matrix_product(value: _Value, other: Any) -> np.ndarray | None:
-    return value._values() @ to_matrix_array(other) if isinstance(other, D3DMATRIX) else None
+# A D3DXMATRIX keeps two read-only float64 4x4 arrays in its __dict__ once they are made: what
+# arguments.matrix gives for it (MATRIX_MEMO: SetTransform's float32 values) and what to_matrix_array
+# gives (_ARRAY_MEMO: the fields as they are, which the functions here read).
+_ARRAY_MEMO = "_array_memo"
+_matrix_doubles = struct.Struct("<16d")
 
 
-def _matrix_product_from(value: _Value, other: Any) -> np.ndarray | None:
-    return to_matrix_array(other) @ value._values() if isinstance(other, D3DMATRIX) else None
+def _frozen(floats: Sequence[float]) -> np.ndarray:
+    """A float64 4x4 array of 16 floats that nothing can write into (its memory is a bytes object)."""
+    return np.ndarray((4, 4), np.float64, _matrix_doubles.pack(*floats))
 
 
-def _product(value: _Value, other: Any) -> np.ndarray | None:
-    return _scaled(value, other) if _is_scalar(other) else _matrix_product(value, other)
+def _matrix_array(m: Any) -> np.ndarray:
+    """``to_matrix_array(m)``; a D3DXMATRIX's is kept (read-only) until one of its fields changes."""
+    if not isinstance(m, D3DXMATRIX):
+        return to_matrix_array(m)
+    fields = m.__dict__
+    kept = fields.get(_ARRAY_MEMO)
+    if kept is None:
+        kept = to_matrix_array(m)
+        kept.setflags(write=False)
+        if _ARRAY_MEMO in fields:
+            fields[_ARRAY_MEMO] = kept
+    return kept
 
 
-def _product_from(value: _Value, other: Any) -> np.ndarray | None:
-    return _scaled(value, other) if _is_scalar(other) else _matrix_product_from(value, other)
+def _fill(out: Any, floats: Sequence[float], kept: np.ndarray) -> None:
+    """Fill the D3DMATRIX ``out`` with 16 float32 values; ``kept``, their frozen array, is what both
+    memos of a D3DXMATRIX hold then (the fields are float32, so matrix() would give the same)."""
+    fields = out.__dict__
+    fields.update(zip(MATRIX_FIELDS, floats, strict=True))
+    if isinstance(out, D3DXMATRIX):
+        fields[MATRIX_MEMO] = fields[_ARRAY_MEMO] = kept
+
+
+def _filled_translation(out: Any, x: float, y: float, z: float) -> Any:
+    """``_store_rounded`` of a translation by float32 x, y, z, from templates."""
+    kept = np.ndarray((4, 4), np.float64, _IDENTITY_ROWS_1_TO_3_BYTES + _xyz1_doubles.pack(x, y, z, 1.0))
+    if out is None:
+        out = D3DXMATRIX.__new__(D3DXMATRIX)
+    elif not isinstance(out, D3DMATRIX):
+        raise TypeError(f"output must be a {D3DXMATRIX._kinds()}, got {type(out).__name__}")
+    fields = out.__dict__
+    fields.update(_IDENTITY_ROWS_1_TO_3_FIELDS)
+    fields["_41"], fields["_42"], fields["_43"], fields["_44"] = x, y, z, 1.0
+    if isinstance(out, D3DXMATRIX):
+        fields[MATRIX_MEMO] = fields[_ARRAY_MEMO] = kept
+    return out
+
+
+def _matrix_product(value: Any, other: Any) -> np.ndarray | None:
+    return _matrix_array(value) @ _matrix_array(other) if isinstance(other, D3DMATRIX) else None
+
+
+def _matrix_product_from(value: Any, other: Any) -> np.ndarray | None:
+    return _matrix_array(other) @ _matrix_array(value) if isinstance(other, D3DMATRIX) else None
+
+
+# A matrix's arithmetic stays numpy's on the kept arrays: its loops over 16 doubles keep another NaN than
+# Python's arithmetic does where both operands are NaN.
+def _on_arrays(combine: Callable[[np.ndarray, np.ndarray], np.ndarray]) -> _Compute:
+    def compute(value: Any, other: Any) -> np.ndarray | None:
+        if not isinstance(other, D3DMATRIX):
+            return None
+        return combine(_matrix_array(value), _matrix_array(other))
+
+    return compute
+
+
+def _matrix_scaled(value: Any, s: Any) -> np.ndarray | None:
+    return _matrix_array(value) * float(s) if _is_scalar(s) else None
+
+
+def _matrix_divided(value: Any, s: Any) -> np.ndarray | None:
+    if not _is_scalar(s):
+        return None
+    with _ieee():
+        return _matrix_array(value) / np.float64(s)
+
+
+def _product(value: Any, other: Any) -> np.ndarray | None:
+    return _matrix_scaled(value, other) if _is_scalar(other) else _matrix_product(value, other)
+
+
+def _product_from(value: Any, other: Any) -> np.ndarray | None:
+    return _matrix_scaled(value, other) if _is_scalar(other) else _matrix_product_from(value, other)
+
+
+_matrix_sum = _on_arrays(operator.add)
+_matrix_difference = _on_arrays(operator.sub)
+_matrix_difference_from = _on_arrays(lambda mine, theirs: theirs - mine)
 
 
 class D3DXMATRIX(_Value, D3DMATRIX):
@@ -378,11 +522,46 @@ class D3DXMATRIX(_Value, D3DMATRIX):
 
     ``a * b`` is the matrix product (apply ``a`` then ``b`` to row vectors);
     ``mat * s`` scales; ``mat[i, j]`` and ``mat(i, j)`` read an entry.
+
+    It keeps the float64 arrays that SetTransform and the D3DX functions read (the D3DX functions that
+    fill it make them with the values); every write of a field (by name, by index, through ``m``) drops
+    them, and so does ZeroMemory, which copies a fresh matrix's ``__dict__``. A field written past
+    ``__setattr__`` (``object.__setattr__``, one ``__dict__`` key) is not seen.
     """
 
     _stands_in = D3DMATRIX
     _all_or_none = True
     __repr__ = D3DMATRIX.__repr__
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        fields = self.__dict__
+        if kwargs:
+            super().__init__(*args, **kwargs)
+            fields[MATRIX_MEMO] = fields[_ARRAY_MEMO] = None
+        elif not args:
+            fields.update(_ZERO_FIELDS)
+            fields[MATRIX_MEMO] = fields[_ARRAY_MEMO] = _FROZEN_ZERO
+        elif len(args) == 1 and not _is_scalar(args[0]):
+            kept = to_matrix_array(args[0])
+            kept.setflags(write=False)
+            fields.update(zip(MATRIX_FIELDS, kept.ravel().tolist(), strict=True))
+            fields[MATRIX_MEMO], fields[_ARRAY_MEMO] = None, kept
+        else:
+            floats = _plain_floats(args) if len(args) == 16 else None
+            if floats is None:
+                super().__init__(*args)
+            else:
+                fields.update(zip(MATRIX_FIELDS, floats, strict=True))
+            fields[MATRIX_MEMO] = fields[_ARRAY_MEMO] = None
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        Struct.__setattr__(self, name, value)
+        fields = self.__dict__
+        fields[MATRIX_MEMO] = fields[_ARRAY_MEMO] = None
+
+    def __getstate__(self) -> dict[str, Any]:
+        # a deep copy or a pickle makes the arrays again (a deep copy of one would be writable)
+        return {**self.__dict__, MATRIX_MEMO: None, _ARRAY_MEMO: None}
 
     @classmethod
     def _read(cls, value: Any, what: str = "") -> list[float]:
@@ -390,13 +569,46 @@ class D3DXMATRIX(_Value, D3DMATRIX):
 
     @classmethod
     def _array(cls, value: Any, what: str = "argument") -> np.ndarray:
-        return to_matrix_array(value)
+        return _matrix_array(value)
 
+    @classmethod
+    def _store(cls: type[_V], out: Any, values: Any) -> _V:
+        if out is None:
+            out = cls.__new__(cls)
+        elif not isinstance(out, D3DMATRIX):
+            raise TypeError(f"output must be a {cls._kinds()}, got {type(out).__name__}")
+        floats = _f32_list(values)
+        _fill(out, floats, _frozen(floats))
+        return out
+
+    @classmethod
+    def _store_rounded(cls, out: Any, floats: list[float]) -> "D3DXMATRIX":
+        """``_store`` of 16 values that are float32 already."""
+        if out is None:
+            out = cls.__new__(cls)
+        elif not isinstance(out, D3DMATRIX):
+            raise TypeError(f"output must be a {cls._kinds()}, got {type(out).__name__}")
+        _fill(out, floats, _frozen(floats))
+        return out
+
+    __add__ = __radd__ = _operator(_matrix_sum)
+    __sub__ = _operator(_matrix_difference)
+    __rsub__ = _operator(_matrix_difference_from)
+    __truediv__ = _operator(_matrix_divided)
+    __iadd__ = _operator(_matrix_sum, in_place=True)
+    __isub__ = _operator(_matrix_difference, in_place=True)
+    __itruediv__ = _operator(_matrix_divided, in_place=True)
     __mul__ = _operator(_product)
     __rmul__ = _operator(_product_from)
     __imul__ = _operator(_product, in_place=True)
     __matmul__ = _operator(_matrix_product)
     __rmatmul__ = _operator(_matrix_product_from)
+
+    def __neg__(self) -> "D3DXMATRIX":
+        return self._store(None, -_matrix_array(self))
+
+    def __pos__(self) -> "D3DXMATRIX":
+        return self._store(None, _matrix_array(self))
 
     @staticmethod
     def _name(index: Any) -> str:
@@ -416,6 +628,9 @@ class D3DXMATRIX(_Value, D3DMATRIX):
     def __call__(self, row: int, col: int) -> float:
         return self[row, col]
 
+
+_ZERO_FIELDS = dict.fromkeys(MATRIX_FIELDS, 0.0)
+_FROZEN_ZERO = _frozen([0.0] * 16)
 
 # d3dx9math.h: D3DXMATRIXA16 is a D3DXMATRIX that the compiler aligns to 16 bytes (for SSE); Python objects
 # have no alignment, so it is the same type and every D3DX function fills or returns one.
@@ -439,29 +654,33 @@ def _split(name: str, args: tuple[Any, ...], n: int) -> tuple[Any, tuple[Any, ..
 
 
 def _d3dx_function(name: str, doc: str | None, result: type[_Value], compute: _Compute, arity: int,
-                   ieee: bool = False) -> Callable[..., Any]:  # fmt: skip
+                   ieee: bool = False, rounded: bool = False) -> Callable[..., Any]:  # fmt: skip
     """A D3DX function in both forms: C (the output object first, filled and returned) and Python (a new
     ``result``).  ``compute`` maps the inputs to float64 values; ``ieee``: let them overflow to inf and
-    divide to inf or nan silently, as the C code does."""
+    divide to inf or nan silently, as the C code does; ``rounded``: ``compute`` gives the 16 float32
+    values of a matrix itself."""
+    store = D3DXMATRIX._store_rounded if rounded else result._store
 
     def function(*args: Any) -> Any:
         out, inputs = _split(name, args, arity)
         if not ieee:
-            return result._store(out, compute(*inputs))
+            return store(out, compute(*inputs))
         with _ieee():
-            return result._store(out, compute(*inputs))
+            return store(out, compute(*inputs))
 
     function.__name__ = function.__qualname__ = name
     function.__doc__ = doc
     return function
 
 
-def _fills(result: type[_Value], ieee: bool = False) -> Callable[[_Compute], Callable[..., Any]]:
+def _fills(
+    result: type[_Value], ieee: bool = False, rounded: bool = False
+) -> Callable[[_Compute], Callable[..., Any]]:
     """Make ``compute(*inputs) -> values`` the D3DX function of its name, filling a ``result``."""
 
     def decorate(compute: _Compute) -> Callable[..., Any]:
         arity = compute.__code__.co_argcount
-        return _d3dx_function(compute.__name__, compute.__doc__, result, compute, arity, ieee)
+        return _d3dx_function(compute.__name__, compute.__doc__, result, compute, arity, ieee, rounded)
 
     return decorate
 
@@ -480,15 +699,18 @@ def _vector_and_colour(operation: str, params: str, compute: _Compute) -> tuple[
     return tuple(functions)
 
 
-def _both_handed(kind: str, params: str, build: _Compute) -> tuple[Callable[..., Any], ...]:
-    """D3DXMatrix<kind>LH and D3DXMatrix<kind>RH from one ``build(right_handed, *inputs)``."""
+def _both_handed(
+    kind: str, params: str, build: _Compute, ieee: bool = True
+) -> tuple[Callable[..., Any], ...]:
+    """D3DXMatrix<kind>LH and D3DXMatrix<kind>RH from one ``build(right_handed, *inputs)``; ``ieee`` as
+    for ``_d3dx_function`` (a build on Python floats that divides with ``_quotient`` needs none)."""
     functions = []
     for hand, right_handed in (("LH", False), ("RH", True)):
         name = f"D3DXMatrix{kind}{hand}"
         doc = f"D3DXMATRIX* {name}(D3DXMATRIX *pOut, {params})"
         arity = build.__code__.co_argcount - 1
         functions.append(
-            _d3dx_function(name, doc, D3DXMATRIX, partial(build, right_handed), arity, ieee=True)
+            _d3dx_function(name, doc, D3DXMATRIX, partial(build, right_handed), arity, ieee=ieee)
         )
     return tuple(functions)
 
@@ -504,6 +726,28 @@ def _vec4(v: Any, what: str = "vector") -> np.ndarray:
 def _normalized(v: np.ndarray) -> np.ndarray:
     n = math.sqrt(float(v @ v))
     return np.zeros(3) if n == 0.0 else v / n
+
+
+# The same three on Python floats, for LookAt; the dot products stay numpy's (its BLAS may fuse a multiply
+# and an add, which Python's arithmetic cannot).
+def _normalized3(v: Sequence[float]) -> tuple[float, float, float]:
+    a = np.array(v, dtype=np.float64)
+    n = math.sqrt(float(a @ a))
+    if n == 0.0:
+        return (0.0, 0.0, 0.0)
+    x, y, z = v
+    return (x / n, y / n, z / n)
+
+
+def _cross(a: Sequence[float], b: Sequence[float]) -> tuple[float, float, float]:
+    """np.cross of two 3-vectors, operation for operation (a product each, then the difference)."""
+    a0, a1, a2 = a
+    b0, b1, b2 = b
+    return (a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0)
+
+
+def _dot(a: Sequence[float], b: np.ndarray) -> float:
+    return float(np.array(a, dtype=np.float64) @ b)
 
 
 # --------------------------------------------------------------------------- vectors
@@ -541,7 +785,13 @@ def D3DXVec3Normalize(v: Any) -> np.ndarray:
 @_fills(D3DXVECTOR3)
 def D3DXVec3Cross(a: Any, b: Any) -> np.ndarray:
     """D3DXVECTOR3* D3DXVec3Cross(D3DXVECTOR3 *pOut, CONST D3DXVECTOR3 *pV1, CONST D3DXVECTOR3 *pV2)"""
-    return np.cross(_vec3(a), _vec3(b))
+    a, b = D3DXVECTOR3._read(a, "vector"), D3DXVECTOR3._read(b, "vector")
+    result = _cross(a, b)
+    return (
+        result
+        if _nan_free(result)
+        else np.cross(np.array(a, dtype=np.float64), np.array(b, dtype=np.float64))
+    )
 
 
 D3DXVec3Add, D3DXColorAdd = _vector_and_colour(
@@ -566,7 +816,7 @@ def D3DXVec3TransformCoord(v: Any, m: Any) -> np.ndarray:
 
     Transforms (x, y, z, 1) and divides the result by its w.
     """
-    r = np.append(_vec3(v), 1.0) @ to_matrix_array(m)
+    r = np.append(_vec3(v), 1.0) @ _matrix_array(m)
     return r[:3] / r[3]
 
 
@@ -576,7 +826,7 @@ def D3DXVec3TransformNormal(v: Any, m: Any) -> np.ndarray:
 
     Transforms (x, y, z, 0): the translation row is ignored.
     """
-    return _vec3(v) @ to_matrix_array(m)[:3, :3]
+    return _vec3(v) @ _matrix_array(m)[:3, :3]
 
 
 @_fills(D3DXVECTOR4)
@@ -585,13 +835,13 @@ def D3DXVec3Transform(v: Any, m: Any) -> np.ndarray:
 
     Transforms (x, y, z, 1) and returns the 4D result without dividing.
     """
-    return np.append(_vec3(v), 1.0) @ to_matrix_array(m)
+    return np.append(_vec3(v), 1.0) @ _matrix_array(m)
 
 
 @_fills(D3DXVECTOR4)
 def D3DXVec4Transform(v: Any, m: Any) -> np.ndarray:
     """D3DXVECTOR4* D3DXVec4Transform(D3DXVECTOR4 *pOut, CONST D3DXVECTOR4 *pV, CONST D3DXMATRIX *pM)"""
-    return _vec4(v) @ to_matrix_array(m)
+    return _vec4(v) @ _matrix_array(m)
 
 
 # --------------------------------------------------------------------------- matrices
@@ -599,7 +849,7 @@ def D3DXVec4Transform(v: Any, m: Any) -> np.ndarray:
 _IDENTITY = np.eye(4).ravel().tolist()
 
 
-@_fills(D3DXMATRIX)
+@_fills(D3DXMATRIX, rounded=True)
 def D3DXMatrixIdentity() -> list[float]:
     """D3DXMATRIX* D3DXMatrixIdentity(D3DXMATRIX *pOut)"""
     return _IDENTITY
@@ -608,7 +858,7 @@ def D3DXMatrixIdentity() -> list[float]:
 def D3DXMatrixIsIdentity(*args: Any) -> bool:
     """BOOL D3DXMatrixIsIdentity(CONST D3DXMATRIX *pM): exact comparison with the identity."""
     (m,) = args
-    return to_matrix_array(m).ravel().tolist() == _IDENTITY
+    return _matrix_array(m).ravel().tolist() == _IDENTITY
 
 
 @_fills(D3DXMATRIX)
@@ -617,13 +867,13 @@ def D3DXMatrixMultiply(a: Any, b: Any) -> np.ndarray:
 
     The product M1 * M2: a row vector is transformed by M1 first, then by M2.
     """
-    return to_matrix_array(a) @ to_matrix_array(b)
+    return _matrix_array(a) @ _matrix_array(b)
 
 
 @_fills(D3DXMATRIX)
 def D3DXMatrixTranspose(m: Any) -> np.ndarray:
     """D3DXMATRIX* D3DXMatrixTranspose(D3DXMATRIX *pOut, CONST D3DXMATRIX *pM)"""
-    return to_matrix_array(m).T
+    return _matrix_array(m).T
 
 
 _PAIRS = ((0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3))
@@ -658,7 +908,7 @@ def D3DXMatrixDeterminant(*args: Any) -> float:
     """FLOAT D3DXMatrixDeterminant(CONST D3DXMATRIX *pM)"""
     (m,) = args
     with _ieee():
-        return _f32(_adjugate_and_det(to_matrix_array(m))[1])
+        return _f32(_adjugate_and_det(_matrix_array(m))[1])
 
 
 def D3DXMatrixInverse(*args: Any) -> D3DXMATRIX | None:
@@ -677,7 +927,7 @@ def D3DXMatrixInverse(*args: Any) -> D3DXMATRIX | None:
             f"D3DXMatrixInverse() takes (pOut, pDeterminant, pM) or (pM); got {len(args)} arguments"
         )
     with _ieee():
-        adj, det = _adjugate_and_det(to_matrix_array(m))
+        adj, det = _adjugate_and_det(_matrix_array(m))
         det32 = _f32(det)
         if det32 == 0.0 or math.isnan(det32):
             return None
@@ -689,31 +939,49 @@ def D3DXMatrixInverse(*args: Any) -> D3DXMATRIX | None:
         return D3DXMATRIX._store(out, np.array(adj, dtype=np.float64) / np.float64(det))
 
 
-@_fills(D3DXMATRIX)
-def D3DXMatrixTranslation(x: Any, y: Any, z: Any) -> list[float]:
+_IDENTITY_ROWS_1_TO_3_FIELDS = dict(zip(MATRIX_FIELDS[:12], _IDENTITY[:12], strict=True))
+_IDENTITY_ROWS_1_TO_3_BYTES = _matrix_doubles.pack(*_IDENTITY)[:96]
+_xyz1_doubles = struct.Struct("<4d")
+
+
+def D3DXMatrixTranslation(*args: Any) -> Any:
     """D3DXMATRIX* D3DXMatrixTranslation(D3DXMATRIX *pOut, FLOAT x, FLOAT y, FLOAT z)"""
-    return [*_IDENTITY[:12], float(x), float(y), float(z), 1.0]
+    out, (x, y, z) = _split("D3DXMatrixTranslation", args, 3)
+    x, y, z = array("f", (float(x), float(y), float(z)))
+    return _filled_translation(out, x, y, z)
 
 
 @_fills(D3DXMATRIX)
-def D3DXMatrixScaling(sx: Any, sy: Any, sz: Any) -> np.ndarray:
+def D3DXMatrixScaling(sx: Any, sy: Any, sz: Any) -> list[float]:
     """D3DXMATRIX* D3DXMatrixScaling(D3DXMATRIX *pOut, FLOAT sx, FLOAT sy, FLOAT sz)"""
-    return np.diag([float(sx), float(sy), float(sz), 1.0])
+    sx, sy, sz = float(sx), float(sy), float(sz)
+    return [sx, 0.0, 0.0, 0.0, 0.0, sy, 0.0, 0.0, 0.0, 0.0, sz, 0.0, 0.0, 0.0, 0.0, 1.0]
+
+
+def _rotation_entries(axis: int, c: float, s: float, minus_s: float) -> list[float]:
+    """The entries of the rotation with cosine ``c``, sine ``s`` about the x (0), y (1) or z (2) axis."""
+    i, j = (axis + 1) % 3, (axis + 2) % 3
+    r = _IDENTITY.copy()
+    r[5 * i], r[4 * i + j], r[4 * j + i], r[5 * j] = c, s, minus_s, c
+    return r
 
 
 def _rotation(axis: int, angle: Any) -> np.ndarray:
     """The rotation by ``angle`` about the x (0), y (1) or z (2) axis, clockwise looking down the axis."""
     c, s = math.cos(float(angle)), math.sin(float(angle))
-    i, j = (axis + 1) % 3, (axis + 2) % 3
-    r = np.eye(4)
-    r[i, i], r[i, j], r[j, i], r[j, j] = c, s, -s, c
-    return r
+    return np.array(_rotation_entries(axis, c, s, -s)).reshape(4, 4)
+
+
+def _rotation_rounded(axis: int, angle: Any) -> list[float]:
+    """``_rotation``'s entries rounded to float32 (only c, s and -s need it)."""
+    c, s = math.cos(float(angle)), math.sin(float(angle))
+    return _rotation_entries(axis, *array("f", (c, s, -s)))
 
 
 def _rotation_about(axis: int) -> Callable[..., Any]:
     name = f"D3DXMatrixRotation{'XYZ'[axis]}"
     doc = f"D3DXMATRIX* {name}(D3DXMATRIX *pOut, FLOAT Angle)"
-    return _d3dx_function(name, doc, D3DXMATRIX, partial(_rotation, axis), 1)
+    return _d3dx_function(name, doc, D3DXMATRIX, partial(_rotation_rounded, axis), 1, rounded=True)
 
 
 D3DXMatrixRotationX, D3DXMatrixRotationY, D3DXMatrixRotationZ = (_rotation_about(axis) for axis in range(3))
@@ -747,8 +1015,29 @@ def D3DXMatrixRotationYawPitchRoll(yaw: Any, pitch: Any, roll: Any) -> np.ndarra
     return _rotation(2, roll) @ _rotation(0, pitch) @ _rotation(1, yaw)
 
 
-def _look_at(right_handed: bool, eye: Any, at: Any, up: Any) -> np.ndarray:
-    e, a, u = _vec3(eye, "eye"), _vec3(at, "at"), _vec3(up, "up")
+def _look_at(right_handed: bool, eye: Any, at: Any, up: Any) -> Any:
+    e, a, u = D3DXVECTOR3._read(eye, "eye"), D3DXVECTOR3._read(at, "at"), D3DXVECTOR3._read(up, "up")
+    if right_handed:
+        zaxis = _normalized3([e[0] - a[0], e[1] - a[1], e[2] - a[2]])
+    else:
+        zaxis = _normalized3([a[0] - e[0], a[1] - e[1], a[2] - e[2]])
+    xaxis = _normalized3(_cross(u, zaxis))
+    yaxis = _cross(zaxis, xaxis)
+    eye_array = np.array(e, dtype=np.float64)
+    result = [
+        xaxis[0], yaxis[0], zaxis[0], 0.0,
+        xaxis[1], yaxis[1], zaxis[1], 0.0,
+        xaxis[2], yaxis[2], zaxis[2], 0.0,
+        -_dot(xaxis, eye_array), -_dot(yaxis, eye_array), -_dot(zaxis, eye_array), 1.0,
+    ]  # fmt: skip
+    if _nan_free(result):
+        return result
+    return _look_at_arrays(
+        right_handed, eye_array, np.array(a, dtype=np.float64), np.array(u, dtype=np.float64)
+    )
+
+
+def _look_at_arrays(right_handed: bool, e: np.ndarray, a: np.ndarray, u: np.ndarray) -> np.ndarray:
     zaxis = _normalized(e - a if right_handed else a - e)
     xaxis = _normalized(np.cross(u, zaxis))
     yaxis = np.cross(zaxis, xaxis)
@@ -758,14 +1047,11 @@ def _look_at(right_handed: bool, eye: Any, at: Any, up: Any) -> np.ndarray:
     return r
 
 
-def _perspective(scale: tuple[Any, Any], shift: tuple[Any, Any], depth: tuple[Any, Any, Any]) -> np.ndarray:
+def _perspective(scale: tuple[Any, Any], shift: tuple[Any, Any], depth: tuple[Any, Any, Any]) -> list[Any]:
     """A perspective projection: x and y ``scale`` and ``shift`` (off-centre), ``depth`` = (z scale,
     w = +-z, z offset)."""
-    r = np.zeros((4, 4))
-    r[0, 0], r[1, 1] = scale
-    r[2, 0], r[2, 1] = shift
-    r[2, 2], r[2, 3], r[3, 2] = depth
-    return r
+    (sx, sy), (dx, dy), (z_scale, w, z_offset) = scale, shift, depth
+    return [sx, 0.0, 0.0, 0.0, 0.0, sy, 0.0, 0.0, dx, dy, z_scale, w, 0.0, 0.0, z_offset, 0.0]
 
 
 def _perspective_depth(right_handed: bool, zn: np.float64, zf: np.float64) -> tuple[Any, Any, Any]:
@@ -774,14 +1060,24 @@ def _perspective_depth(right_handed: bool, zn: np.float64, zf: np.float64) -> tu
     return zf / (zf - zn), 1.0, zn * zf / (zn - zf)
 
 
-def _perspective_fov(right_handed: bool, fovy: Any, aspect: Any, zn: Any, zf: Any) -> np.ndarray:
-    fovy, aspect, zn, zf = _scalars(fovy, aspect, zn, zf)
-    ys = 1.0 / np.tan(fovy / 2.0)
+def _perspective_fov(right_handed: bool, fovy: Any, aspect: Any, zn: Any, zf: Any) -> list[Any]:
+    fovy, aspect, zn, zf = _real(fovy), _real(aspect), _real(zn), _real(zf)
+    if math.isfinite(fovy):  # np.tan warns of inf
+        result = _perspective_fov_of(right_handed, fovy, aspect, zn, zf)
+        if _nan_free(result):
+            return result
+    with _ieee():
+        return _perspective_fov_of(right_handed, *_scalars(fovy, aspect, zn, zf))
+
+
+def _perspective_fov_of(right_handed: bool, fovy: Any, aspect: Any, zn: Any, zf: Any) -> list[Any]:
+    """The FOV projection of Python floats or numpy scalars (``np.tan`` is not always the C library's)."""
+    ys = _quotient(1.0, float(np.tan(fovy / 2.0)))
     if right_handed:
-        depth = _perspective_depth(right_handed, zn, zf)
+        depth = (_quotient(zf, zn - zf), -1.0, _quotient(zn * zf, zn - zf))
     else:  # the offset as D3DX documents it for FovLH: -zn*zf/(zf-zn), another sign of inf when zn == zf
-        depth = (zf / (zf - zn), 1.0, -zn * zf / (zf - zn))
-    return _perspective((ys / aspect, ys), (0.0, 0.0), depth)
+        depth = (_quotient(zf, zf - zn), 1.0, _quotient(-zn * zf, zf - zn))
+    return _perspective((_quotient(ys, aspect), ys), (0.0, 0.0), depth)
 
 
 def _perspective_size(right_handed: bool, w: Any, h: Any, zn: Any, zf: Any) -> np.ndarray:
@@ -831,7 +1127,7 @@ _SIZE = "FLOAT w, FLOAT h, FLOAT zn, FLOAT zf"
 _BOUNDS = "FLOAT l, FLOAT r, FLOAT b, FLOAT t, FLOAT zn, FLOAT zf"
 D3DXMatrixLookAtLH, D3DXMatrixLookAtRH = _both_handed("LookAt", _EYE_AT_UP, _look_at)
 D3DXMatrixPerspectiveFovLH, D3DXMatrixPerspectiveFovRH = _both_handed(
-    "PerspectiveFov", "FLOAT fovy, FLOAT Aspect, FLOAT zn, FLOAT zf", _perspective_fov
+    "PerspectiveFov", "FLOAT fovy, FLOAT Aspect, FLOAT zn, FLOAT zf", _perspective_fov, ieee=False
 )
 D3DXMatrixPerspectiveLH, D3DXMatrixPerspectiveRH = _both_handed("Perspective", _SIZE, _perspective_size)
 D3DXMatrixPerspectiveOffCenterLH, D3DXMatrixPerspectiveOffCenterRH = _both_handed(
