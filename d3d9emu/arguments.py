@@ -238,13 +238,8 @@ MATERIAL_COLOURS = ("Diffuse", "Ambient", "Specular", "Emissive")
 _MATERIAL_FIELDS = tuple(f"{c}.{v}" for c in MATERIAL_COLOURS for v in "rgba") + ("Power",)
 
 
-def _colour_value(r: float, g: float, b: float, a: float) -> D3DCOLORVALUE:
-    colour = _new_colour(D3DCOLORVALUE)
-    colour.__dict__.update(r=r, g=g, b=b, a=a)
-    return colour
-
-
 _new_colour = D3DCOLORVALUE.__new__
+_new_material = D3DMATERIAL9.__new__
 
 
 def material_copy(material: D3DMATERIAL9, name: str = "pMaterial") -> D3DMATERIAL9:
@@ -257,12 +252,12 @@ def material_copy(material: D3DMATERIAL9, name: str = "pMaterial") -> D3DMATERIA
         rounded = _material_floats.unpack(_material_floats.pack(*values))
     except (OverflowError, struct.error):
         rounded = _material_floats.unpack(_packed(_material_floats, values, name, _MATERIAL_FIELDS))
-    result = D3DMATERIAL9.__new__(D3DMATERIAL9)
-    result.__dict__.update(
-        Diffuse=_colour_value(*rounded[0:4]),
-        Ambient=_colour_value(*rounded[4:8]),
-        Specular=_colour_value(*rounded[8:12]),
-        Emissive=_colour_value(*rounded[12:16]),
-        Power=rounded[16],
-    )
+    result = _new_material(D3DMATERIAL9)
+    fields = result.__dict__
+    for start, colour_name in zip((0, 4, 8, 12), MATERIAL_COLOURS, strict=True):
+        colour = _new_colour(D3DCOLORVALUE)
+        channels = colour.__dict__
+        channels["r"], channels["g"], channels["b"], channels["a"] = rounded[start : start + 4]
+        fields[colour_name] = colour
+    fields["Power"] = rounded[16]
     return result
