@@ -173,6 +173,18 @@ class EmuExtras:
         self.flush()
         self._backend.queue.deferred = bool(on)
 
+    @property
+    def draw_rewriter(self) -> Callable[[DrawCall], DrawCall] | None:
+        """A function the command queue hands each draw to as it runs it, drawing what it returns (None:
+        the draws as recorded); for studies that change what the backend is given, such as the
+        benchmark's one shader for everything. Setting it runs the recorded draws first."""
+        return self._backend.queue.rewrite
+
+    @draw_rewriter.setter
+    def draw_rewriter(self, rewrite: Callable[[DrawCall], DrawCall] | None) -> None:
+        self.flush()
+        self._backend.queue.rewrite = rewrite
+
     def queue_info(self) -> dict[str, int]:
         """The command queue: commands recorded now, commands run by flushes, and flushes per flush
         point (the FlushPoint values)."""

@@ -7,6 +7,9 @@ non-affine normal-matrix rules and non-finite matrices included.
 
 from __future__ import annotations
 
+import dataclasses
+from typing import Any
+
 import numpy as np
 import pytest
 
@@ -279,3 +282,32 @@ def test_present_runs_the_frame() -> None:
     device.Present(None, None, None, None)
     info = device.emu.queue_info()
     assert info["queued"] == 0 and info[FlushPoint.PRESENT.value] == 1
+
+
+@needs_gl
+def test_a_draw_rewriter_changes_what_the_backend_draws_and_none_restores_it() -> None:
+    device = headless_device(16, 16, "gl")
+    quad = np.array(
+        [
+            ((-0.5, -0.5, 0.5, 1.0), 0xFF00FF00),
+            ((15.5, -0.5, 0.5, 1.0), 0xFF00FF00),
+            ((-0.5, 15.5, 0.5, 1.0), 0xFF00FF00),
+            ((15.5, 15.5, 0.5, 1.0), 0xFF00FF00),
+        ],
+        dtype=[("p", "<f4", (4,)), ("c", "<u4")],
+    )
+    device.SetFVF(d3d.D3DFVF_XYZRHW | d3d.D3DFVF_DIFFUSE)
+    culled: list[int] = []
+
+    def cull_everything(call: Any) -> Any:
+        culled.append(call.primitive_count)
+        return dataclasses.replace(call, primitive_count=0)
+
+    for rewriter, expected in ((cull_everything, (0, 0, 0)), (None, (0, 255, 0))):
+        device.emu.draw_rewriter = rewriter
+        device.Clear(0, None, d3d.D3DCLEAR_TARGET, 0xFF000000, 1.0, 0)
+        device.BeginScene()
+        device.DrawPrimitiveUP(d3d.D3DPT_TRIANGLESTRIP, 2, quad, quad.itemsize)
+        device.EndScene()
+        assert tuple(device.GetRenderTarget(0).to_array()[8, 8][:3]) == expected
+    assert culled == [2]

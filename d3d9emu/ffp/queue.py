@@ -79,6 +79,8 @@ class CommandQueue:
         self.deferred = bool(getattr(backend, "defers_commands", False))
         self.flushes: Counter[FlushPoint] = Counter()
         self.flushed_commands = 0
+        # a tool's replacement of each draw as it is run (the benchmark's one-shader-for-everything study)
+        self.rewrite: Callable[[DrawCall], DrawCall] | None = None
         execute = getattr(backend, "execute", None)
         self._execute: Callable[[list[Command]], None] = (
             execute if execute is not None else lambda commands: execute_in_order(backend, commands)
@@ -106,6 +108,9 @@ class CommandQueue:
         self.flushes[point] += 1
         self.flushed_commands += len(commands)
         complete_constants(commands)
+        rewrite = self.rewrite
+        if rewrite is not None:
+            commands = [(target, rewrite(c) if isinstance(c, DrawCall) else c) for target, c in commands]
         self._execute(commands)
 
 

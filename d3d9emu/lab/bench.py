@@ -839,7 +839,9 @@ def _everything_key_and_constants(call: Any) -> tuple[Any, Any]:
     lights = {
         kind: (list(getattr(constants, kind)) + [off] * 8)[:8] for kind in ("directional", "point", "spot")
     }
-    constants = dataclasses.replace(constants, **lights, fog_start=-1e30, fog_end=1e30, parts=())
+    constants = dataclasses.replace(
+        constants, **lights, fog_start=-1e30, fog_end=1e30, parts=(), batch=None, batch_index=0
+    )
     return key, constants
 
 
@@ -847,21 +849,19 @@ def leaving_out(frames: int, mesh_triangles: int) -> dict[str, float]:
     """Time per frame with the shader specialised to the scene's key against one shader for everything."""
     results: dict[str, float] = {}
     tut04 = Scene(640, 480)
-    _, mesh, _ = mesh_frame(mesh_triangles)
-    backend = tut04.device.emu.renderer  # one GL backend per process: both scenes draw through it
-    for name, frame in (("tut04", tut04.tut04), ("mesh", mesh)):
+    mesh_scene, mesh, _ = mesh_frame(mesh_triangles)
+
+    def everything(call: Any) -> Any:
+        key, constants = _everything_key_and_constants(call)
+        return dataclasses.replace(call, key=key, constants=constants)
+
+    for name, scene, frame in (("tut04", tut04, tut04.tut04), ("mesh", mesh_scene, mesh)):
         specialised = median_ms(frame, frames)
-        original = backend.draw
-
-        def everything(target: Any, call: Any, original: Any = original) -> None:
-            key, constants = _everything_key_and_constants(call)
-            original(target, dataclasses.replace(call, key=key, constants=constants))
-
-        backend.draw = everything  # type: ignore[method-assign]
+        scene.device.emu.draw_rewriter = everything
         try:
             all_features = median_ms(frame, frames)
         finally:
-            backend.draw = original  # type: ignore[method-assign]
+            scene.device.emu.draw_rewriter = None
         results[f"{name}_specialised_ms"] = specialised
         results[f"{name}_everything_ms"] = all_features
         results[f"{name}_ratio"] = all_features / specialised
