@@ -315,7 +315,8 @@ class TexturedScene(Scene):
         self.end()
 
 
-def median_ms(work: Callable[[int], None], frames: int, warmup: int = 3) -> float:
+def emulator_frames(work: Callable[[int], None], frames: int, warmup: int) -> tuple[float, float]:
+    """(median, fastest) ms of ``frames`` frames of ``work`` after ``warmup`` frames."""
     for f in range(warmup):
         work(f)
     times = []
@@ -323,7 +324,11 @@ def median_ms(work: Callable[[int], None], frames: int, warmup: int = 3) -> floa
         start = time.perf_counter()
         work(warmup + f)
         times.append(time.perf_counter() - start)
-    return 1000.0 * statistics.median(times)
+    return 1000.0 * statistics.median(times), 1000.0 * min(times)
+
+
+def median_ms(work: Callable[[int], None], frames: int, warmup: int = 3) -> float:
+    return emulator_frames(work, frames, warmup)[0]
 
 
 PEER_SOURCE = Path(__file__).resolve().parents[2] / "benchmarks" / "bench.c"
@@ -552,18 +557,6 @@ class Paired:
     native: float | None
     emulator_best: float
     native_best: float | None
-
-
-def emulator_frames(work: Callable[[int], None], frames: int, warmup: int) -> tuple[float, float]:
-    """(median, fastest) ms of ``frames`` frames of ``work`` after ``warmup`` frames."""
-    for f in range(warmup):
-        work(f)
-    times = []
-    for f in range(frames):
-        start = time.perf_counter()
-        work(warmup + f)
-        times.append(time.perf_counter() - start)
-    return 1000.0 * statistics.median(times), 1000.0 * min(times)
 
 
 def alternating(
