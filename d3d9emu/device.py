@@ -828,6 +828,8 @@ class IDirect3DDevice9(D3DObject):
         self._declaration: IDirect3DVertexDeclaration9 | None = None
         self._fvf_declarations: dict[int, IDirect3DVertexDeclaration9] = {}
         self._unbound_layouts: dict[tuple[VertexLayout, frozenset[int]], VertexLayout] = {}
+        # what an FVF DrawIndexedPrimitive found valid, by its arguments and the bindings it read
+        self._indexed_draws: dict[tuple[Any, ...], tuple[Any, ...]] = {}
         self._indices: IDirect3DIndexBuffer9 | None = None
         self._warned: set[object] = set()
         self._key_cache: tuple[tuple[Any, ...], ShaderKey] | None = None
@@ -2374,6 +2376,17 @@ class IDirect3DDevice9(D3DObject):
         dword("MinVertexIndex", MinVertexIndex)
         dword("NumVertices", NumVertices)
         start_index = dword("startIndex", startIndex)
+        # the same draw of the same bindings again (a mesh drawn in a loop): what the checks below found
+        repeat = (primitive_type, given, base, start_index, self._indices,
+                  self._indices.version if self._indices is not None else 0, self._stream, self._state.fvf)
+        found = self._indexed_draws.get(repeat) if self._declaration is None else None
+        if found is not None:
+            count, vertex_count, indices, buffer, vertices, stride, offset = found
+            self._indices.check_alive()  # type: ignore[union-attr]
+            buffer.check_alive()
+            self._submit(primitive_type, count, vertices, stride, vertex_count, indices, buffer, offset,
+                         self._indices, start_index)
+            return D3D_OK
         self._layout()
         if self._indices is None:
             # D3D9: even of no primitive (dip_no_indices, dip_count_0_no_indices).
@@ -2410,6 +2423,9 @@ class IDirect3DDevice9(D3DObject):
             return D3D_OK
         if base >= 0:
             buffer, vertices, stride, offset = self._stream_vertices(base, highest + 1)
+            if len(self._indexed_draws) >= 256:
+                self._indexed_draws.clear()
+            self._indexed_draws[repeat] = (count, highest + 1, indices, buffer, vertices, stride, offset)
             self._submit(
                 primitive_type,
                 count,

@@ -311,3 +311,38 @@ def test_a_draw_rewriter_changes_what_the_backend_draws_and_none_restores_it() -
         device.EndScene()
         assert tuple(device.GetRenderTarget(0).to_array()[8, 8][:3]) == expected
     assert culled == [2]
+
+
+@pytest.mark.parametrize("backend", ["gl", "reference"])
+def test_a_repeated_indexed_draw_reads_the_buffers_bound_at_its_call(backend: str) -> None:
+    """DrawIndexedPrimitive remembers what it validated for the same arguments and bindings; a rebound
+    stream, a rewritten index buffer and a new FVF must still be drawn as they are."""
+    device = headless_device(16, 16, backend)
+    fvf = d3d.D3DFVF_XYZRHW | d3d.D3DFVF_DIFFUSE
+    layout = [("p", "<f4", (4,)), ("c", "<u4")]
+    corners = [(-0.5, -0.5), (15.5, -0.5), (-0.5, 15.5), (15.5, 15.5)]
+    buffers = []
+    for colour in (0xFFFF0000, 0xFF0000FF):
+        quad = np.array([((x, y, 0.5, 1.0), colour) for x, y in corners], dtype=layout)
+        buffer = device.CreateVertexBuffer(quad.nbytes, 0, fvf, d3d.D3DPOOL_MANAGED, None)
+        buffer.Lock(0, 0, 0)[:] = quad.view(np.uint8)
+        buffer.Unlock()
+        buffers.append(buffer)
+    indices = device.CreateIndexBuffer(12, 0, d3d.D3DFMT_INDEX16, d3d.D3DPOOL_MANAGED, None)
+    indices.Lock(0, 0, 0).view(np.uint8)[:] = np.array([0, 1, 2, 2, 1, 3], "<u2").view(np.uint8)
+    indices.Unlock()
+    device.SetFVF(fvf)
+    device.SetIndices(indices)
+    seen = []
+    for buffer, rewrite in ((buffers[0], None), (buffers[1], None), (buffers[1], [0, 1, 2, 0, 0, 0])):
+        if rewrite is not None:  # the bottom-right triangle is gone
+            indices.Lock(0, 0, 0).view(np.uint8)[:] = np.array(rewrite, "<u2").view(np.uint8)
+            indices.Unlock()
+        device.SetStreamSource(0, buffer, 0, 20)
+        device.Clear(0, None, d3d.D3DCLEAR_TARGET, 0xFF000000, 1.0, 0)
+        device.BeginScene()
+        device.DrawIndexedPrimitive(d3d.D3DPT_TRIANGLELIST, 0, 0, 4, 0, 2)
+        device.EndScene()
+        pixels = device.GetRenderTarget(0).to_array()
+        seen.append((tuple(pixels[3, 3][:3]), tuple(pixels[12, 12][:3])))
+    assert seen == [((255, 0, 0), (255, 0, 0)), ((0, 0, 255), (0, 0, 255)), ((0, 0, 255), (0, 0, 0))]
