@@ -1708,7 +1708,12 @@ class IDirect3DDevice9(D3DObject):
             )
         if dst.format != src.format and {dst.format, src.format} != {D3DFMT_X8R8G8B8, D3DFMT_A8R8G8B8}:
             raise fail("pDestSurface's format differs from the render target's")
-        dst.write_bgra(0, 0, src.bgrx_pixels())
+        memory = dst.memory
+        if memory.shape == (src.height, 4 * src.width) and memory.flags.c_contiguous:
+            src.bgrx_pixels(out=memory)  # read straight into the surface: no 1.2 MB copy per 640x480 frame
+            dst.written()
+        else:
+            dst.write_bgra(0, 0, src.bgrx_pixels())
         return D3D_OK
 
     # --- surface copies -----------------------------------------------------------------------------
