@@ -90,7 +90,8 @@ def sensitivity(draw: Draw, x: float, size: int = SIZE) -> tuple[float, float]:
 def time_frames(
     backend: str, draw: Draw, x: float, repeats: int, size: int = SIZE
 ) -> tuple[float, np.ndarray]:
-    """(median ms per frame, the last image); the first frame (shader compilation) is not timed."""
+    """(median ms per frame, the last image; 0 ms for no repeat); the first frame (shader compilation) is
+    not timed."""
     device = make_device(backend, size)
     try:
         image = frame(device, draw, x)
@@ -99,7 +100,7 @@ def time_frames(
             start = time.perf_counter()
             image = frame(device, draw, x)
             times.append(time.perf_counter() - start)
-        return 1000.0 * statistics.median(times), image
+        return (1000.0 * statistics.median(times) if times else 0.0), image
     finally:
         device.Release()
 
@@ -112,6 +113,12 @@ def _check_tolerance(row: Row, gl_image: np.ndarray, ref_image: np.ndarray) -> N
     row.within_tolerance = row.case.tolerance.holds(diff)
     if not row.within_tolerance:
         row.problems.append(f"GL differs from the reference beyond {row.case.tolerance.text()}")
+
+
+def _check_batched(row: Row, gl_image: np.ndarray, batched_image: np.ndarray) -> None:
+    worst = int(image_diff(gl_image, batched_image).max(initial=0))
+    if worst:
+        row.problems.append(f"GL's batched draw differs from its draw prepared at the call by {worst}/255")
 
 
 def _check_d3d9(row: Row, images: dict[str, np.ndarray]) -> None:
@@ -151,7 +158,8 @@ def _check_same_as_origin(row: Row, images: dict[str, np.ndarray]) -> None:
 
 def run_case(case: Case, quick: bool = False, probe: GLVertexProbe | None = None, timed: bool = True) -> Row:
     """Renders ``case`` on both backends and measures it: GL against the reference within the tolerance,
-    the reference's sensitivity, the time per frame (unless ``timed`` is False), no NaN or Inf from
+    the reference's sensitivity, the time per frame (unless ``timed`` is False), GL's batched constants
+    drawing what its constants prepared at the call draw (tolerance 0), no NaN or Inf from
     finite inputs, D3D9's result where it defines one, the clean draw beside a NaN/Inf one intact, and a
     scene far from the origin like the same scene at it."""
     row = Row(case)
@@ -161,10 +169,13 @@ def run_case(case: Case, quick: bool = False, probe: GLVertexProbe | None = None
         warnings.simplefilter("ignore", RuntimeWarning)
         gl_image, gl_calls = render("gl", case.draw, case.value)
         ref_image, ref_calls = render("reference", case.draw, case.value)
+        # unrecorded GL frames take the command queue's batched constants (recorded ones are prepared at
+        # the call, for the observer): the two must draw the same pixels
+        row.gl_ms, batched_image = time_frames("gl", case.draw, case.value, repeats if timed else 0)
         if timed:
-            row.gl_ms, _ = time_frames("gl", case.draw, case.value, repeats)
             row.reference_ms, _ = time_frames("reference", case.draw, case.value, max(1, repeats // 2))
     _check_tolerance(row, gl_image, ref_image)
+    _check_batched(row, gl_image, batched_image)
     if case.perturb:
         row.sensitivity, row.sensitivity_pixels = sensitivity(case.draw, case.value)
     problems = nonfinite_problems(ref_calls, None) + nonfinite_problems(gl_calls, probe)
