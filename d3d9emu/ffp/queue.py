@@ -38,6 +38,8 @@ MAX_QUEUED = 4096
 
 
 class FlushPoint(enum.Enum):
+    """Why a flush ran (the module's docstring says when each one does)."""
+
     BACKEND = "backend"
     PRESENT = "present"
     LOCK = "lock"
