@@ -130,7 +130,7 @@ from .ffp.drawcall import (
 from .ffp.key import ShaderKey, shader_key
 from .ffp.queue import FlushPoint, QueuedBackend
 from .fvf import MAX_STREAMS, PositionKind, VertexLayout, declaration_of_fvf, decode_fvf, fvf_is_valid
-from .interface import CallFailure, D3DObject, as_hresult, d3d_method, fail, name_failure
+from .interface import CallFailure, D3DObject, ReferenceCounted, as_hresult, d3d_method, fail, name_failure
 from .resources import (
     IDirect3DIndexBuffer9,
     IDirect3DSurface9,
@@ -597,7 +597,7 @@ class IDirect3DSwapChain9(D3DObject):
         return self._device.present_parameters
 
 
-class AdditionalSwapChain(IDirect3DSwapChain9):
+class AdditionalSwapChain(ReferenceCounted, IDirect3DSwapChain9):
     """A swap chain of CreateAdditionalSwapChain: a back buffer of its own (a render target the program
     draws into through SetRenderTarget), its presentation parameters, Present and its front buffer. There
     is no window: Present keeps the back buffer's pixels as the front buffer."""
@@ -616,14 +616,8 @@ class AdditionalSwapChain(IDirect3DSwapChain9):
         # for D3DPOOL_DEFAULT resources
         self.pool = D3DPOOL_DEFAULT
 
-    def Release(self) -> int:
-        """ULONG Release()"""
-        if self._refs > 0:
-            self._refs -= 1
-            if self._refs == 0:
-                self._released = True
-                self._back_buffer.Release()
-        return self._refs
+    def _destroy(self) -> None:
+        self._back_buffer.Release()
 
     @d3d_method
     def Present(
@@ -675,7 +669,7 @@ class AdditionalSwapChain(IDirect3DSwapChain9):
         return copy.deepcopy(self._pp)
 
 
-class IDirect3DQuery9(D3DObject):
+class IDirect3DQuery9(ReferenceCounted):
     """An event query (signalled once issued, as every call before it has run when it returns here) or
     an occlusion query (the samples that passed depth and stencil between Issue(BEGIN) and Issue(END))."""
 
@@ -687,19 +681,9 @@ class IDirect3DQuery9(D3DObject):
         self._begun: int | None = None  # the device's sample count at BEGIN, while issued BEGIN
         self._result: int | None = None  # the count at the last END
 
-    def AddRef(self) -> int:
-        """ULONG AddRef()"""
-        self._refs += 1
-        return self._refs
-
-    def Release(self) -> int:
-        """ULONG Release()"""
-        if self._refs > 0:
-            self._refs -= 1
-            self._released = self._refs == 0
-            if self._released and self._begun is not None:
-                self._device._count_samples(self, False)
-        return self._refs
+    def _destroy(self) -> None:
+        if self._begun is not None:
+            self._device._count_samples(self, False)
 
     @d3d_method
     def GetType(self) -> int:

@@ -87,6 +87,30 @@ class D3DObject:
             raise CallFailure(f"the {self._interface} was released")
 
 
+class ReferenceCounted(D3DObject):
+    """An object made with one reference (``_refs``): the Release that takes the last one releases it, and
+    ``_destroy`` frees what it holds; Releases beyond it change nothing."""
+
+    _refs: int
+
+    def AddRef(self) -> int:
+        """ULONG AddRef()"""
+        self._refs += 1
+        return self._refs
+
+    def Release(self) -> int:
+        """ULONG Release()"""
+        if self._refs > 0:
+            self._refs -= 1
+            if self._refs == 0:
+                self._released = True
+                self._destroy()
+        return self._refs
+
+    def _destroy(self) -> None:
+        pass
+
+
 def name_failure(obj: D3DObject, method: str, failure: CallFailure) -> D3DError:
     """``failure`` as the D3DError of ``obj``'s ``method``: "IDirect3DDevice9::SetLight: ..."."""
     return D3DError(failure.hr, f"{obj._interface}::{method}: {failure.detail}")

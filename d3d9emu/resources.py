@@ -21,7 +21,7 @@ from .constants import (
 )
 from .errors import D3DError
 from .fvf import decode_fvf
-from .interface import D3DObject, d3d_method, fail
+from .interface import ReferenceCounted, d3d_method, fail
 from .structs import D3DINDEXBUFFER_DESC, D3DLOCKED_RECT, D3DSURFACE_DESC, D3DVERTEXBUFFER_DESC, RECT
 from .vertex_memory import VertexArray
 
@@ -48,7 +48,7 @@ class BackendSeam(Protocol):
         """The CPU is about to write memory that recorded draws may read: they run first."""
 
 
-class Resource(D3DObject):
+class Resource(ReferenceCounted):
     """Reference counting and the released-object check shared by every resource.
 
     ``device`` is the creating IDirect3DDevice9 (GetDevice returns it; the resource shares its error
@@ -60,23 +60,6 @@ class Resource(D3DObject):
         self._device = device
         self._seam = seam
         self._refs = 1
-
-    def AddRef(self) -> int:
-        """ULONG AddRef()"""
-        self._refs += 1
-        return self._refs
-
-    def Release(self) -> int:
-        """ULONG Release()"""
-        if self._refs > 0:
-            self._refs -= 1
-            if self._refs == 0:
-                self._released = True
-                self._destroy()
-        return self._refs
-
-    def _destroy(self) -> None:
-        pass
 
     def GetDevice(self) -> Any:
         """HRESULT GetDevice(IDirect3DDevice9 **ppDevice)"""

@@ -30,7 +30,7 @@ from .constants import (
     D3DSBT_VERTEXSTATE,
     HRESULT,
 )
-from .interface import D3DObject, d3d_method, fail
+from .interface import ReferenceCounted, d3d_method, fail
 from .state import (
     MAX_TEXTURE_STAGES,
     RENDER_STATES,
@@ -157,7 +157,7 @@ def keys_of_type(block_type: int, lights: Iterable[int]) -> list[Key]:
 _APPLY_ORDER = {"light": 0, "light_enable": 1, "vertex_declaration": 3}
 
 
-class IDirect3DStateBlock9(D3DObject):
+class IDirect3DStateBlock9(ReferenceCounted):
     """A state block: the values of its keys, captured from the device or recorded between
     BeginStateBlock and EndStateBlock.
 
@@ -230,20 +230,9 @@ class IDirect3DStateBlock9(D3DObject):
         """HRESULT GetDevice(IDirect3DDevice9 **ppDevice)"""
         return self._device
 
-    def AddRef(self) -> int:
-        """ULONG AddRef()"""
-        self._refs += 1
-        return self._refs
-
-    def Release(self) -> int:
-        """ULONG Release()"""
-        if self._refs > 0:
-            self._refs -= 1
-            if self._refs == 0:
-                self._released = True
-                self._values.clear()
-                self._on_release(self)
-        return self._refs
+    def _destroy(self) -> None:
+        self._values.clear()
+        self._on_release(self)
 
     def _check_not_recording(self) -> None:
         # D3D9: Capture and Apply while the device records a state block are D3DERR_INVALIDCALL (oracle
