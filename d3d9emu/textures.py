@@ -47,7 +47,7 @@ from .constants import (
     HRESULT,
 )
 from .ffp.stages import TextureKind
-from .interface import fail
+from .interface import D3DObject, fail
 from .resources import BackendSeam, IDirect3DSurface9, Resource, d3d_method
 from .structs import (
     D3DBOX,
@@ -575,7 +575,27 @@ class IDirect3DCubeTexture9(IDirect3DBaseTexture9):
         return self._add_dirty(self._face_index(FaceType), pDirtyRect)
 
 
-class TextureLevelSurface(IDirect3DSurface9):
+class _PartOfTexture(D3DObject):
+    """A level surface or volume: its references are its texture's, which GetContainer hands out."""
+
+    container: Any
+
+    def AddRef(self) -> int:
+        """ULONG AddRef()"""
+        return self.container.AddRef()
+
+    def Release(self) -> int:
+        """ULONG Release()"""
+        return self.container.Release()
+
+    @d3d_method
+    def GetContainer(self) -> Any:
+        """HRESULT GetContainer(REFIID riid, void **ppContainer)"""
+        self.container.AddRef()
+        return self.container
+
+
+class TextureLevelSurface(_PartOfTexture, IDirect3DSurface9):
     """A texture level seen as an IDirect3DSurface9 (GetSurfaceLevel, GetCubeMapSurface): its LockRect
     locks the level, and its references are the texture's."""
 
@@ -619,20 +639,6 @@ class TextureLevelSurface(IDirect3DSurface9):
     def written(self) -> None:
         if self.render_target is not None:
             self.container.rendered(self.face, self.level)
-
-    def AddRef(self) -> int:
-        """ULONG AddRef()"""
-        return self.container.AddRef()
-
-    def Release(self) -> int:
-        """ULONG Release()"""
-        return self.container.Release()
-
-    @d3d_method
-    def GetContainer(self) -> IDirect3DBaseTexture9:
-        """HRESULT GetContainer(REFIID riid, void **ppContainer)"""
-        self.container.AddRef()
-        return self.container
 
     @d3d_method
     def LockRect(self, pRect: RECT | None = None, Flags: int = 0) -> D3DLOCKED_RECT:
@@ -759,7 +765,7 @@ class IDirect3DVolumeTexture9(IDirect3DBaseTexture9):
         return f"{self._interface} {name} {size}, {self._api_levels} level(s), pool {self.pool}"
 
 
-class IDirect3DVolume9(Resource):
+class IDirect3DVolume9(_PartOfTexture, Resource):
     """One level of a volume texture (GetVolumeLevel): its LockBox locks the level, and its references are
     the texture's."""
 
@@ -767,20 +773,6 @@ class IDirect3DVolume9(Resource):
         super().__init__(container.GetDevice(), container.backend_seam)
         self.container = container
         self.level = level
-
-    def AddRef(self) -> int:
-        """ULONG AddRef()"""
-        return self.container.AddRef()
-
-    def Release(self) -> int:
-        """ULONG Release()"""
-        return self.container.Release()
-
-    @d3d_method
-    def GetContainer(self) -> IDirect3DVolumeTexture9:
-        """HRESULT GetContainer(REFIID riid, void **ppContainer)"""
-        self.container.AddRef()
-        return self.container
 
     @d3d_method
     def GetDesc(self) -> D3DVOLUME_DESC:
